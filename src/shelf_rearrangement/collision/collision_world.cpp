@@ -1,0 +1,208 @@
+#include "shelf_rearrangement/collision/collision_world.h"
+
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace shelf {
+namespace {
+
+// Bullet rounds convex shapes by their collision margin; a small one keeps boxes and cylinders
+// within half a millimetre of their true size while GJK stays robust.
+constexpr btScalar kShapeMargin = 0.0005;
+
+btTransform toBt(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& m = t.linear();
+  return btTransform(btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)),
+                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+std::unique_ptr<btConvexShape> makeShape(const Primitive& p) {
+  std::unique_ptr<btConvexShape> s;
+  switch (p.type) {
+    case Primitive::Type::Box:
+      s = std::make_unique<btBoxShape>(btVector3(p.dims.x() / 2, p.dims.y() / 2, p.dims.z() / 2));
+      break;
+    case Primitive::Type::Cylinder:
+      s = std::make_unique<btCylinderShapeZ>(btVector3(p.dims.x(), p.dims.x(), p.dims.y() / 2));
+      break;
+    case Primitive::Type::Sphere:
+      return std::make_unique<btSphereShape>(p.dims.x());
+  }
+  s->setMargin(kShapeMargin);
+  return s;
+}
+
+// Links connected by fixed joints form one rigid body; bodies are numbered from the base.
+std::vector<int> rigidBodyOf(const RobotModel& robot) {
+  std::vector<int> body(robot.links().size(), 0);
+  for (std::size_t i = 1; i < body.size(); ++i) {
+    const bool moving = robot.chain().getSegment(i - 1).getJoint().getType() != KDL::Joint::None;
+    body[i] = body[i - 1] + (moving ? 1 : 0);
+  }
+  return body;
+}
+
+}  // namespace
+
+HeldObject HeldObject::standard(const Scene& scene) {
+  // In the tool frame the cylinder's axis is the up axis; its centre lies below the tool point
+  // by the grasp height above the centre.
+  const Eigen::Vector3d up = scene.grasp.tool_up_axis;
+  HeldObject h;
+  h.tool_T_object.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up).toRotationMatrix();
+  h.tool_T_object.translation() = -(scene.graspZ() - scene.objectCenterZ()) * up;
+  return h;
+}
+
+CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot)
+    : scene_(scene), robot_(std::move(robot)), kin_(robot_, scene.ik) {
+  const auto& links = robot_->links();
+  for (std::size_t l = 0; l < links.size(); ++l)
+    for (const Primitive& p : links[l].collision) {
+      Shape s;
+      s.shape = makeShape(p);
+      s.link = static_cast<int>(l);
+      s.local = toBt(p.origin);
+      robot_shapes_.push_back(std::move(s));
+    }
+  for (const Box& b : scene.obstacles) {
+    Shape s;
+    Primitive p;
+    p.dims = b.size;
+    s.shape = makeShape(p);
+    s.world = btTransform(btMatrix3x3::getIdentity(), btVector3(b.center.x(), b.center.y(), b.center.z()));
+    s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
+    static_shapes_.push_back(std::move(s));
+  }
+  object_shape_ = std::make_unique<btCylinderShapeZ>(
+      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2));
+  object_shape_->setMargin(kShapeMargin);
+  held_.shape = std::make_unique<btCylinderShapeZ>(
+      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2));
+  held_.shape->setMargin(kShapeMargin);
+
+  const std::vector<int> body = rigidBodyOf(*robot_);
+  auto disabled = [&](int a, int b) {
+    for (const auto& p : scene.robot.disabled_collision_pairs) {
+      const int la = robot_->linkIndex(p.first), lb = robot_->linkIndex(p.second);
+      if ((la == a && lb == b) || (la == b && lb == a)) return true;
+    }
+    return false;
+  };
+  for (std::size_t i = 0; i < robot_shapes_.size(); ++i) {
+    const int li = robot_shapes_[i].link;
+    if (!links[li].rigid_with_tool) held_check_shapes_.push_back(static_cast<int>(i));
+    for (std::size_t j = i + 1; j < robot_shapes_.size(); ++j) {
+      const int lj = robot_shapes_[j].link;
+      if (std::abs(body[li] - body[lj]) <= 1 || disabled(li, lj)) continue;
+      self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    }
+  }
+  link_poses_.reserve(links.size());
+  setConfiguration(robot_->home());
+}
+
+void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* held) {
+  kin_.linkPoses(q, link_poses_);
+  for (Shape& s : robot_shapes_) {
+    s.world = toBt(link_poses_[s.link]) * s.local;
+    s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
+  }
+  has_held_ = held != nullptr;
+  if (has_held_) {
+    held_.world = toBt(link_poses_.back() * held->tool_T_object);
+    held_.shape->getAabb(held_.world, held_.aabb_min, held_.aabb_max);
+  }
+}
+
+bool CollisionWorld::aabbOverlap(const Shape& s, const btVector3& lo, const btVector3& hi, double margin) const {
+  const btScalar m = static_cast<btScalar>(margin);
+  return s.aabb_min.x() <= hi.x() + m && s.aabb_max.x() + m >= lo.x() && s.aabb_min.y() <= hi.y() + m &&
+         s.aabb_max.y() + m >= lo.y() && s.aabb_min.z() <= hi.z() + m && s.aabb_max.z() + m >= lo.z();
+}
+
+bool CollisionWorld::touches(const Shape& a, const Shape& b, double margin) const {
+  if (!aabbOverlap(a, b.aabb_min, b.aabb_max, margin)) return false;
+  btGjkPairDetector detector(a.shape.get(), b.shape.get(), &simplex_, &epa_);
+  btGjkPairDetector::ClosestPointInput input;
+  input.m_transformA = a.world;
+  input.m_transformB = b.world;
+  btPointCollector result;
+  detector.getClosestPoints(input, result, nullptr);
+  return result.m_hasResult && result.m_distance < margin;
+}
+
+bool CollisionWorld::touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const {
+  const btScalar r = static_cast<btScalar>(scene_.object_radius);
+  const btVector3 lo(xy.x() - r, xy.y() - r, scene_.surface_z);
+  const btVector3 hi(xy.x() + r, xy.y() + r, scene_.surface_z + scene_.object_height);
+  if (!aabbOverlap(s, lo, hi, margin)) return false;
+  btGjkPairDetector detector(s.shape.get(), object_shape_.get(), &simplex_, &epa_);
+  btGjkPairDetector::ClosestPointInput input;
+  input.m_transformA = s.world;
+  input.m_transformB = btTransform(btMatrix3x3::getIdentity(), btVector3(xy.x(), xy.y(), scene_.objectCenterZ()));
+  btPointCollector result;
+  detector.getClosestPoints(input, result, nullptr);
+  return result.m_hasResult && result.m_distance < margin;
+}
+
+bool CollisionWorld::robotValid(double margin) const {
+  for (const Shape& r : robot_shapes_)
+    for (const Shape& s : static_shapes_)
+      if (touches(r, s, margin)) return false;
+  for (const auto& [i, j] : self_pairs_)
+    if (touches(robot_shapes_[i], robot_shapes_[j], margin)) return false;
+  return true;
+}
+
+bool CollisionWorld::heldValid(double margin) const {
+  if (!has_held_) return true;
+  for (const Shape& s : static_shapes_)
+    if (touches(held_, s, margin)) return false;
+  for (int i : held_check_shapes_)
+    if (touches(held_, robot_shapes_[i], margin)) return false;
+  return true;
+}
+
+bool CollisionWorld::clearOfObjects(const Eigen::Vector2d* objects, int count, double margin) const {
+  for (int k = 0; k < count; ++k) {
+    for (const Shape& r : robot_shapes_)
+      if (touchesCylinderAt(r, objects[k], margin)) return false;
+    if (has_held_ && touchesCylinderAt(held_, objects[k], margin)) return false;
+  }
+  return true;
+}
+
+CellMask CollisionWorld::cellsTouchedBy(const Shape& s, double margin) const {
+  CellMask mask;
+  const double top = scene_.surface_z + scene_.object_height;
+  if (s.aabb_max.z() + margin < scene_.surface_z || s.aabb_min.z() - margin > top) return mask;
+  const CellGrid& g = scene_.grid;
+  const double reach = scene_.object_radius + margin;
+  // Rows and columns whose cylinders can reach the shape's box.
+  const int row_lo = std::max(0, static_cast<int>(std::ceil((s.aabb_min.x() - reach - g.origin().x()) / g.step())));
+  const int row_hi = std::min(g.rows() - 1, static_cast<int>(std::floor((s.aabb_max.x() + reach - g.origin().x()) / g.step())));
+  const int col_lo = std::max(0, static_cast<int>(std::ceil((s.aabb_min.y() - reach - g.origin().y()) / g.step())));
+  const int col_hi = std::min(g.cols() - 1, static_cast<int>(std::floor((s.aabb_max.y() + reach - g.origin().y()) / g.step())));
+  for (int row = row_lo; row <= row_hi; ++row)
+    for (int col = col_lo; col <= col_hi; ++col) {
+      const int cell = g.index(row, col);
+      if (touchesCylinderAt(s, g.center(cell), margin)) mask.set(cell);
+    }
+  return mask;
+}
+
+CellMask CollisionWorld::armCells(double margin) const {
+  CellMask mask;
+  for (const Shape& r : robot_shapes_) mask |= cellsTouchedBy(r, margin);
+  return mask;
+}
+
+CellMask CollisionWorld::heldCells(double margin) const {
+  return has_held_ ? cellsTouchedBy(held_, margin) : CellMask();
+}
+
+}  // namespace shelf

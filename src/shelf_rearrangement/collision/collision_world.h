@@ -1,0 +1,86 @@
+#pragma once
+#include <btBulletCollisionCommon.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <memory>
+#include <vector>
+
+#include "shelf_rearrangement/robot/kinematics.h"
+#include "shelf_rearrangement/scene/cell_mask.h"
+#include "shelf_rearrangement/scene/scene.h"
+
+namespace shelf {
+
+// A grasped cylinder: its pose in the tool frame.
+struct HeldObject {
+  Eigen::Isometry3d tool_T_object = Eigen::Isometry3d::Identity();
+  // The grasp of the scene's grasp rule: the tool's up axis along the cylinder's axis, the tool
+  // point on the axis `below_top` under the top.
+  static HeldObject standard(const Scene& scene);
+};
+
+// Exact collision checking with Bullet's convex shapes and GJK/EPA narrow phase, after an
+// axis-aligned bounding-box cull. Usage: setConfiguration(q[, held]) once, then any of the
+// queries. One per thread; a query allocates nothing.
+//
+// `margin` is a clearance: two shapes closer than it count as touching (negative margins are
+// not supported). Objects are the scene's upright cylinders standing on the shelf surface.
+class CollisionWorld {
+ public:
+  CollisionWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot);
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  Kinematics& kinematics() { return kin_; }
+
+  void setConfiguration(const JointVector& q, const HeldObject* held = nullptr);
+
+  // Robot against the shelf and itself (non-adjacent, non-disabled link pairs).
+  bool robotValid(double margin) const;
+  // Held object against the shelf and the robot links not rigid with the tool.
+  bool heldValid(double margin) const;
+  // Robot (and held object) against cylinders standing at `objects` (x, y of the axes).
+  bool clearOfObjects(const Eigen::Vector2d* objects, int count, double margin) const;
+  // Everything at once: the scene with these objects.
+  bool valid(const Eigen::Vector2d* objects, int count, double margin) const {
+    return robotValid(margin) && (!has_held_ || heldValid(margin)) && clearOfObjects(objects, count, margin);
+  }
+  // Grid cells where a standing object would touch the robot / the held object.
+  CellMask armCells(double margin) const;
+  CellMask heldCells(double margin) const;
+
+  // Tool pose of the last configuration set.
+  const Eigen::Isometry3d& toolPose() const { return link_poses_.back(); }
+  const std::vector<Eigen::Isometry3d>& linkPoses() const { return link_poses_; }
+
+ private:
+  struct Shape {
+    std::unique_ptr<btConvexShape> shape;
+    int link = -1;  // -1 for static shelf boxes and the held object
+    btTransform local;  // link frame -> shape
+    btTransform world;
+    btVector3 aabb_min, aabb_max;
+  };
+  bool touches(const Shape& a, const Shape& b, double margin) const;
+  bool touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const;
+  bool aabbOverlap(const Shape& s, const btVector3& lo, const btVector3& hi, double margin) const;
+  CellMask cellsTouchedBy(const Shape& s, double margin) const;
+
+  const Scene& scene_;
+  std::shared_ptr<const RobotModel> robot_;
+  Kinematics kin_;
+  std::vector<Shape> robot_shapes_;
+  std::vector<Shape> static_shapes_;
+  Shape held_;
+  bool has_held_ = false;
+  std::vector<std::pair<int, int>> self_pairs_;  // indices into robot_shapes_
+  std::vector<int> held_check_shapes_;           // robot shapes the held object may hit
+  std::unique_ptr<btCylinderShapeZ> object_shape_;
+  std::vector<Eigen::Isometry3d> link_poses_;
+  mutable btVoronoiSimplexSolver simplex_;
+  mutable btGjkEpaPenetrationDepthSolver epa_;
+};
+
+}  // namespace shelf

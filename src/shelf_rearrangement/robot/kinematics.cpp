@@ -1,0 +1,106 @@
+#include "shelf_rearrangement/robot/kinematics.h"
+
+#include <cmath>
+
+namespace shelf {
+namespace {
+
+Eigen::Isometry3d toEigen(const KDL::Frame& f) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) t.linear()(r, c) = f.M(r, c);
+    t.translation()(r) = f.p(r);
+  }
+  return t;
+}
+
+KDL::Frame toKdl(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& m = t.linear();
+  return KDL::Frame(KDL::Rotation(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)),
+                    KDL::Vector(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+// Puts each revolute angle into its limits by whole turns where possible (LMA ignores limits).
+bool wrapIntoLimits(const RobotModel& robot, JointVector& q) {
+  for (int i = 0; i < q.size(); ++i) {
+    while (q[i] > robot.upper()[i] && q[i] - 2 * M_PI >= robot.lower()[i]) q[i] -= 2 * M_PI;
+    while (q[i] < robot.lower()[i] && q[i] + 2 * M_PI <= robot.upper()[i]) q[i] += 2 * M_PI;
+  }
+  return robot.withinLimits(q);
+}
+
+}  // namespace
+
+Kinematics::Kinematics(std::shared_ptr<const RobotModel> robot, const IkSettings& ik)
+    : robot_(std::move(robot)),
+      settings_(ik),
+      fk_(robot_->chain()),
+      jac_solver_(robot_->chain()),
+      ik_(robot_->chain(), 1e-6, ik.max_iterations, 1e-12),
+      q_kdl_(robot_->dof()),
+      q_out_kdl_(robot_->dof()),
+      jac_(robot_->dof()),
+      frames_(robot_->chain().getNrOfSegments()) {}
+
+void Kinematics::linkPoses(const JointVector& q, std::vector<Eigen::Isometry3d>& poses) {
+  q_kdl_.data = q;
+  fk_.JntToCart(q_kdl_, frames_);
+  poses.resize(frames_.size() + 1);
+  poses[0] = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < frames_.size(); ++i) poses[i + 1] = toEigen(frames_[i]);
+}
+
+Eigen::Isometry3d Kinematics::toolPose(const JointVector& q) {
+  q_kdl_.data = q;
+  KDL::Frame f;
+  fk_.JntToCart(q_kdl_, f);
+  return toEigen(f);
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> Kinematics::jacobian(const JointVector& q) {
+  q_kdl_.data = q;
+  jac_solver_.JntToJac(q_kdl_, jac_);
+  return jac_.data;
+}
+
+std::pair<double, double> Kinematics::poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const double dp = (a.translation() - b.translation()).norm();
+  const double dr = Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+  return {dp, dr};
+}
+
+bool Kinematics::solveFrom(const KDL::Frame& target, const JointVector& seed, const Eigen::Isometry3d& target_pose,
+                           JointVector& out) {
+  q_kdl_.data = seed;
+  // LMA's return code also flags solutions that meet our tolerances; the pose check decides.
+  ik_.CartToJnt(q_kdl_, target, q_out_kdl_);
+  JointVector q = q_out_kdl_.data;
+  if (!q.allFinite() || !wrapIntoLimits(*robot_, q)) return false;
+  const auto [dp, dr] = poseError(toolPose(q), target_pose);
+  if (dp > settings_.position_tolerance || dr > settings_.orientation_tolerance) return false;
+  out = q;
+  return true;
+}
+
+bool Kinematics::solve(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng,
+                       JointVector& out) {
+  return solve(target, seed, rng, out, settings_.restarts);
+}
+
+bool Kinematics::solve(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng,
+                       JointVector& out, int restarts) {
+  const KDL::Frame goal = toKdl(target);
+  if (solveFrom(goal, seed, target, out)) return true;
+  for (int i = 0; i < restarts; ++i)
+    if (solveFrom(goal, uniformConfiguration(*robot_, rng), target, out)) return true;
+  return false;
+}
+
+JointVector uniformConfiguration(const RobotModel& robot, std::mt19937_64& rng) {
+  JointVector q(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i)
+    q[i] = std::uniform_real_distribution<double>(robot.lower()[i], robot.upper()[i])(rng);
+  return q;
+}
+
+}  // namespace shelf

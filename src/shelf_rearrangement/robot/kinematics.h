@@ -1,0 +1,52 @@
+#pragma once
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "shelf_rearrangement/robot/robot_model.h"
+
+namespace shelf {
+
+// Forward kinematics, Jacobian and inverse kinematics on a RobotModel, with orocos-kdl's
+// solvers. Holds solver buffers, so one per thread; nothing here allocates after construction.
+class Kinematics {
+ public:
+  Kinematics(std::shared_ptr<const RobotModel> robot, const IkSettings& ik);
+
+  const RobotModel& robot() const { return *robot_; }
+  // Pose of every link of the chain (index as RobotModel::links()) in the base frame.
+  void linkPoses(const JointVector& q, std::vector<Eigen::Isometry3d>& poses);
+  Eigen::Isometry3d toolPose(const JointVector& q);
+  // 6 x dof geometric Jacobian of the tool point (linear rows first), in the base frame.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const JointVector& q);
+
+  // Solves for a configuration within the joint limits whose tool pose matches `target` within
+  // the IK tolerances. Tries `seed` first, then up to `restarts` uniform random seeds drawn
+  // from `rng`. Returns false when none converges.
+  bool solve(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng, JointVector& out);
+  bool solve(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng, JointVector& out,
+             int restarts);
+  // Pose error between two tool poses: translation norm and rotation angle.
+  static std::pair<double, double> poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);
+
+ private:
+  bool solveFrom(const KDL::Frame& target, const JointVector& seed, const Eigen::Isometry3d& target_pose,
+                 JointVector& out);
+
+  std::shared_ptr<const RobotModel> robot_;
+  IkSettings settings_;
+  KDL::ChainFkSolverPos_recursive fk_;
+  KDL::ChainJntToJacSolver jac_solver_;
+  KDL::ChainIkSolverPos_LMA ik_;
+  KDL::JntArray q_kdl_, q_out_kdl_;
+  KDL::Jacobian jac_;
+  std::vector<KDL::Frame> frames_;
+};
+
+JointVector uniformConfiguration(const RobotModel& robot, std::mt19937_64& rng);
+
+}  // namespace shelf

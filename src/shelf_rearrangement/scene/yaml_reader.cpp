@@ -1,0 +1,133 @@
+#include "shelf_rearrangement/scene/yaml_reader.h"
+
+#include <cmath>
+
+namespace shelf {
+
+YamlReader YamlReader::parseFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "", "cannot open file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
+  }
+  if (!root.IsMap()) throw InputError(path, "", "expected a mapping at the top level");
+  return YamlReader(root, path, "");
+}
+
+std::string YamlReader::keyOf(const std::string& name) const {
+  if (key_.empty()) return name;
+  if (!name.empty() && name[0] == '[') return key_ + name;
+  return key_ + "." + name;
+}
+
+void YamlReader::fail(const std::string& name, const std::string& what) const {
+  throw InputError(file_, name.empty() ? key_ : keyOf(name), what);
+}
+
+bool YamlReader::has(const std::string& name) const {
+  return node_.IsMap() && node_[name] && !node_[name].IsNull();
+}
+
+YamlReader YamlReader::child(const std::string& name) const {
+  if (!node_.IsMap()) fail("", "expected a mapping");
+  YAML::Node c = node_[name];
+  if (!c || c.IsNull()) fail(name, "missing key");
+  return YamlReader(c, file_, keyOf(name));
+}
+
+std::size_t YamlReader::size() const {
+  if (!node_.IsSequence()) fail("", "expected a sequence");
+  return node_.size();
+}
+
+YamlReader YamlReader::at(std::size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) fail("", "expected a sequence element");
+  return YamlReader(node_[index], file_, key_ + "[" + std::to_string(index) + "]");
+}
+
+double YamlReader::asNumber() const {
+  if (!node_.IsScalar()) fail("", "expected a number");
+  double v = 0.0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    fail("", "expected a number, got '" + node_.Scalar() + "'");
+  }
+  if (!std::isfinite(v)) fail("", "expected a finite number");
+  return v;
+}
+
+std::vector<double> YamlReader::asNumbers() const {
+  if (!node_.IsSequence()) fail("", "expected a sequence of numbers");
+  std::vector<double> out;
+  out.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(at(i).asNumber());
+  return out;
+}
+
+double YamlReader::number(const std::string& name) const { return child(name).asNumber(); }
+
+double YamlReader::numberOr(const std::string& name, double fallback) const {
+  return has(name) ? number(name) : fallback;
+}
+
+int YamlReader::integer(const std::string& name) const {
+  const double v = number(name);
+  if (std::floor(v) != v || std::abs(v) > 2e9) fail(name, "expected an integer");
+  return static_cast<int>(v);
+}
+
+int YamlReader::integerOr(const std::string& name, int fallback) const {
+  return has(name) ? integer(name) : fallback;
+}
+
+bool YamlReader::flagOr(const std::string& name, bool fallback) const {
+  if (!has(name)) return fallback;
+  YamlReader c = child(name);
+  try {
+    return c.node_.as<bool>();
+  } catch (const YAML::Exception&) {
+    c.fail("", "expected true or false");
+  }
+}
+
+std::string YamlReader::text(const std::string& name) const {
+  YamlReader c = child(name);
+  if (!c.node_.IsScalar()) c.fail("", "expected a string");
+  return c.node_.Scalar();
+}
+
+std::string YamlReader::textOr(const std::string& name, const std::string& fallback) const {
+  return has(name) ? text(name) : fallback;
+}
+
+std::vector<double> YamlReader::numbers(const std::string& name) const {
+  return child(name).asNumbers();
+}
+
+std::vector<double> YamlReader::numbers(const std::string& name, std::size_t expected_size) const {
+  std::vector<double> v = numbers(name);
+  if (v.size() != expected_size)
+    fail(name, "expected " + std::to_string(expected_size) + " numbers, got " +
+                   std::to_string(v.size()));
+  return v;
+}
+
+std::vector<std::string> YamlReader::texts(const std::string& name) const {
+  return child(name).asTexts();
+}
+
+std::vector<std::string> YamlReader::asTexts() const {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < size(); ++i) {
+    YamlReader e = at(i);
+    if (!e.node_.IsScalar()) e.fail("", "expected a string");
+    out.push_back(e.node_.Scalar());
+  }
+  return out;
+}
+
+}  // namespace shelf

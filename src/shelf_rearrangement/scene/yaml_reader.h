@@ -1,0 +1,60 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "shelf_rearrangement/scene/input_error.h"
+
+namespace shelf {
+
+// A YAML node that remembers which file and which key path it came from, so that every lookup
+// failure becomes an InputError naming both ("scene.yaml: grid.step: expected a number").
+class YamlReader {
+ public:
+  static YamlReader parseFile(const std::string& path);
+  YamlReader(YAML::Node node, std::string file, std::string key)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
+
+  bool has(const std::string& name) const;
+  YamlReader child(const std::string& name) const;  // required
+  YamlReader at(std::size_t index) const;
+  std::size_t size() const;  // of a sequence; error if not a sequence
+  bool isSequence() const { return node_.IsSequence(); }
+
+  double number(const std::string& name) const;
+  double numberOr(const std::string& name, double fallback) const;
+  int integer(const std::string& name) const;
+  int integerOr(const std::string& name, int fallback) const;
+  bool flagOr(const std::string& name, bool fallback) const;
+  std::string text(const std::string& name) const;
+  std::string textOr(const std::string& name, const std::string& fallback) const;
+  std::vector<double> numbers(const std::string& name) const;  // a sequence of numbers
+  std::vector<double> numbers(const std::string& name, std::size_t expected_size) const;
+  std::vector<std::string> texts(const std::string& name) const;
+  template <std::size_t N>
+  std::array<double, N> fixedNumbers(const std::string& name) const {
+    const std::vector<double> v = numbers(name, N);
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
+    return out;
+  }
+
+  // Reads this node itself as a number / a sequence of numbers.
+  double asNumber() const;
+  std::vector<double> asNumbers() const;
+  std::vector<std::string> asTexts() const;
+
+  [[noreturn]] void fail(const std::string& name, const std::string& what) const;
+  const std::string& file() const { return file_; }
+  std::string keyOf(const std::string& name) const;
+  const std::string& key() const { return key_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string key_;
+};
+
+}  // namespace shelf

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include "shelf_rearrangement/scene/instance.h"
+#include "test_support.h"
+
+using namespace shelf;
+
+TEST(Scene, DefaultSceneHasThePapersGrid) {
+  const Scene& s = test::scene();
+  EXPECT_EQ(s.grid.size(), 147);
+  EXPECT_EQ(s.goal_cells.size(), 12u);
+  EXPECT_NEAR(s.grid.center(0).x(), 0.89, 1e-12);
+  EXPECT_NEAR(s.grid.center(146).x(), 1.25, 1e-12);
+  EXPECT_NEAR(s.grid.center(146).y(), 0.595, 1e-12);
+  // Object 6 goes to row 3, column 0.
+  EXPECT_NEAR(s.grid.center(s.goal_cells[6]).x(), 1.07, 1e-12);
+  EXPECT_NEAR(s.objectCenterZ(), 1.16, 1e-12);
+  EXPECT_NEAR(s.graspZ(), 1.255, 1e-12);
+}
+
+TEST(Scene, OffGridObjectOccupiesEveryOverlappingCell) {
+  const Scene& s = test::scene();
+  const Eigen::Vector2d between = 0.5 * (s.grid.center(0) + s.grid.center(22));  // diagonal gap
+  const CellMask m = s.grid.overlapping(between, s.object_radius);
+  EXPECT_TRUE(m.test(0));
+  EXPECT_TRUE(m.test(1));
+  EXPECT_TRUE(m.test(21));
+  EXPECT_TRUE(m.test(22));
+  EXPECT_EQ(m.count(), 4u);
+  EXPECT_EQ(s.grid.overlapping(s.grid.center(30), s.object_radius).count(), 1u);
+}
+
+TEST(Instance, GeneratedInstancesAreValidAndReproducible) {
+  const Scene& s = test::scene();
+  for (int n = 1; n <= 12; ++n) {
+    const Instance a = generateInstance(s, n, 7), b = generateInstance(s, n, 7);
+    ASSERT_EQ(a.size(), n);
+    EXPECT_NO_THROW(validateInstance(a, s));
+    for (int k = 0; k < n; ++k) {
+      EXPECT_EQ(a.objects[k].start, b.objects[k].start);
+      EXPECT_EQ(a.objects[k].goal_cell, s.goal_cells[k]);
+      EXPECT_GE(a.objects[k].start.x(), s.sampling.x_min - 1e-9);
+      EXPECT_LE(a.objects[k].start.x(), s.sampling.x_max + 1e-9);
+      for (int j = 0; j < k; ++j)
+        EXPECT_GE((a.objects[k].start - a.objects[j].start).norm(), s.sampling.min_separation - 1e-9);
+    }
+  }
+  EXPECT_NE(generateInstance(s, 8, 1).objects[0].start, generateInstance(s, 8, 2).objects[0].start);
+}
+
+TEST(Instance, SaveLoadRoundTrip) {
+  const Scene& s = test::scene();
+  const Instance a = generateInstance(s, 10, 3);
+  const std::string path = test::tempPath("round_trip.yaml");
+  saveInstance(a, path);
+  const Instance b = loadInstance(path, s);
+  ASSERT_EQ(b.size(), a.size());
+  for (int k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(b.objects[k].id, a.objects[k].id);
+    EXPECT_NEAR((b.objects[k].start - a.objects[k].start).norm(), 0.0, 1e-4);
+    EXPECT_EQ(b.objects[k].goal_cell, a.objects[k].goal_cell);
+  }
+}

@@ -1,0 +1,53 @@
+#include "test_support.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace shelf::test {
+
+const Scene& scene() {
+  static const Scene s = loadScene(defaultScenePath());
+  return s;
+}
+
+std::shared_ptr<const RobotModel> robot() {
+  static const std::shared_ptr<const RobotModel> r = RobotModel::load(scene());
+  return r;
+}
+
+std::string tempPath(const std::string& name) {
+  static const std::string dir = [] {
+    const auto d = std::filesystem::temp_directory_path() / ("shelf_unit_" + std::to_string(getpid()));
+    std::filesystem::create_directories(d);
+    return d.string();
+  }();
+  return dir + "/" + name;
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = tempPath(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string sceneVariant(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(defaultScenePath());
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  const auto at = text.find(from);
+  if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
+    throw std::logic_error("sceneVariant: '" + from + "' must occur exactly once");
+  text.replace(at, from.size(), to);
+  // Keep relative paths (the URDF) working from the temporary folder.
+  const std::string pkg = packageDirectory();
+  const auto urdf = text.find("urdf: ../urdf/");
+  if (urdf != std::string::npos) text.replace(urdf, 14, "urdf: " + pkg + "/urdf/");
+  return writeTemp(name, text);
+}
+
+}  // namespace shelf::test
