@@ -53,7 +53,7 @@ HeldObject HeldObject::standard(const Scene& scene) {
   const Eigen::Vector3d up = scene.grasp.tool_up_axis;
   HeldObject h;
   h.tool_T_object.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up).toRotationMatrix();
-  h.tool_T_object.translation() = -(scene.graspZ() - scene.objectCenterZ()) * up;
+  h.tool_T_object.translation() = -(scene.graspZ() - scene.objectCenterZ() - kHeldClearance / 2) * up;
   return h;
 }
 
@@ -80,8 +80,10 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
   object_shape_ = std::make_unique<btCylinderShapeZ>(
       btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2));
   object_shape_->setMargin(kShapeMargin);
+  // The held cylinder is carried just clear of the surface it stands on: its collision shape
+  // starts kHeldClearance above its true bottom (see HeldObject::standard).
   held_.shape = std::make_unique<btCylinderShapeZ>(
-      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2));
+      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2));
   held_.shape->setMargin(kShapeMargin);
 
   const std::vector<int> body = rigidBodyOf(*robot_);

@@ -1,0 +1,104 @@
+#include "shelf_rearrangement/grasps/grasp_set.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace shelf {
+
+int interpolationSegments(const JointVector& from, const JointVector& to, double step) {
+  const double d = (to - from).cwiseAbs().maxCoeff();
+  return std::max(1, static_cast<int>(std::ceil(d / step - 1e-9)));
+}
+
+Eigen::Isometry3d GraspGenerator::toolTarget(const Eigen::Vector2d& xy, double yaw, double back) const {
+  const Scene& s = world_.scene();
+  const Eigen::Vector3d approach(std::cos(yaw), std::sin(yaw), 0.0);
+  const Eigen::Vector3d up_tool = s.grasp.tool_up_axis;
+  const Eigen::Vector3d z_tool = Eigen::Vector3d::UnitZ();
+  // Tool basis (up, z x up, z) maps to world (+z, approach x +z, approach).
+  Eigen::Matrix3d tool, world;
+  tool << up_tool, z_tool.cross(up_tool), z_tool;
+  world << Eigen::Vector3d::UnitZ(), approach.cross(Eigen::Vector3d::UnitZ()), approach;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = world * tool.transpose();
+  t.translation() = Eigen::Vector3d(xy.x(), xy.y(), s.graspZ()) - back * approach;
+  return t;
+}
+
+bool GraspGenerator::solveIk(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng,
+                             int restarts, JointVector& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool ok = world_.kinematics().solve(target, seed, rng, out, restarts);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ++ik_calls_;
+  ik_seconds_ += ms / 1000.0;
+  ik_millis_.push_back(ms);
+  return ok;
+}
+
+bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm,
+                           CellMask& holding) {
+  const Scene& s = world_.scene();
+  const int n = interpolationSegments(from, to, s.roadmap.label_step);
+  for (int i = 0; i <= n; ++i) {
+    const JointVector q = from + (to - from) * (static_cast<double>(i) / n);
+    world_.setConfiguration(q, held);
+    if (!world_.robotValid(s.safety_margin)) return false;
+    if (held && !world_.heldValid(s.safety_margin)) return false;
+    arm |= world_.armCells(s.safety_margin);
+    if (held) holding |= world_.heldCells(s.safety_margin);
+  }
+  return true;
+}
+
+PositionGrasps GraspGenerator::generate(const Eigen::Vector2d& xy, unsigned seed) {
+  const Scene& s = world_.scene();
+  PositionGrasps out;
+  out.xy = xy;
+  out.cell = s.grid.cellAt(xy, 1e-6);
+  out.footprint = s.grid.overlapping(xy, s.object_radius);
+  std::mt19937_64 rng(seed);
+  const HeldObject held = HeldObject::standard(s);
+  int unreachable = 0, blocked = 0;
+  JointVector hint = world_.kinematics().robot().home();
+  for (double yaw : s.grasp.approach_yaws) {
+    // IK may land on an arm posture that hits the shelf while another posture reaches the same
+    // pose cleanly, so each attempt starts from a new seed (the first from the last success).
+    bool reached = false, found = false;
+    for (int attempt = 0; attempt <= s.ik.restarts && !found; ++attempt) {
+      Grasp g;
+      g.yaw = yaw;
+      const JointVector seed_q = attempt == 0 ? hint : uniformConfiguration(world_.kinematics().robot(), rng);
+      if (!solveIk(toolTarget(xy, yaw, 0.0), seed_q, rng, 0, g.q_grasp)) continue;
+      // The pre-grasp from the grasp itself: the approach stays a short motion.
+      if (!solveIk(toolTarget(xy, yaw, s.grasp.pregrasp_distance), g.q_grasp, rng, 0, g.q_pregrasp)) continue;
+      reached = true;
+      CellMask unused;
+      if (!sweep(g.q_pregrasp, g.q_grasp, nullptr, g.approach_cells, unused) ||
+          !sweep(g.q_pregrasp, g.q_grasp, &held, unused, g.holding_cells))
+        continue;
+      world_.setConfiguration(g.q_grasp);
+      g.grasp_cells = world_.armCells(s.safety_margin) & ~out.footprint;
+      world_.setConfiguration(g.q_pregrasp);
+      g.pregrasp_cells = world_.armCells(s.safety_margin) & ~out.footprint;
+      g.approach_cells &= ~out.footprint;
+      g.holding_cells &= ~out.footprint;
+      hint = g.q_grasp;
+      out.grasps.push_back(g);
+      found = true;
+    }
+    if (!found) (reached ? blocked : unreachable)++;
+  }
+  if (out.grasps.empty()) out.failure = blocked > 0 ? "shelf (wall or ceiling) in the way" : "out of reach";
+  return out;
+}
+
+std::vector<PositionGrasps> GraspGenerator::forAllCells(unsigned seed) {
+  const CellGrid& g = world_.scene().grid;
+  std::vector<PositionGrasps> all;
+  all.reserve(g.size());
+  for (int c = 0; c < g.size(); ++c) all.push_back(generate(g.center(c), seed * 7919u + c));
+  return all;
+}
+
+}  // namespace shelf

@@ -1,0 +1,70 @@
+#pragma once
+#include <random>
+#include <vector>
+
+#include "shelf_rearrangement/collision/collision_world.h"
+
+namespace shelf {
+
+// One side grasp of an object standing at a position: the grasp and pre-grasp configurations,
+// with the grid cells each touches. Those cells, mapped to the objects whose goals are there,
+// are the colliding-object sets C_i^k that CIRS reasons with.
+struct Grasp {
+  double yaw = 0.0;  // approach direction from +x, radians
+  JointVector q_grasp, q_pregrasp;
+  CellMask grasp_cells;     // touched by the arm at q_grasp (own footprint excluded)
+  CellMask pregrasp_cells;  // touched by the arm at q_pregrasp
+  CellMask approach_cells;  // touched anywhere on the straight approach pre-grasp -> grasp
+  CellMask holding_cells;   // touched by the held object on that approach (for placing)
+  CellMask allCells() const { return grasp_cells | pregrasp_cells | approach_cells; }
+};
+
+// The grasps of one position (a grid cell or an off-grid start).
+struct PositionGrasps {
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+  int cell = -1;       // grid cell, or -1 off the grid
+  CellMask footprint;  // cells this position's object overlaps (never counted as colliding)
+  std::vector<Grasp> grasps;
+  // Why no grasp survived, for the coverage report: "reach", "wall", "ceiling", ... (empty if any).
+  std::string failure;
+};
+
+// Makes grasps by the scene's grasp rule: for each approach yaw, IK for the grasp pose, IK for
+// the pre-grasp seeded from it, both valid against the shelf, the straight approach between
+// them valid with and without the object in hand.
+class GraspGenerator {
+ public:
+  explicit GraspGenerator(CollisionWorld& world) : world_(world) {}
+
+  // Deterministic for a given (position, seed).
+  PositionGrasps generate(const Eigen::Vector2d& xy, unsigned seed);
+  // Grasps of every grid cell, index = cell.
+  std::vector<PositionGrasps> forAllCells(unsigned seed);
+  // The tool pose of a grasp (pre-grasp when `back` is the pre-grasp distance).
+  Eigen::Isometry3d toolTarget(const Eigen::Vector2d& xy, double yaw, double back) const;
+
+  // Number of IK solves and their total time, for the coverage report.
+  long ikCalls() const { return ik_calls_; }
+  double ikSeconds() const { return ik_seconds_; }
+  const std::vector<double>& ikMillis() const { return ik_millis_; }
+
+ private:
+  bool solveIk(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng, int restarts,
+               JointVector& out);
+  // Cells the arm (and optionally a held object) touches along q_from -> q_to at the label
+  // step; false when the robot or held object hits the shelf on the way.
+  bool sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm,
+             CellMask& holding);
+
+  CollisionWorld& world_;
+  long ik_calls_ = 0;
+  double ik_seconds_ = 0.0;
+  std::vector<double> ik_millis_;
+};
+
+// Joint-space interpolation steps of at most `step` (max-norm) between two configurations:
+// the number of segments; waypoint i of n is from + (to - from) * i / n. Shared by every
+// motion check so that planner and validator visit the same waypoints.
+int interpolationSegments(const JointVector& from, const JointVector& to, double step);
+
+}  // namespace shelf
