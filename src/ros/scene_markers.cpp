@@ -1,0 +1,168 @@
+#include "scene_markers.h"
+
+#include <cmath>
+
+namespace shelf_ros {
+namespace {
+
+visualization_msgs::Marker base(const SceneView& v, const std::string& ns, int id, int type) {
+  visualization_msgs::Marker m;
+  m.header.frame_id = v.frame_id;
+  m.header.stamp = ros::Time(0);
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.frame_locked = false;
+  return m;
+}
+
+void setColour(visualization_msgs::Marker& m, float r, float g, float b, float a) {
+  m.color.r = r;
+  m.color.g = g;
+  m.color.b = b;
+  m.color.a = a;
+}
+
+void setPose(visualization_msgs::Marker& m, const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.rotation());
+  m.pose.position.x = p.translation().x();
+  m.pose.position.y = p.translation().y();
+  m.pose.position.z = p.translation().z();
+  m.pose.orientation.x = q.x();
+  m.pose.orientation.y = q.y();
+  m.pose.orientation.z = q.z();
+  m.pose.orientation.w = q.w();
+}
+
+Eigen::Isometry3d standing(const shelf::Scene& s, const Eigen::Vector2d& xy) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translation() = Eigen::Vector3d(xy.x(), xy.y(), s.objectCenterZ());
+  return p;
+}
+
+}  // namespace
+
+std::array<float, 3> columnColour(int col, int cols) {
+  // Hue from red (column 0) through green to blue/violet (last column), full saturation.
+  const double h = cols > 1 ? 0.8 * col / double(cols - 1) : 0.0;  // 0..0.8 of the wheel
+  const double x = h * 6.0;
+  const int i = static_cast<int>(std::floor(x)) % 6;
+  const double f = x - std::floor(x);
+  const double q = 1.0 - f;
+  double r = 0, g = 0, b = 0;
+  switch (i) {
+    case 0: r = 1; g = f; b = 0; break;
+    case 1: r = q; g = 1; b = 0; break;
+    case 2: r = 0; g = 1; b = f; break;
+    case 3: r = 0; g = q; b = 1; break;
+    case 4: r = f; g = 0; b = 1; break;
+    default: r = 1; g = 0; b = q; break;
+  }
+  return {float(r), float(g), float(b)};
+}
+
+Eigen::Isometry3d heldObjectPose(const shelf::Scene& scene, const Eigen::Isometry3d& tool_pose) {
+  const Eigen::Vector3d up = (tool_pose.rotation() * scene.grasp.tool_up_axis.normalized()).normalized();
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up).toRotationMatrix();
+  p.translation() = tool_pose.translation() - up * (0.5 * scene.object_height - scene.grasp.below_top);
+  return p;
+}
+
+visualization_msgs::MarkerArray buildSceneMarkers(const SceneView& v, bool delete_all) {
+  visualization_msgs::MarkerArray out;
+  if (delete_all) {
+    visualization_msgs::Marker d = base(v, "", 0, visualization_msgs::Marker::CUBE);
+    d.action = visualization_msgs::Marker::DELETEALL;
+    out.markers.push_back(d);
+  }
+  const shelf::Scene& s = *v.scene;
+
+  // Shelf boxes, translucent grey; the pedestal a little darker.
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const shelf::Box& b = s.obstacles[i];
+    auto m = base(v, "shelf", int(i), visualization_msgs::Marker::CUBE);
+    m.pose.position.x = b.center.x();
+    m.pose.position.y = b.center.y();
+    m.pose.position.z = b.center.z();
+    m.scale.x = b.size.x();
+    m.scale.y = b.size.y();
+    m.scale.z = b.size.z();
+    const bool pedestal = b.name == "pedestal";
+    setColour(m, pedestal ? 0.35f : 0.75f, pedestal ? 0.35f : 0.65f, pedestal ? 0.38f : 0.5f, pedestal ? 0.9f : 0.3f);
+    out.markers.push_back(m);
+  }
+
+  // The candidate grid, faint: one marker for all cells, on the shelf surface.
+  {
+    auto m = base(v, "grid", 0, visualization_msgs::Marker::SPHERE_LIST);
+    m.scale.x = m.scale.y = m.scale.z = 0.012;
+    setColour(m, 0.2f, 0.2f, 0.2f, 0.35f);
+    for (int c = 0; c < s.grid.size(); ++c) {
+      geometry_msgs::Point p;
+      p.x = s.grid.center(c).x();
+      p.y = s.grid.center(c).y();
+      p.z = s.surface_z + 0.003;
+      m.points.push_back(p);
+    }
+    out.markers.push_back(m);
+  }
+
+  // Buffer cells the plan uses: flat orange discs.
+  for (int cell : v.buffer_cells) {
+    if (cell < 0 || cell >= s.grid.size()) continue;
+    auto m = base(v, "buffers", cell, visualization_msgs::Marker::CYLINDER);
+    m.pose.position.x = s.grid.center(cell).x();
+    m.pose.position.y = s.grid.center(cell).y();
+    m.pose.position.z = s.surface_z + 0.004;
+    m.scale.x = m.scale.y = 2.0 * s.object_radius + 0.006;
+    m.scale.z = 0.006;
+    setColour(m, 1.0f, 0.55f, 0.0f, 0.8f);
+    out.markers.push_back(m);
+  }
+
+  if (v.instance) {
+    const auto& objs = v.instance->objects;
+    for (std::size_t k = 0; k < objs.size(); ++k) {
+      const shelf::ObjectSpec& o = objs[k];
+      const int col = o.goal_cell >= 0 ? s.grid.colOf(o.goal_cell) : 0;
+      const auto rgb = columnColour(col, s.grid.cols());
+      // Goal ghost.
+      auto g = base(v, "goals", o.id, visualization_msgs::Marker::CYLINDER);
+      setPose(g, standing(s, o.goal));
+      g.scale.x = g.scale.y = 2.0 * s.object_radius;
+      g.scale.z = s.object_height;
+      setColour(g, rgb[0], rgb[1], rgb[2], 0.25f);
+      out.markers.push_back(g);
+      // The object where it is now.
+      auto m = base(v, "objects", o.id, visualization_msgs::Marker::CYLINDER);
+      if (int(k) == v.objects.held) {
+        setPose(m, v.objects.held_pose);
+      } else {
+        const Eigen::Vector2d xy = k < v.objects.positions.size() ? v.objects.positions[k] : o.start;
+        setPose(m, standing(s, xy));
+      }
+      m.scale.x = m.scale.y = 2.0 * s.object_radius;
+      m.scale.z = s.object_height;
+      setColour(m, rgb[0], rgb[1], rgb[2], 1.0f);
+      out.markers.push_back(m);
+    }
+  }
+
+  // Status text above the shelf.
+  {
+    auto m = base(v, "status", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
+    m.pose.position.x = 0.5 * (s.interior_min.x() + s.interior_max.x());
+    m.pose.position.y = 0.0;
+    m.pose.position.z = s.interior_max.z() + 0.15;
+    m.scale.z = 0.06;
+    setColour(m, 1.0f, 1.0f, 1.0f, 1.0f);
+    m.text = v.status;
+    out.markers.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace shelf_ros
