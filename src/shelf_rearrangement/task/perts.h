@@ -1,0 +1,66 @@
+#pragma once
+#include <map>
+#include <random>
+#include <vector>
+
+#include "shelf_rearrangement/motion/motion_types.h"
+#include "shelf_rearrangement/scene/deadline.h"
+#include "shelf_rearrangement/scene/instance.h"
+#include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/search_tree.h"
+
+namespace shelf {
+
+struct PertsOptions {
+  unsigned seed = 1;
+  // Successful perturbations allowed (0: unlimited, the deadline alone ends the search).
+  int max_perturbations = 0;
+  // Node selection: a perturbation level l is chosen with weight level_decay^(l - lowest level
+  // present), then a node uniformly within it: lower levels (fewer buffers) are preferred.
+  double level_decay = 0.25;
+};
+
+struct PertsResult {
+  bool solved = false;
+  bool timed_out = false;
+  Solution solution;
+  int buffers = 0;                 // solution moves - objects not at goal at the start
+  long moves_tried = 0;            // every oracle.move() call: local solvers and perturbations
+  long perturbations = 0;          // successful perturbations (nodes added with a buffer)
+  long perturbation_attempts = 0;  // perturbation moves tried
+  long local_solves = 0;
+  long nodes = 0;                  // tree size at the end
+  long pruned_moves = 0;
+  double seconds = 0.0;
+};
+
+// PERTS (paper Alg. 4): a global planner over subtrees grown by any monotone solver. The first
+// subtree grows from the start; while the goal is not in the tree and time remains, a node is
+// selected (seeded RNG, lower perturbation levels preferred), perturbed (an object not at its goal
+// moved to a free buffer cell) and a new subtree grown from the perturbed node, at one level more.
+class Perts {
+ public:
+  Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
+        PertsOptions options = {});
+  PertsResult solve(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
+                    const Deadline& deadline);
+  const SearchTree& tree() const { return tree_; }
+
+  // Cells an object (other than `object`) could be parked on in arrangement a: no object's
+  // footprint on it or within 2r of its centre, and not the goal cell of any object.
+  std::vector<int> bufferCells(const Arrangement& a, const Arrangement& goal, int object) const;
+
+ private:
+  int selectNode(const Arrangement& goal);
+  const Scene& scene_;
+  const Instance& instance_;
+  MoveOracle& oracle_;
+  MonotoneSolver& local_;
+  PertsOptions options_;
+  SearchTree tree_;
+  std::mt19937 rng_;
+  std::map<int, std::vector<int>> by_level_;  // selectable nodes per perturbation level
+  int scanned_ = 0;                          // tree nodes already sorted into by_level_
+};
+
+}  // namespace shelf
