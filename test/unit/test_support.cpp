@@ -1,5 +1,6 @@
 #include "test_support.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -51,3 +52,10 @@ std::string sceneVariant(const std::string& name, const std::string& from, const
 }
 
 }  // namespace shelf::test
+
+// The unit tests' entry point (catkin_add_gtest links gtest without gtest_main). Weak, so a
+// test file that brings its own main() takes precedence without a link error.
+__attribute__((weak)) int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
