@@ -1,0 +1,220 @@
+// Every kind of bad input gets one InputError naming the file and the key or object; the
+// `rearrange` executable turns it into a non-zero exit without a crash.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "shelf_rearrangement/robot/robot_model.h"
+#include "shelf_rearrangement/scene/input_error.h"
+#include "shelf_rearrangement/scene/instance.h"
+#include "test_support.h"
+
+using namespace shelf;
+
+namespace {
+
+// Runs `f`, expecting an InputError whose message contains every one of `parts`.
+void expectInputError(const std::function<void()>& f, const std::vector<std::string>& parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no InputError thrown (expected one mentioning '" << parts.front() << "')";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+  }
+}
+
+void loadSceneAndRobot(const std::string& path) {
+  const Scene s = loadScene(path);
+  RobotModel::load(s);
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+std::string instanceText(const std::string& objects) { return "objects:\n" + objects; }
+
+}  // namespace
+
+TEST(BadInput, MalformedSceneYaml) {
+  const std::string p = test::sceneVariant("malformed.yaml", "  step: 0.06", "  step: [0.06, {");
+  expectInputError([&] { loadScene(p); }, {p, "malformed YAML"});
+}
+
+TEST(BadInput, MissingSceneKey) {
+  const std::string p = test::sceneVariant("missing_key.yaml", "  surface_z: 1.035\n", "");
+  expectInputError([&] { loadScene(p); }, {p, "shelf.surface_z", "missing"});
+}
+
+TEST(BadInput, MistypedSceneValue) {
+  const std::string p = test::sceneVariant("mistyped.yaml", "  step: 0.06", "  step: sixty");
+  expectInputError([&] { loadScene(p); }, {p, "grid.step", "sixty"});
+}
+
+TEST(BadInput, MistypedInstanceValue) {
+  const std::string p = test::writeTemp("inst_mistyped.yaml",
+                                        instanceText("  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n"));
+  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[0]", "start"});
+}
+
+TEST(BadInput, MalformedInstanceYaml) {
+  const std::string p = test::writeTemp("inst_malformed.yaml", "objects:\n  - {id: 0, start: [1.0, 0.0\n");
+  expectInputError([&] { loadInstance(p, test::scene()); }, {p});
+}
+
+TEST(BadInput, InstanceMissingKey) {
+  const std::string p = test::writeTemp("inst_missing.yaml", instanceText("  - {id: 0, start: [1.0, 0.0]}\n"));
+  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[0]", "goal", "missing"});
+}
+
+TEST(BadInput, ObjectOutsideTheShelf) {
+  const std::string p = test::writeTemp(
+      "inst_outside.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                                        "  - {id: 7, start: [1.40, 0.2], goal: [0.89, -0.365]}\n"));
+  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[1] (id 7).start", "outside the shelf"});
+  // Half outside through a side wall counts too (the cylinder's radius).
+  const std::string q = test::writeTemp(
+      "inst_outside2.yaml", instanceText("  - {id: 0, start: [1.0, 0.73], goal: [0.89, -0.605]}\n"));
+  expectInputError([&] { loadInstance(q, test::scene()); }, {q, "objects[0] (id 0).start", "outside"});
+}
+
+TEST(BadInput, ObjectsOverlapping) {
+  const std::string p = test::writeTemp(
+      "inst_overlap.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                                        "  - {id: 1, start: [1.03, 0.03], goal: [0.89, -0.365]}\n"));
+  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[1] (id 1).start", "overlaps object id 0"});
+}
+
+TEST(BadInput, GoalOffTheGrid) {
+  const std::string p = test::writeTemp(
+      "inst_offgrid.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.90, -0.605]}\n"));
+  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[0] (id 0).goal", "grid"});
+}
+
+TEST(BadInput, DuplicateIds) {
+  const std::string p = test::writeTemp(
+      "inst_dup.yaml", instanceText("  - {id: 3, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                                    "  - {id: 3, start: [1.2, 0.3], goal: [0.89, -0.365]}\n"));
+  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[1] (id 3)", "duplicate id"});
+}
+
+TEST(BadInput, MissingUrdfFile) {
+  const std::string p = test::sceneVariant("no_urdf.yaml", "urdf: ../urdf/robot.urdf", "urdf: /nonexistent/robot.urdf");
+  expectInputError([&] { loadSceneAndRobot(p); }, {p, "robot.urdf", "/nonexistent/robot.urdf"});
+}
+
+TEST(BadInput, UrdfThatIsNotXml) {
+  const std::string urdf = test::writeTemp("not_xml.urdf", "this is <not a robot\n");
+  const std::string p = test::sceneVariant("not_xml.yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
+  expectInputError([&] { loadSceneAndRobot(p); }, {urdf, "URDF"});
+}
+
+TEST(BadInput, UrdfWithAMeshCollision) {
+  std::string text = readFile(packageDirectory() + "/urdf/robot.urdf");
+  const std::string box = "<collision>\n      <origin xyz=\"-0.0005 0.008 -0.1235\" rpy=\"0 0 0\"/>\n      "
+                          "<geometry><box size=\"0.137 0.154 0.247\"/></geometry>";
+  const auto at = text.find(box);
+  ASSERT_NE(at, std::string::npos) << "link_3_e's collision box not found in the URDF";
+  text.replace(at, box.size(),
+               "<collision>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      "
+               "<geometry><mesh filename=\"package://shelf_rearrangement/meshes/link_3_e.stl\"/></geometry>");
+  const std::string urdf = test::writeTemp("mesh.urdf", text);
+  const std::string p = test::sceneVariant("mesh.yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
+  expectInputError([&] { loadSceneAndRobot(p); }, {urdf, "arm_right_link_3_e", "box, cylinder or sphere"});
+}
+
+TEST(BadInput, PlanningJointsNotMatchingTheUrdf) {
+  const std::string p = test::sceneVariant("joints.yaml", "arm_right_joint_7_t]", "arm_right_joint_7_x]");
+  expectInputError([&] { loadSceneAndRobot(p); }, {p, "robot.planning_joints"});
+  const std::string q = test::sceneVariant("joints_short.yaml", ", arm_right_joint_7_t]", "]");
+  expectInputError([&] { loadSceneAndRobot(q); }, {q, "robot."});
+}
+
+// ---- The executable ----
+
+namespace {
+
+struct RunResult {
+  bool exited = false;
+  int status = -1;
+  int signal = 0;
+  std::string err;
+};
+
+std::string rearrangePath() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) return "";
+  buf[n] = 0;
+  return (std::filesystem::path(buf).parent_path() / "rearrange").string();
+}
+
+RunResult run(const std::string& args) {
+  const std::string err = test::tempPath("stderr.txt");
+  const std::string cmd = "'" + rearrangePath() + "' " + args + " >/dev/null 2>'" + err + "'";
+  const int raw = std::system(cmd.c_str());
+  RunResult r;
+  // The shell reports a child killed by a signal as exit status 128 + signal.
+  if (WIFEXITED(raw)) {
+    r.exited = WEXITSTATUS(raw) < 128;
+    r.status = WEXITSTATUS(raw);
+    if (!r.exited) r.signal = r.status - 128;
+  } else if (WIFSIGNALED(raw)) {
+    r.signal = WTERMSIG(raw);
+  }
+  r.err = readFile(err);
+  return r;
+}
+
+}  // namespace
+
+TEST(BadInput, RearrangeCheckExitsNonZeroNamingTheFile) {
+  ASSERT_TRUE(std::filesystem::exists(rearrangePath())) << rearrangePath();
+  const std::vector<std::string> bad = {
+      test::writeTemp("cli_malformed.yaml", "objects:\n  - {id: 0, start: [1.0, 0.0\n"),
+      test::writeTemp("cli_missing.yaml", instanceText("  - {id: 0, start: [1.0, 0.0]}\n")),
+      test::writeTemp("cli_mistyped.yaml", instanceText("  - {id: x, start: [1.0, 0.0], goal: [0.89, -0.605]}\n")),
+      test::writeTemp("cli_outside.yaml", instanceText("  - {id: 0, start: [0.5, 0.0], goal: [0.89, -0.605]}\n")),
+      test::writeTemp("cli_overlap.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                                                       "  - {id: 1, start: [1.0, 0.01], goal: [0.89, -0.365]}\n")),
+      test::writeTemp("cli_offgrid.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.91, -0.6]}\n")),
+      test::writeTemp("cli_dup.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                                                   "  - {id: 0, start: [1.2, 0.3], goal: [0.89, -0.365]}\n")),
+      test::writeTemp("cli_empty.yaml", ""),
+      test::writeTemp("cli_binary.yaml", std::string("\x01\x02\xff\xfe{[", 6)),
+      test::tempPath("cli_does_not_exist.yaml"),
+  };
+  for (const std::string& f : bad) {
+    const RunResult r = run("check --instance '" + f + "'");
+    EXPECT_TRUE(r.exited) << f << ": killed by signal " << r.signal;
+    EXPECT_NE(r.status, 0) << f;
+    EXPECT_NE(r.err.find(fileName(f)), std::string::npos) << f << ": stderr was: " << r.err;
+  }
+  // A broken scene (missing URDF) through --scene as well.
+  const std::string scene = test::sceneVariant("cli_no_urdf.yaml", "urdf: ../urdf/robot.urdf", "urdf: /nonexistent/r.urdf");
+  const std::string good = test::writeTemp("cli_good.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"));
+  const RunResult r = run("check --scene '" + scene + "' --instance '" + good + "'");
+  EXPECT_TRUE(r.exited);
+  // `check` may not need the robot; if it loads it, it must fail cleanly naming the scene.
+  if (r.status != 0) {
+    EXPECT_NE(r.err.find(fileName(scene)), std::string::npos) << r.err;
+  }
+  // The good instance passes.
+  const RunResult ok = run("check --instance '" + good + "'");
+  EXPECT_TRUE(ok.exited);
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}

@@ -1,0 +1,141 @@
+// The Bullet collision world: home, the gripper in a wall / the ceiling / an object, the held
+// object, and the touched-cell bitset against the exact per-cell check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/grasps/grasp_set.h"
+#include "test_support.h"
+
+using namespace shelf;
+
+namespace {
+
+// Tool pose of the grasp rule (horizontal approach at `yaw`) with the tool point at p.
+Eigen::Isometry3d toolAt(CollisionWorld& world, const Eigen::Vector3d& p, double yaw) {
+  GraspGenerator gen(world);
+  Eigen::Isometry3d t = gen.toolTarget(Eigen::Vector2d(p.x(), p.y()), yaw, 0.0);
+  t.translation() = p;
+  return t;
+}
+
+bool solveAt(CollisionWorld& world, const Eigen::Vector3d& p, double yaw, JointVector& q) {
+  std::mt19937_64 rng(7);
+  return world.kinematics().solve(toolAt(world, p, yaw), world.kinematics().robot().home(), rng, q, 60);
+}
+
+}  // namespace
+
+TEST(Collision, HomeIsValidAgainstTheShelf) {
+  const Scene& s = test::scene();
+  CollisionWorld world(s, test::robot());
+  world.setConfiguration(test::robot()->home());
+  EXPECT_TRUE(world.robotValid(0.0));
+  EXPECT_TRUE(world.robotValid(s.safety_margin));
+  // At home the arm is outside the shelf: it touches no cell and no goal object.
+  EXPECT_TRUE(world.armCells(s.safety_margin).none());
+  std::vector<Eigen::Vector2d> goals;
+  for (int c : s.goal_cells) goals.push_back(s.grid.center(c));
+  EXPECT_TRUE(world.clearOfObjects(goals.data(), static_cast<int>(goals.size()), s.safety_margin));
+  EXPECT_TRUE(world.valid(goals.data(), static_cast<int>(goals.size()), s.safety_margin));
+}
+
+TEST(Collision, GripperInTheCeilingIsDetected) {
+  const Scene& s = test::scene();
+  CollisionWorld world(s, test::robot());
+  JointVector q;
+  // Tool point on the ceiling plate's mid-plane, in the middle of the shelf.
+  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.1, 1.5375), 0.0, q));
+  world.setConfiguration(q);
+  EXPECT_NEAR((world.toolPose().translation() - Eigen::Vector3d(1.0, -0.1, 1.5375)).norm(), 0.0, 1e-3);
+  EXPECT_FALSE(world.robotValid(0.0));
+  // Control: the same approach 0.12 lower (well inside the free interior) is valid.
+  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.1, 1.40), 0.0, q));
+  world.setConfiguration(q);
+  EXPECT_TRUE(world.robotValid(0.0));
+}
+
+TEST(Collision, GripperInASideWallIsDetected) {
+  const Scene& s = test::scene();
+  CollisionWorld world(s, test::robot());
+  JointVector q;
+  // Tool point on the right wall's mid-plane (y = -0.7475), approaching straight in.
+  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.7475, 1.30), 0.0, q));
+  world.setConfiguration(q);
+  EXPECT_FALSE(world.robotValid(0.0));
+}
+
+TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
+  const Scene& s = test::scene();
+  CollisionWorld world(s, test::robot());
+  GraspGenerator gen(world);
+  const int cell = s.grid.index(1, 10);
+  const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
+  ASSERT_FALSE(pg.grasps.empty());
+  const HeldObject held = HeldObject::standard(s);
+  for (const Grasp& g : pg.grasps) {
+    const Eigen::Vector2d approach(std::cos(g.yaw), std::sin(g.yaw));
+    const Eigen::Vector2d at = s.grid.center(cell);
+    world.setConfiguration(g.q_grasp);
+    EXPECT_TRUE(world.robotValid(s.safety_margin));
+    // The open gripper surrounds an object at its grasp without touching it ...
+    EXPECT_TRUE(world.clearOfObjects(&at, 1, 0.0));
+    // ... but one 4 cm nearer the robot stands in the palm.
+    const Eigen::Vector2d in_palm = at - 0.04 * approach;
+    EXPECT_FALSE(world.clearOfObjects(&in_palm, 1, 0.0)) << "yaw " << g.yaw;
+    EXPECT_FALSE(world.armCells(0.0).none());
+    // The held object at the grasp is clear of the shelf and of the arm.
+    world.setConfiguration(g.q_grasp, &held);
+    EXPECT_TRUE(world.heldValid(0.0));
+    EXPECT_TRUE(world.heldValid(s.safety_margin));
+    // It stands exactly where the object stood (its shape starts kHeldClearance up).
+    EXPECT_TRUE(world.heldCells(0.0).test(cell));
+    // And with an object in its place elsewhere: the held cylinder touches a neighbour that
+    // overlaps it.
+    const Eigen::Vector2d overlapping = at + Eigen::Vector2d(0.0, 0.05);
+    EXPECT_FALSE(world.clearOfObjects(&overlapping, 1, 0.0));
+  }
+}
+
+TEST(Collision, TouchedCellBitsetAgreesWithExactCheck) {
+  const Scene& s = test::scene();
+  const auto robot = test::robot();
+  CollisionWorld world(s, robot);
+  GraspGenerator gen(world);
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const RoadmapSettings& rm = s.roadmap;
+  std::vector<JointVector> configs;
+  while (configs.size() < 500) configs.push_back(uniformConfiguration(*robot, rng));
+  int attempts = 0;
+  while (configs.size() < 1000 && attempts < 20000) {
+    ++attempts;
+    const Eigen::Vector3d p = rm.biased_region_min.array() +
+                              (rm.biased_region_max - rm.biased_region_min).array() *
+                                  Eigen::Array3d(u(rng), u(rng), u(rng));
+    const double yaw = s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()];
+    JointVector q;
+    if (world.kinematics().solve(toolAt(world, p, yaw), uniformConfiguration(*robot, rng), rng, q, 5))
+      configs.push_back(q);
+  }
+  ASSERT_EQ(configs.size(), 1000u);
+  long disagreements = 0, touched = 0;
+  for (double margin : {0.0, s.safety_margin}) {
+    for (const JointVector& q : configs) {
+      world.setConfiguration(q);
+      const CellMask m = world.armCells(margin);
+      for (int c = 0; c < s.grid.size(); ++c) {
+        const Eigen::Vector2d at = s.grid.center(c);
+        const bool exact = !world.clearOfObjects(&at, 1, margin);
+        if (m.test(c) != exact) ++disagreements;
+        touched += exact;
+      }
+      for (int c = s.grid.size(); c < static_cast<int>(kMaxCells); ++c) EXPECT_FALSE(m.test(c));
+    }
+  }
+  EXPECT_EQ(disagreements, 0);
+  // The sample is meaningful: the in-shelf half touches many cells.
+  EXPECT_GT(touched, 1000);
+}
