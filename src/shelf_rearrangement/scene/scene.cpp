@@ -206,7 +206,7 @@ int CellGrid::cellAt(const Eigen::Vector2d& p, double tolerance) const {
 CellMask CellGrid::overlapping(const Eigen::Vector2d& p, double r) const {
   CellMask mask;
   for (int cell = 0; cell < size(); ++cell)
-    if ((center(cell) - p).norm() < 2.0 * r) mask.set(cell);
+    if ((center(cell) - p).norm() < 2.0 * r - 1e-9) mask.set(cell);  // touching is not overlapping
   return mask;
 }
 
