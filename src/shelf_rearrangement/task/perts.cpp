@@ -33,17 +33,30 @@ int Perts::selectNode(const Arrangement& goal) {
   for (; scanned_ < tree_.size(); ++scanned_)
     if (tree_.node(scanned_).arrangement != goal) by_level_[tree_.node(scanned_).level].push_back(scanned_);
   if (by_level_.empty()) return -1;
-  const int lowest = by_level_.begin()->first;
-  std::vector<double> weights;
-  std::vector<const std::vector<int>*> groups;
-  for (const auto& [level, nodes] : by_level_) {
-    weights.push_back(std::pow(options_.level_decay, level - lowest));
-    groups.push_back(&nodes);
+  const std::vector<int>* g = nullptr;
+  int chosen = -1;
+  for (const auto& [level, nodes] : by_level_)
+    if (attempts_[level] < static_cast<long>(options_.attempts_per_node) * static_cast<long>(nodes.size())) {
+      g = &nodes;
+      chosen = level;
+      break;
+    }
+  if (!g) {
+    const int lowest = by_level_.begin()->first;
+    std::vector<double> weights;
+    std::vector<std::pair<int, const std::vector<int>*>> groups;
+    for (const auto& [level, nodes] : by_level_) {
+      weights.push_back(std::pow(options_.level_decay, level - lowest));
+      groups.push_back({level, &nodes});
+    }
+    std::discrete_distribution<int> pick_level(weights.begin(), weights.end());
+    const auto& pick = groups[static_cast<std::size_t>(pick_level(rng_))];
+    chosen = pick.first;
+    g = pick.second;
   }
-  std::discrete_distribution<int> pick_level(weights.begin(), weights.end());
-  const std::vector<int>& g = *groups[static_cast<std::size_t>(pick_level(rng_))];
-  std::uniform_int_distribution<std::size_t> pick(0, g.size() - 1);
-  return g[pick(rng_)];
+  ++attempts_[chosen];
+  std::uniform_int_distribution<std::size_t> pick(0, g->size() - 1);
+  return (*g)[pick(rng_)];
 }
 
 PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
@@ -52,6 +65,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   PertsResult res;
   tree_.clear();
   by_level_.clear();
+  attempts_.clear();
   scanned_ = 0;
   rng_.seed(options_.seed);
   const int root = tree_.addRoot(start, q_start, 0);

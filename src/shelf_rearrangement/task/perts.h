@@ -15,8 +15,11 @@ struct PertsOptions {
   unsigned seed = 1;
   // Successful perturbations allowed (0: unlimited, the deadline alone ends the search).
   int max_perturbations = 0;
-  // Node selection: a perturbation level l is chosen with weight level_decay^(l - lowest level
-  // present), then a node uniformly within it: lower levels (fewer buffers) are preferred.
+  // Node selection promotes few buffers (the paper's perturbation levels): the lowest level l
+  // whose perturbation attempts are below attempts_per_node x (its node count) is chosen; when
+  // every level has used its allowance, a level is drawn with weight level_decay^(l - lowest).
+  // A node is then drawn uniformly within the level.
+  int attempts_per_node = 8;
   double level_decay = 0.25;
 };
 
@@ -60,6 +63,7 @@ class Perts {
   SearchTree tree_;
   std::mt19937 rng_;
   std::map<int, std::vector<int>> by_level_;  // selectable nodes per perturbation level
+  std::map<int, long> attempts_;              // perturbation attempts per level
   int scanned_ = 0;                          // tree nodes already sorted into by_level_
 };
 

@@ -1,0 +1,299 @@
+// Tests of the rearrangement search (mRS, DFS_DP, CIRS, PERTS) on a synthetic motion oracle.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "shelf_rearrangement/task/invalidity_detector.h"
+#include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/perts.h"
+#include "shelf_rearrangement/task/search_tree.h"
+#include "synthetic_oracle.h"
+
+namespace shelf {
+namespace {
+
+using test::SyntheticGrasp;
+using test::SyntheticOracle;
+
+CellMask cells(std::initializer_list<int> cs) {
+  CellMask m;
+  for (int c : cs) m.set(static_cast<std::size_t>(c));
+  return m;
+}
+
+// Replays a solution against the oracle's ground truth: every move feasible where it happens,
+// each motion starting where the last ended, the final arrangement the goal.
+::testing::AssertionResult replays(SyntheticOracle& oracle, const Arrangement& start, const Arrangement& goal,
+                                   const JointVector& q0, const Solution& s) {
+  Arrangement a = start;
+  JointVector q = q0;
+  for (std::size_t k = 0; k < s.motions.size(); ++k) {
+    const Motion& m = s.motions[k];
+    if (m.from != a.where[m.object]) return ::testing::AssertionFailure() << "move " << k << " from wrong place";
+    if (!oracle.feasible(a, m.object, m.to)) return ::testing::AssertionFailure() << "move " << k << " infeasible";
+    if (!m.start().isApprox(q) && !(m.start() - q).isZero())
+      return ::testing::AssertionFailure() << "move " << k << " does not start where the last ended";
+    a.where[m.object] = m.to;
+    q = m.end();
+  }
+  if (a != goal) return ::testing::AssertionFailure() << "final arrangement is not the goal";
+  return ::testing::AssertionSuccess();
+}
+
+struct SolverRun {
+  SolveResult r;
+  long oracle_moves = 0;
+  int tree_size = 0;
+  Solution solution;
+};
+
+SolverRun runSolver(MonotoneSolver& solver, SyntheticOracle& oracle, const Arrangement& start, const Arrangement& goal,
+              const Deadline& deadline = Deadline::never()) {
+  oracle.resetStats();
+  SearchTree tree;
+  const int root = tree.addRoot(start, oracle.home());
+  SolverRun run;
+  run.r = solver.solve(tree, root, goal, deadline);
+  run.oracle_moves = oracle.stats().moves_planned;
+  run.tree_size = tree.size();
+  if (run.r.solved) run.solution = tree.traceBack(run.r.goal_node);
+  return run;
+}
+
+// The hand-made non-monotone instance: object 0 cannot be picked while 1 is at its start and
+// cannot be placed while 1 is at its goal; 1 must visit a buffer. Object 2 is free.
+struct OneBuffer {
+  Scene scene = test::syntheticScene();
+  Instance inst = test::syntheticInstance(scene, 3);
+  SyntheticOracle oracle{test::goalCells(inst), scene.grid.size(), 1, /*random=*/false};
+  OneBuffer() {
+    oracle.setGrasps(0, Arrangement::kAtStart, {SyntheticGrasp{CellMask{}, 1u << 1}});
+    oracle.setGrasps(0, 0, {SyntheticGrasp{cells({1}), 0}});
+  }
+};
+
+TEST(InvalidityTest, PaperExampleHittingSets) {
+  // C_4^1 = {o2}, C_4^2 = {o1}, C_4^3 = {o3, o5}  ->  {o1, o2, o3}, {o1, o2, o5}
+  std::vector<uint32_t> out;
+  ASSERT_TRUE(InvalidityDetector::minimalHittingSets({1u << 2, 1u << 1, (1u << 3) | (1u << 5)}, 100, out));
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0], (1u << 1) | (1u << 2) | (1u << 3));
+  EXPECT_EQ(out[1], (1u << 1) | (1u << 2) | (1u << 5));
+  // Non-minimal products are dropped: {1,2} x {1} -> {1}
+  ASSERT_TRUE(InvalidityDetector::minimalHittingSets({(1u << 1) | (1u << 2), 1u << 1}, 100, out));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0], 1u << 1);
+  // An empty colliding set means no constraint; a blow-up falls back to none.
+  EXPECT_FALSE(InvalidityDetector::minimalHittingSets({1u << 1, 0u}, 100, out));
+  std::vector<uint32_t> big;
+  for (int k = 0; k < 8; ++k) big.push_back(3u << (2 * k));  // 2^8 = 256 minimal sets
+  EXPECT_FALSE(InvalidityDetector::minimalHittingSets(big, 100, out));
+  EXPECT_TRUE(InvalidityDetector::minimalHittingSets(big, 256, out));
+  EXPECT_EQ(out.size(), 256u);
+}
+
+TEST(InvalidityTest, PickAndPlaceSides) {
+  Scene scene = test::syntheticScene();
+  Instance inst = test::syntheticInstance(scene, 4);
+  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, false);
+  // Object 0 at its start: grasps blocked by goals of {1} and {2, 3}  ->  {1,2}, {1,3}.
+  oracle.setGrasps(0, Arrangement::kAtStart, {{cells({1}), 0}, {cells({2, 3, 10}), 0}});
+  // Object 0 at its goal: one grasp touches nothing that is a goal  ->  no place-side constraint.
+  oracle.setGrasps(0, 0, {{cells({3}), 0}, {cells({10}), 0}});
+  // Object 3 at its goal: blocked by goal of 2 only  ->  {2}.
+  oracle.setGrasps(3, 3, {{cells({2}), 0}});
+  InvalidityDetector d;
+  d.build(oracle, Arrangement::start(inst), Arrangement::goal(inst));
+  ASSERT_EQ(d.constraintSets(0).size(), 2u);
+  EXPECT_EQ(d.constraintSets(0)[0], 0b0110u);
+  EXPECT_EQ(d.constraintSets(0)[1], 0b1010u);
+  ASSERT_EQ(d.constraintSets(3).size(), 1u);
+  EXPECT_EQ(d.constraintSets(3)[0], 0b0100u);
+  EXPECT_TRUE(d.constraintSets(1).empty());
+  // Moving 2 while 1 is at goal and 0 unmoved dooms 0; with 0 already placed it does not.
+  EXPECT_TRUE(d.invalidMove(2, 0b0010u));
+  EXPECT_FALSE(d.invalidMove(2, 0b1011u));
+  EXPECT_TRUE(d.invalidMove(2, 0b1010u));
+  // Moving 2 while 3 is unmoved dooms 3 (place side).
+  EXPECT_TRUE(d.invalidMove(2, 0b0000u));
+  EXPECT_FALSE(d.invalidMove(2, 0b1001u));
+  EXPECT_FALSE(d.invalidMove(1, 0b0000u));
+  EXPECT_TRUE(d.doomed(0b0110u));
+  EXPECT_FALSE(d.doomed(0b0001u));
+}
+
+TEST(SearchTest, RandomInstancesAllSolversAgree) {
+  Scene scene = test::syntheticScene();
+  int instances = 0, solvable = 0;
+  long cirs_moves = 0, dfs_moves = 0, mrs_moves = 0, pruned = 0;
+  for (unsigned seed = 1; seed <= 240; ++seed) {
+    const int n = 4 + static_cast<int>(seed % 5);  // 4..8
+    Instance inst = test::syntheticInstance(scene, n);
+    SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), seed);
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    MrsSolver mrs(oracle);
+    DfsDpSolver dfs(oracle);
+    CirsSolver cirs(oracle);
+    const SolverRun a = runSolver(mrs, oracle, start, goal);
+    const SolverRun b = runSolver(dfs, oracle, start, goal);
+    const SolverRun c = runSolver(cirs, oracle, start, goal);
+    ++instances;
+    SCOPED_TRACE("seed " + std::to_string(seed) + " n " + std::to_string(n));
+    EXPECT_EQ(b.r.solved, a.r.solved);  // both complete
+    EXPECT_EQ(c.r.solved, a.r.solved);  // CIRS never prunes a solvable instance
+    if (a.r.solved) {
+      ++solvable;
+      EXPECT_EQ(static_cast<int>(a.solution.motions.size()), n);
+      EXPECT_EQ(static_cast<int>(b.solution.motions.size()), n);
+      EXPECT_EQ(static_cast<int>(c.solution.motions.size()), n);
+      EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), a.solution));
+      EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), b.solution));
+      EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), c.solution));
+    } else {
+      EXPECT_FALSE(b.r.timed_out);
+      EXPECT_GE(b.tree_size, 1);
+    }
+    // Pruning removes only doomed subtrees and the order is the same: never more move calls.
+    EXPECT_LE(c.oracle_moves, b.oracle_moves);
+    EXPECT_EQ(c.r.moves_tried, c.oracle_moves);
+    cirs_moves += c.oracle_moves;
+    dfs_moves += b.oracle_moves;
+    mrs_moves += a.oracle_moves;
+    pruned += c.r.pruned_moves;
+  }
+  const double ratio = static_cast<double>(cirs_moves) / static_cast<double>(dfs_moves);
+  std::printf("[ synthetic ] %d instances, %d monotone-solvable; move() calls: mRS %ld, DFS_DP %ld, CIRS %ld "
+              "(CIRS/DFS_DP = %.3f), CIRS pruned %ld moves\n",
+              instances, solvable, mrs_moves, dfs_moves, cirs_moves, ratio, pruned);
+  EXPECT_GE(instances, 200);
+  EXPECT_GT(solvable, 20);
+  EXPECT_LT(solvable, instances - 20);
+  EXPECT_GT(pruned, 0);
+  EXPECT_LE(ratio, 1.0);
+}
+
+TEST(SearchTest, UnsolvableMonotoneLeavesPartialTree) {
+  OneBuffer hb;
+  const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+  MrsSolver mrs(hb.oracle);
+  DfsDpSolver dfs(hb.oracle);
+  CirsSolver cirs(hb.oracle);
+  for (MonotoneSolver* s : {static_cast<MonotoneSolver*>(&mrs), static_cast<MonotoneSolver*>(&dfs),
+                            static_cast<MonotoneSolver*>(&cirs)}) {
+    SCOPED_TRACE(s->name());
+    const SolverRun run = runSolver(*s, hb.oracle, start, goal);
+    EXPECT_FALSE(run.r.solved);
+    EXPECT_FALSE(run.r.timed_out);
+    EXPECT_EQ(run.r.goal_node, -1);
+    EXPECT_GT(run.tree_size, 1);  // reachable arrangements kept for the global planner
+  }
+  // CIRS sees that 0 cannot be placed once 1 is at its goal: it never plans that move.
+  const SolverRun c = runSolver(cirs, hb.oracle, start, goal);
+  const SolverRun d = runSolver(dfs, hb.oracle, start, goal);
+  EXPECT_GT(c.r.pruned_moves, 0);
+  EXPECT_LT(c.oracle_moves, d.oracle_moves);
+}
+
+TEST(SearchTest, MonotoneSolversHonourDeadline) {
+  // 12 objects, object 0 can never move: mRS would backtrack over 11! orders.
+  Scene scene = test::syntheticScene();
+  Instance inst = test::syntheticInstance(scene, 12);
+  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, false);
+  oracle.setGrasps(0, Arrangement::kAtStart, {});
+  MrsSolver mrs(oracle);
+  const auto t0 = std::chrono::steady_clock::now();
+  const SolverRun run = runSolver(mrs, oracle, Arrangement::start(inst), Arrangement::goal(inst), Deadline::in(0.3));
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(run.r.solved);
+  EXPECT_TRUE(run.r.timed_out);
+  EXPECT_LT(secs, 0.3 + 1.0);
+}
+
+TEST(PertsTest, OneBufferInstanceSolvedWithOneBuffer) {
+  for (int method = 0; method < 3; ++method)
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      OneBuffer hb;
+      std::unique_ptr<MonotoneSolver> local;
+      if (method == 0) local = std::make_unique<CirsSolver>(hb.oracle);
+      if (method == 1) local = std::make_unique<DfsDpSolver>(hb.oracle);
+      if (method == 2) local = std::make_unique<MrsSolver>(hb.oracle);
+      SCOPED_TRACE(std::string(local->name()) + " seed " + std::to_string(seed));
+      PertsOptions opt;
+      opt.seed = seed;
+      Perts perts(hb.scene, hb.inst, hb.oracle, *local, opt);
+      const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+      const PertsResult r = perts.solve(start, goal, hb.oracle.home(), Deadline::in(5.0));
+      ASSERT_TRUE(r.solved);
+      EXPECT_EQ(r.buffers, 1);
+      EXPECT_EQ(r.solution.buffers(hb.inst.size()), 1);
+      EXPECT_EQ(r.solution.motions.size(), 4u);
+      EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
+      EXPECT_GE(r.perturbations, 1);
+      EXPECT_EQ(r.moves_tried, static_cast<long>(hb.oracle.stats().moves_planned));
+      // The buffer is a free non-goal cell and object 1 is the one parked.
+      bool parked_one = false;
+      for (const Motion& m : r.solution.motions)
+        if (m.to != goal.where[m.object]) {
+          EXPECT_GE(m.to, 3);
+          parked_one = m.object == 1;
+        }
+      EXPECT_TRUE(parked_one);
+    }
+}
+
+TEST(PertsTest, UnsolvableEndsAtDeadline) {
+  Scene scene = test::syntheticScene();
+  Instance inst = test::syntheticInstance(scene, 4);
+  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, false);
+  oracle.setGrasps(0, Arrangement::kAtStart, {});  // object 0 can never be picked
+  CirsSolver cirs(oracle);
+  Perts perts(scene, inst, oracle, cirs);
+  const double limit = 1.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const PertsResult r = perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(limit));
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(r.solved);
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_GE(secs, limit - 0.05);
+  EXPECT_LT(secs, limit + 1.0);
+  EXPECT_GT(r.perturbations, 0);
+}
+
+TEST(PertsTest, SameSeedSamePlan) {
+  Scene scene = test::syntheticScene();
+  int checked = 0;
+  for (unsigned seed = 1; seed <= 200 && checked < 5; ++seed) {
+    const int n = 6;
+    Instance inst = test::syntheticInstance(scene, n);
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    {  // only non-monotone instances
+      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+      DfsDpSolver dfs(o);
+      if (runSolver(dfs, o, start, goal).r.solved) continue;
+    }
+    std::vector<std::pair<int, int>> plans[2];
+    bool solved[2] = {false, false};
+    for (int rep = 0; rep < 2; ++rep) {
+      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+      CirsSolver cirs(o);
+      PertsOptions opt;
+      opt.seed = 7;
+      opt.max_perturbations = 300;
+      Perts perts(scene, inst, o, cirs, opt);
+      const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(10.0));
+      solved[rep] = r.solved;
+      for (const Motion& m : r.solution.motions) plans[rep].push_back({m.object, m.to});
+      if (r.solved) EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution));
+    }
+    if (!solved[0] && !solved[1]) continue;
+    EXPECT_EQ(solved[0], solved[1]);
+    EXPECT_EQ(plans[0], plans[1]);
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
+}  // namespace
+}  // namespace shelf
