@@ -213,7 +213,7 @@ TEST(SearchTest, MonotoneSolversHonourDeadline) {
 
 TEST(PertsTest, OneBufferInstanceSolvedWithOneBuffer) {
   for (int method = 0; method < 3; ++method)
-    for (unsigned seed = 1; seed <= 10; ++seed) {
+    for (unsigned seed = 1; seed <= 30; ++seed) {
       OneBuffer hb;
       std::unique_ptr<MonotoneSolver> local;
       if (method == 0) local = std::make_unique<CirsSolver>(hb.oracle);
@@ -293,6 +293,56 @@ TEST(PertsTest, SameSeedSamePlan) {
     ++checked;
   }
   EXPECT_GE(checked, 3);
+}
+
+TEST(PertsTest, RandomNonMonotoneInstances) {
+  Scene scene = test::syntheticScene();
+  int tried = 0, solved = 0, buffers = 0;
+  long cirs_moves = 0, dfs_moves = 0;
+  for (unsigned seed = 1000; seed < 1400 && tried < 30; ++seed) {
+    const int n = 5 + static_cast<int>(seed % 4);  // 5..8
+    Instance inst = test::syntheticInstance(scene, n);
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    {
+      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+      DfsDpSolver dfs(o);
+      if (runSolver(dfs, o, start, goal).r.solved) continue;  // monotone: not of interest here
+    }
+    ++tried;
+    for (int method = 0; method < 2; ++method) {
+      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+      std::unique_ptr<MonotoneSolver> local = makeMonotoneSolver(method == 0 ? "CIRS" : "DFS_DP", o);
+      ASSERT_TRUE(local);
+      PertsOptions opt;
+      opt.seed = seed;
+      opt.max_perturbations = 400;
+      Perts perts(scene, inst, o, *local, opt);
+      const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
+      EXPECT_EQ(r.moves_tried, static_cast<long>(o.stats().moves_planned));
+      (method == 0 ? cirs_moves : dfs_moves) += r.moves_tried;
+      if (!r.solved) continue;
+      EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
+      EXPECT_GE(r.buffers, 1);
+      if (method == 0) {
+        ++solved;
+        buffers += r.buffers;
+      }
+    }
+  }
+  std::printf("[ synthetic ] PERTS(CIRS) on %d non-monotone instances: %d solved, mean buffers %.2f; "
+              "move() calls PERTS(CIRS) %ld vs PERTS(DFS_DP) %ld\n",
+              tried, solved, solved ? static_cast<double>(buffers) / solved : 0.0, cirs_moves, dfs_moves);
+  EXPECT_GE(tried, 10);
+  EXPECT_GE(solved, tried / 2);
+}
+
+TEST(SearchTest, SolverFactory) {
+  SyntheticOracle o({0}, 4, 1, false);
+  EXPECT_STREQ(makeMonotoneSolver("CIRS", o)->name(), "CIRS");
+  EXPECT_STREQ(makeMonotoneSolver("dfsdp", o)->name(), "DFSDP");
+  EXPECT_STREQ(makeMonotoneSolver("DFS_DP", o)->name(), "DFSDP");
+  EXPECT_STREQ(makeMonotoneSolver("mRS", o)->name(), "mRS");
+  EXPECT_EQ(makeMonotoneSolver("astar", o), nullptr);
 }
 
 }  // namespace

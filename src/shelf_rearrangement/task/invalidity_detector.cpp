@@ -62,6 +62,10 @@ void InvalidityDetector::build(MoveOracle& oracle, const Arrangement& root, cons
   sets_.assign(static_cast<std::size_t>(n_), {});
   by_object_.assign(static_cast<std::size_t>(n_), {});
   stats_ = Stats{};
+  if (!(goal == cached_goal_)) {
+    grasp_cache_.clear();
+    cached_goal_ = goal;
+  }
   // cell -> object whose goal it is
   std::vector<int> goal_owner;
   for (int j = 0; j < n_; ++j) {
@@ -72,8 +76,13 @@ void InvalidityDetector::build(MoveOracle& oracle, const Arrangement& root, cons
   }
   auto collidingSets = [&](int i, int16_t where, std::vector<uint32_t>& out) {
     out.clear();
-    ++stats_.grasp_queries;
-    for (const CellMask& cells : oracle.graspCells(i, where)) {
+    auto key = std::make_pair(i, where);
+    auto it = grasp_cache_.find(key);
+    if (it == grasp_cache_.end()) {
+      ++stats_.grasp_queries;
+      it = grasp_cache_.emplace(key, oracle.graspCells(i, where)).first;
+    }
+    for (const CellMask& cells : it->second) {
       uint32_t c = 0;
       for (std::size_t cell = 0; cell < goal_owner.size() && cell < cells.size(); ++cell)
         if (cells.test(cell) && goal_owner[cell] >= 0 && goal_owner[cell] != i) c |= 1u << goal_owner[cell];

@@ -1,5 +1,7 @@
 #pragma once
 #include <cstdint>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "shelf_rearrangement/motion/motion_types.h"
@@ -47,12 +49,14 @@ class InvalidityDetector {
   struct Stats {
     long constraint_sets = 0;      // minimal constraint sets kept (both sides, all objects)
     long fallbacks = 0;            // object sides given up (enumeration cap)
-    long grasp_queries = 0;        // graspCells() calls
+    long grasp_queries = 0;        // graspCells() calls (cache misses)
   };
 
   explicit InvalidityDetector(int max_sets = 4096) : max_sets_(max_sets) {}
 
   // Builds A_invalid for the monotone problem root -> goal (goal.where[k] = goal cell of k).
+  // graspCells() answers are cached per (object, where) across builds with the same goal (PERTS
+  // calls CIRS from many perturbed roots of one instance); a different goal clears the cache.
   void build(MoveOracle& oracle, const Arrangement& root, const Arrangement& goal);
 
   // True when moving `object` to its goal in an arrangement whose at-goal objects are
@@ -77,6 +81,8 @@ class InvalidityDetector {
   std::vector<std::vector<uint32_t>> sets_;          // per doomed object i: constraint sets c
   std::vector<std::vector<Constraint>> by_object_;   // per triggering object o
   Stats stats_;
+  Arrangement cached_goal_;
+  std::map<std::pair<int, int16_t>, std::vector<CellMask>> grasp_cache_;
 };
 
 }  // namespace shelf

@@ -1,5 +1,7 @@
 #include "shelf_rearrangement/task/monotone_solver.h"
 
+#include <algorithm>
+#include <cctype>
 #include <utility>
 
 namespace shelf {
@@ -119,6 +121,16 @@ SolveResult CirsSolver::solve(SearchTree& tree, int root_node, const Arrangement
   r.solved = recurse(tree, root_node, goal, &detector_, deadline, r);
   r.timed_out = !r.solved && deadline.expired();
   return r;
+}
+
+std::unique_ptr<MonotoneSolver> makeMonotoneSolver(const std::string& method, MoveOracle& oracle) {
+  std::string m;
+  for (char c : method)
+    if (c != '_' && c != '-') m.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
+  if (m == "CIRS") return std::make_unique<CirsSolver>(oracle);
+  if (m == "DFSDP") return std::make_unique<DfsDpSolver>(oracle);
+  if (m == "MRS") return std::make_unique<MrsSolver>(oracle);
+  return nullptr;
 }
 
 }  // namespace shelf

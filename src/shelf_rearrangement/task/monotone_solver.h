@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "shelf_rearrangement/motion/motion_types.h"
@@ -79,5 +80,9 @@ class CirsSolver : public DfsDpSolver {
  private:
   InvalidityDetector detector_;
 };
+
+// The solver named `method`: "CIRS", "DFSDP" (or "DFS_DP"), "mRS" (case-insensitive); null for
+// an unknown name.
+std::unique_ptr<MonotoneSolver> makeMonotoneSolver(const std::string& method, MoveOracle& oracle);
 
 }  // namespace shelf

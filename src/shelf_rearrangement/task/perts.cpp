@@ -72,6 +72,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   auto absorb = [&](const SolveResult& r) {
     res.moves_tried += r.moves_tried;
     res.pruned_moves += r.pruned_moves;
+    res.nodes_expanded += r.nodes_expanded;
     ++res.local_solves;
   };
 

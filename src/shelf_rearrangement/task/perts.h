@@ -33,6 +33,7 @@ struct PertsResult {
   long perturbation_attempts = 0;  // perturbation moves tried
   long local_solves = 0;
   long nodes = 0;                  // tree size at the end
+  long nodes_expanded = 0;         // summed over the local solves
   long pruned_moves = 0;
   double seconds = 0.0;
 };
