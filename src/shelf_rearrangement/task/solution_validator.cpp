@@ -1,0 +1,367 @@
+#include "shelf_rearrangement/task/solution_validator.h"
+
+#include <btBulletCollisionCommon.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "shelf_rearrangement/collision/collision_world.h"  // HeldObject, kHeldClearance only
+#include "shelf_rearrangement/grasps/grasp_set.h"           // interpolationSegments
+#include "shelf_rearrangement/robot/kinematics.h"
+#include "shelf_rearrangement/scene/arrangement.h"
+
+namespace shelf {
+namespace {
+
+constexpr double kContinuityTolerance = 1e-6;  // rad, max-norm between consecutive pieces
+constexpr double kGraspPositionTolerance = 2e-3;  // m, tool point vs the object's grasp point
+constexpr double kGraspTiltTolerance = 0.02;      // rad, tool up axis vs world +z at grasp/release
+
+btTransform toBt(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& m = t.linear();
+  return btTransform(btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)),
+                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+std::string fmt(double v, int precision = 4) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << std::fixed << v;
+  return s.str();
+}
+
+// A Bullet collision world of its own: the robot's link primitives, the shelf boxes, one
+// cylinder per object and the held cylinder. Shapes have no margin; only penetration counts.
+class ReplayWorld {
+ public:
+  enum class Kind { Link, Static, Object, Held };
+
+  ReplayWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot, int objects)
+      : scene_(scene),
+        robot_(std::move(robot)),
+        dispatcher_(&config_),
+        world_(&dispatcher_, &broadphase_, &config_),
+        kin_(robot_, scene.ik),
+        held_(HeldObject::standard(scene)) {
+    const auto& links = robot_->links();
+    for (std::size_t l = 0; l < links.size(); ++l)
+      for (std::size_t p = 0; p < links[l].collision.size(); ++p) {
+        const Primitive& prim = links[l].collision[p];
+        std::unique_ptr<btConvexShape> shape;
+        switch (prim.type) {
+          case Primitive::Type::Box:
+            shape = std::make_unique<btBoxShape>(btVector3(prim.dims.x() / 2, prim.dims.y() / 2, prim.dims.z() / 2));
+            break;
+          case Primitive::Type::Cylinder:
+            shape = std::make_unique<btCylinderShapeZ>(btVector3(prim.dims.x(), prim.dims.x(), prim.dims.y() / 2));
+            break;
+          case Primitive::Type::Sphere:
+            shape = std::make_unique<btSphereShape>(prim.dims.x());
+            break;
+        }
+        Entry& e = add(Kind::Link, std::move(shape), links[l].name + (links[l].collision.size() > 1 ? "[" + std::to_string(p) + "]" : ""));
+        e.link = static_cast<int>(l);
+        e.local = prim.origin;
+      }
+    for (const Box& b : scene.obstacles) {
+      Entry& e = add(Kind::Static, std::make_unique<btBoxShape>(btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2)),
+                     "shelf " + b.name);
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      t.translation() = b.center;
+      e.object->setWorldTransform(toBt(t));
+    }
+    for (int k = 0; k < objects; ++k) {
+      Entry& e = add(Kind::Object,
+                     std::make_unique<btCylinderShapeZ>(
+                         btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2)),
+                     "object " + std::to_string(k));
+      e.index = k;
+      e.active = false;
+      object_entry_.push_back(static_cast<int>(entries_.size()) - 1);
+    }
+    // The held cylinder, its bottom kHeldClearance above the true bottom (as CollisionWorld).
+    Entry& h = add(Kind::Held,
+                   std::make_unique<btCylinderShapeZ>(btVector3(scene.object_radius, scene.object_radius,
+                                                                scene.object_height / 2 - kHeldClearance / 2)),
+                   "held object");
+    h.active = false;
+    held_entry_ = static_cast<int>(entries_.size()) - 1;
+
+    // Link pairs: skipped on the same rigid body, one moving joint apart, or disabled.
+    const int nl = static_cast<int>(links.size());
+    std::vector<int> body(nl, 0);
+    for (int i = 1; i < nl; ++i)
+      body[i] = body[i - 1] + (robot_->chain().getSegment(i - 1).getJoint().getType() != KDL::Joint::None ? 1 : 0);
+    link_pairs_.assign(nl, std::vector<char>(nl, 0));
+    for (int a = 0; a < nl; ++a)
+      for (int b = 0; b < nl; ++b) link_pairs_[a][b] = std::abs(body[a] - body[b]) > 1;
+    for (const auto& p : scene.robot.disabled_collision_pairs) {
+      const int a = robot_->linkIndex(p.first), b = robot_->linkIndex(p.second);
+      if (a >= 0 && b >= 0) link_pairs_[a][b] = link_pairs_[b][a] = 0;
+    }
+  }
+
+  ~ReplayWorld() {
+    for (Entry& e : entries_) world_.removeCollisionObject(e.object.get());
+  }
+
+  void placeObjects(const Scene& scene, const Instance& inst, const Arrangement& a, int except) {
+    for (int k = 0; k < static_cast<int>(object_entry_.size()); ++k) {
+      Entry& e = entries_[object_entry_[k]];
+      e.active = k != except;
+      const Eigen::Vector2d xy = positionOf(scene, inst, a, k);
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      t.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene.objectCenterZ());
+      e.object->setWorldTransform(toBt(t));
+    }
+  }
+  void setHolding(bool holding) { entries_[held_entry_].active = holding; }
+  Kinematics& kinematics() { return kin_; }
+
+  // Empty when q is free of penetration, otherwise what penetrates what and by how much.
+  std::string collision(const JointVector& q) {
+    kin_.linkPoses(q, poses_);
+    for (Entry& e : entries_) {
+      if (e.kind == Kind::Link) e.object->setWorldTransform(toBt(poses_[e.link] * e.local));
+      if (e.kind == Kind::Held) e.object->setWorldTransform(toBt(poses_.back() * held_.tool_T_object));
+    }
+    world_.updateAabbs();
+    for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
+      const Entry& e = entries_[i];
+      if (!e.active || (e.kind != Kind::Link && e.kind != Kind::Held)) continue;
+      Callback cb(*this, i);
+      world_.contactTest(e.object.get(), cb);
+      if (cb.hit)
+        return e.name + " penetrates " + entries_[cb.other].name + " by " + fmt(-cb.depth * 1000.0, 2) + " mm";
+    }
+    return {};
+  }
+
+ private:
+  struct Entry {
+    Kind kind;
+    int link = -1, index = -1;
+    bool active = true;
+    std::string name;
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btCollisionObject> object;
+    Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+  };
+
+  // Which pairs are checked, asked from the side of a moving query entry (a link or the held
+  // object); each link pair once.
+  bool checked(int self, int other) const {
+    if (other < 0 || other >= static_cast<int>(entries_.size()) || other == self) return false;
+    const Entry& a = entries_[self];
+    const Entry& b = entries_[other];
+    if (!b.active) return false;
+    if (a.kind == Kind::Link) {
+      if (b.kind == Kind::Static || b.kind == Kind::Object) return true;
+      if (b.kind == Kind::Link) return other > self && link_pairs_[a.link][b.link];
+      return false;  // the held object is checked from its own side
+    }
+    if (a.kind == Kind::Held) {
+      if (b.kind == Kind::Static || b.kind == Kind::Object) return true;
+      if (b.kind == Kind::Link) return !robot_->links()[b.link].rigid_with_tool;
+    }
+    return false;
+  }
+
+  struct Callback : btCollisionWorld::ContactResultCallback {
+    Callback(const ReplayWorld& w, int self) : world(w), self(self) {}
+    bool needsCollision(btBroadphaseProxy* proxy) const override {
+      const auto* o = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+      return world.checked(self, o->getUserIndex());
+    }
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      const double d = cp.getDistance();
+      if (d < 0.0 && (!hit || d < depth)) {
+        hit = true;
+        depth = d;
+        const int ia = a->getCollisionObject()->getUserIndex(), ib = b->getCollisionObject()->getUserIndex();
+        other = ia == self ? ib : ia;
+      }
+      return 0;
+    }
+    const ReplayWorld& world;
+    int self;
+    bool hit = false;
+    int other = -1;
+    double depth = 0.0;
+  };
+
+  Entry& add(Kind kind, std::unique_ptr<btConvexShape> shape, const std::string& name) {
+    shape->setMargin(0.0);  // spheres keep their radius as margin (Bullet's definition)
+    Entry e;
+    e.kind = kind;
+    e.name = name;
+    e.object = std::make_unique<btCollisionObject>();
+    e.object->setCollisionShape(shape.get());
+    e.object->setUserIndex(static_cast<int>(entries_.size()));
+    e.shape = std::move(shape);
+    entries_.push_back(std::move(e));
+    world_.addCollisionObject(entries_.back().object.get());
+    return entries_.back();
+  }
+
+  const Scene& scene_;
+  std::shared_ptr<const RobotModel> robot_;
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_;
+  btDbvtBroadphase broadphase_;
+  btCollisionWorld world_;
+  Kinematics kin_;
+  HeldObject held_;
+  std::vector<Entry> entries_;  // reserved up front: btCollisionObject pointers stay put anyway
+  std::vector<int> object_entry_;
+  int held_entry_ = -1;
+  std::vector<std::vector<char>> link_pairs_;
+  std::vector<Eigen::Isometry3d> poses_;
+};
+
+std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" : "cell " + std::to_string(w); }
+
+}  // namespace
+
+ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                  const Instance& instance, const Solution& solution) {
+  ValidationReport rep;
+  auto fail = [&rep](int m, int s, int w, const std::string& msg) {
+    rep.valid = false;
+    rep.motion = m;
+    rep.segment = s;
+    rep.waypoint = w;
+    rep.message = msg;
+    return rep;
+  };
+  const int n = instance.size();
+  if (n > kMaxObjects) return fail(-1, -1, -1, "more than " + std::to_string(kMaxObjects) + " objects");
+  for (int k = 0; k < n; ++k)
+    if (instance.objects[k].goal_cell < 0 || instance.objects[k].goal_cell >= scene.grid.size())
+      return fail(-1, -1, -1, "object " + std::to_string(k) + " has no goal cell");
+  Arrangement cur = Arrangement::start(instance);
+  const Arrangement goal = Arrangement::goal(instance);
+  if (solution.motions.empty()) {
+    if (cur != goal) return fail(-1, -1, -1, "empty solution, but the objects do not start at their goals");
+    rep.message = "valid: nothing to move";
+    return rep;
+  }
+
+  ReplayWorld world(scene, robot, n);
+  Kinematics& kin = world.kinematics();
+  const int dof = robot->dof();
+  const double step = scene.validator_step;
+  const Eigen::Vector3d up_tool = scene.grasp.tool_up_axis.normalized();
+  // Whether the tool, at q, grasps an object standing at xy (the scene's grasp rule).
+  auto graspsAt = [&](const JointVector& q, const Eigen::Vector2d& xy, std::string& why) {
+    const Eigen::Isometry3d t = kin.toolPose(q);
+    const double dp = (t.translation() - Eigen::Vector3d(xy.x(), xy.y(), scene.graspZ())).norm();
+    const double tilt = std::acos(std::min(1.0, std::max(-1.0, (t.linear() * up_tool).dot(Eigen::Vector3d::UnitZ()))));
+    why = "tool point " + fmt(dp * 1000.0, 1) + " mm from the grasp point, tilted " + fmt(tilt, 3) + " rad";
+    return dp <= kGraspPositionTolerance && tilt <= kGraspTiltTolerance;
+  };
+
+  JointVector prev = robot->home();
+  long checks = 0, waypoints = 0;
+  for (int m = 0; m < static_cast<int>(solution.motions.size()); ++m) {
+    const Motion& mo = solution.motions[m];
+    const std::string mname = "motion " + std::to_string(m);
+    if (mo.object < 0 || mo.object >= n) return fail(m, -1, -1, mname + ": no object " + std::to_string(mo.object));
+    const int k = mo.object;
+    if (mo.from != cur.where[k])
+      return fail(m, -1, -1, mname + ": says object " + std::to_string(k) + " moves from " + where(mo.from) +
+                                 ", but it stands at " + where(cur.where[k]));
+    if (mo.to < 0 || mo.to >= scene.grid.size()) return fail(m, -1, -1, mname + ": target is not a grid cell");
+    if (mo.segments.empty()) return fail(m, -1, -1, mname + ": no trajectory");
+    const Eigen::Vector2d from_xy = positionOf(scene, instance, cur, k);
+    const Eigen::Vector2d to_xy = scene.grid.center(mo.to);
+    for (int j = 0; j < n; ++j)
+      if (j != k && (positionOf(scene, instance, cur, j) - to_xy).norm() < 2.0 * scene.object_radius - 1e-9)
+        return fail(m, -1, -1, mname + ": target cell " + std::to_string(mo.to) + " is occupied by object " +
+                                   std::to_string(j));
+    world.placeObjects(scene, instance, cur, k);
+
+    bool grasped = false, released = false;
+    for (int s = 0; s < static_cast<int>(mo.segments.size()); ++s) {
+      const TrajectorySegment& seg = mo.segments[s];
+      const std::string sname = mname + " (object " + std::to_string(k) + ") segment " + std::to_string(s) + " (" +
+                                kindName(seg.kind) + (seg.holding ? ", holding" : "") + ")";
+      if (seg.waypoints.empty()) return fail(m, s, -1, sname + ": no waypoints");
+      for (int w = 0; w < static_cast<int>(seg.waypoints.size()); ++w) {
+        const JointVector& q = seg.waypoints[w];
+        if (q.size() != dof) return fail(m, s, w, sname + " waypoint " + std::to_string(w) + ": wrong joint count");
+        if (!q.allFinite()) return fail(m, s, w, sname + " waypoint " + std::to_string(w) + ": not finite");
+        for (int j = 0; j < dof; ++j)
+          if (q[j] < robot->lower()[j] - 1e-9 || q[j] > robot->upper()[j] + 1e-9)
+            return fail(m, s, w, sname + " waypoint " + std::to_string(w) + ": joint " + robot->jointNames()[j] +
+                                     " = " + fmt(q[j]) + " outside [" + fmt(robot->lower()[j]) + ", " +
+                                     fmt(robot->upper()[j]) + "]");
+      }
+      const double jump = (seg.waypoints.front() - prev).cwiseAbs().maxCoeff();
+      if (jump > kContinuityTolerance) {
+        const std::string after = (m == 0 && s == 0) ? "the robot's home"
+                                  : s == 0           ? "where motion " + std::to_string(m - 1) + " ended"
+                                                     : "where segment " + std::to_string(s - 1) + " ended";
+        return fail(m, s, 0, sname + ": does not start at " + after + " (jump of " + fmt(jump) + " rad)");
+      }
+      // Grasp where the object stands; release at the target cell.
+      std::string why;
+      if (seg.holding) {
+        if (released) return fail(m, s, 0, sname + ": object grasped again after its release");
+        if (!grasped && !graspsAt(seg.waypoints.front(), from_xy, why))
+          return fail(m, s, 0, sname + ": holds the object but does not grasp it where it stands (" + why + ")");
+        grasped = true;
+      } else if (grasped && !released) {
+        if (!graspsAt(seg.waypoints.front(), to_xy, why))
+          return fail(m, s, 0, sname + ": releases the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
+        released = true;
+      }
+      world.setHolding(seg.holding);
+
+      // Replay: the first waypoint, then every piece at the validator step.
+      std::string hit = world.collision(seg.waypoints.front());
+      ++checks;
+      if (!hit.empty()) return fail(m, s, 0, sname + " waypoint 0: " + hit);
+      for (int w = 0; w + 1 < static_cast<int>(seg.waypoints.size()); ++w) {
+        const JointVector& a = seg.waypoints[w];
+        const JointVector& b = seg.waypoints[w + 1];
+        const int pieces = interpolationSegments(a, b, step);
+        for (int i = 1; i <= pieces; ++i) {
+          const JointVector q = a + (b - a) * (static_cast<double>(i) / pieces);
+          hit = world.collision(q);
+          ++checks;
+          if (!hit.empty()) {
+            if (i == pieces) return fail(m, s, w + 1, sname + " waypoint " + std::to_string(w + 1) + ": " + hit);
+            return fail(m, s, w,
+                        sname + " between waypoints " + std::to_string(w) + " and " + std::to_string(w + 1) + " (step " +
+                            std::to_string(i) + " of " + std::to_string(pieces) + "): " + hit);
+          }
+        }
+      }
+      waypoints += static_cast<long>(seg.waypoints.size());
+      prev = seg.waypoints.back();
+    }
+    if (!grasped) return fail(m, -1, -1, mname + ": no holding segment, object " + std::to_string(k) + " is never grasped");
+    if (!released) {
+      std::string why;
+      if (!graspsAt(prev, to_xy, why))
+        return fail(m, static_cast<int>(mo.segments.size()) - 1, -1,
+                    mname + ": ends holding the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
+    }
+    cur.where[k] = mo.to;
+  }
+  if (cur != goal) {
+    std::string diff;
+    for (int k = 0; k < n; ++k)
+      if (cur.where[k] != goal.where[k])
+        diff += " object " + std::to_string(k) + " at " + where(cur.where[k]) + " (goal cell " +
+                std::to_string(goal.where[k]) + ");";
+    return fail(-1, -1, -1, "final arrangement is not the goal:" + diff);
+  }
+  rep.message = "valid: " + std::to_string(solution.motions.size()) + " motions, " + std::to_string(waypoints) +
+                " waypoints, " + std::to_string(checks) + " configurations checked";
+  return rep;
+}
+
+}  // namespace shelf

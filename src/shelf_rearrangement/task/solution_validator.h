@@ -1,0 +1,35 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "shelf_rearrangement/motion/motion_types.h"
+#include "shelf_rearrangement/robot/robot_model.h"
+#include "shelf_rearrangement/scene/instance.h"
+#include "shelf_rearrangement/scene/scene.h"
+
+namespace shelf {
+
+// The verdict on a plan; on failure, where the first failure is (indices into
+// Solution::motions, Motion::segments and TrajectorySegment::waypoints; -1 when not applicable).
+// For a failure between two waypoints, `waypoint` is the piece's first waypoint.
+struct ValidationReport {
+  bool valid = true;
+  std::string message;
+  int motion = -1;
+  int segment = -1;
+  int waypoint = -1;
+};
+
+// Replays a plan against a collision check of its own, independent of CollisionWorld: a Bullet
+// btCollisionWorld with the robot's link primitives (posed by KDL forward kinematics), the shelf
+// boxes, every object at its true position in the arrangement before each motion (the moved one
+// left out while its motion runs, and attached to the tool in `holding` segments), with no
+// margin: only real penetration (distance < 0) is a collision. Also checks joint limits at every
+// waypoint, continuity (the first motion starts at the robot's home, every motion where the last
+// ended, every segment where the last ended), that each object is grasped where it stands and
+// released at its target cell, and that the final arrangement is the instance's goal.
+// Every straight piece is replayed at scene.validator_step with interpolationSegments().
+ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                  const Instance& instance, const Solution& solution);
+
+}  // namespace shelf

@@ -1,0 +1,133 @@
+// Micro-benchmarks of the foundation (Google Benchmark):
+//   BM_CollisionCheck: one exact check of the arm against the shelf and 12 objects at the goal
+//     cells (setConfiguration + robotValid + clearOfObjects), cycling through a fixed list of
+//     random configurations whose tool lies in the shelf above the objects.
+//   BM_IkSolve: one IK solve of a random reachable target (FK of a random configuration) from a
+//     random seed.
+// Run: micro_benchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/grasps/grasp_set.h"
+#include "shelf_rearrangement/robot/kinematics.h"
+
+using namespace shelf;
+
+namespace {
+
+const Scene& scene() {
+  static const Scene s = loadScene(defaultScenePath());
+  return s;
+}
+std::shared_ptr<const RobotModel> robot() {
+  static const auto r = RobotModel::load(scene());
+  return r;
+}
+
+// Configurations with the tool point in the roadmap's biased region (in the shelf above the
+// objects), approach yaw from the grasp set, as the roadmap samples them.
+std::vector<JointVector> toolInShelfConfigurations(CollisionWorld& world, int n, unsigned seed) {
+  const Scene& s = scene();
+  GraspGenerator gen(world);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<JointVector> out;
+  for (int tries = 0; static_cast<int>(out.size()) < n && tries < 100 * n; ++tries) {
+    const Eigen::Vector3d p = s.roadmap.biased_region_min.array() +
+                              (s.roadmap.biased_region_max - s.roadmap.biased_region_min).array() *
+                                  Eigen::Array3d(u(rng), u(rng), u(rng));
+    const double yaw = s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()];
+    Eigen::Isometry3d t = gen.toolTarget(p.head<2>(), yaw, 0.0);
+    t.translation() = p;
+    JointVector q;
+    if (world.kinematics().solve(t, uniformConfiguration(*robot(), rng), rng, q, 5)) out.push_back(q);
+  }
+  return out;
+}
+
+void BM_CollisionCheck(benchmark::State& state) {
+  const Scene& s = scene();
+  CollisionWorld world(s, robot());
+  const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
+  std::vector<Eigen::Vector2d> objects;
+  for (int c : s.goal_cells) objects.push_back(s.grid.center(c));
+  std::size_t i = 0;
+  long valid = 0;
+  for (auto _ : state) {
+    world.setConfiguration(qs[i]);
+    const bool ok = world.robotValid(s.safety_margin) &&
+                    world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), s.safety_margin);
+    valid += ok;
+    benchmark::DoNotOptimize(ok);
+    if (++i == qs.size()) i = 0;
+  }
+  state.counters["valid_fraction"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_CollisionCheck)->Unit(benchmark::kMicrosecond);
+
+// The same check without the early exit: robotValid and clearOfObjects both always run (the
+// worst case, every shape against everything).
+void BM_CollisionCheckFull(benchmark::State& state) {
+  const Scene& s = scene();
+  CollisionWorld world(s, robot());
+  const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
+  std::vector<Eigen::Vector2d> objects;
+  for (int c : s.goal_cells) objects.push_back(s.grid.center(c));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    world.setConfiguration(qs[i]);
+    const bool a = world.robotValid(s.safety_margin);
+    const bool b = world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), s.safety_margin);
+    benchmark::DoNotOptimize(a);
+    benchmark::DoNotOptimize(b);
+    if (++i == qs.size()) i = 0;
+  }
+}
+BENCHMARK(BM_CollisionCheckFull)->Unit(benchmark::kMicrosecond);
+
+void BM_IkSolve(benchmark::State& state) {
+  const auto r = robot();
+  Kinematics kin(r, scene().ik);
+  std::mt19937_64 rng(5);
+  std::vector<Eigen::Isometry3d> targets;
+  std::vector<JointVector> seeds;
+  for (int k = 0; k < 256; ++k) {
+    targets.push_back(kin.toolPose(uniformConfiguration(*r, rng)));
+    seeds.push_back(uniformConfiguration(*r, rng));
+  }
+  std::size_t i = 0;
+  long solved = 0;
+  JointVector out;
+  for (auto _ : state) {
+    solved += kin.solve(targets[i], seeds[i], rng, out);
+    benchmark::DoNotOptimize(out.data());
+    if (++i == targets.size()) i = 0;
+  }
+  state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_IkSolve)->Unit(benchmark::kMillisecond);
+
+// One IK solve of a grasp target (the grasp generator's case: horizontal approach in the shelf).
+void BM_IkSolveGraspTarget(benchmark::State& state) {
+  const Scene& s = scene();
+  CollisionWorld world(s, robot());
+  GraspGenerator gen(world);
+  std::mt19937_64 rng(6);
+  std::vector<Eigen::Isometry3d> targets;
+  for (int c = 0; c < s.grid.size(); ++c)
+    targets.push_back(gen.toolTarget(s.grid.center(c), s.grasp.approach_yaws[c % s.grasp.approach_yaws.size()], 0.0));
+  std::size_t i = 0;
+  JointVector out;
+  for (auto _ : state) {
+    const bool ok = world.kinematics().solve(targets[i], robot()->home(), rng, out);
+    benchmark::DoNotOptimize(ok);
+    if (++i == targets.size()) i = 0;
+  }
+}
+BENCHMARK(BM_IkSolveGraspTarget)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
