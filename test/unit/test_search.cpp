@@ -128,6 +128,7 @@ TEST(SearchTest, RandomInstancesAllSolversAgree) {
   Scene scene = test::syntheticScene();
   int instances = 0, solvable = 0;
   long cirs_moves = 0, dfs_moves = 0, mrs_moves = 0, pruned = 0;
+  long cirs_solvable = 0, dfs_solvable = 0;
   for (unsigned seed = 1; seed <= 240; ++seed) {
     const int n = 4 + static_cast<int>(seed % 5);  // 4..8
     Instance inst = test::syntheticInstance(scene, n);
@@ -162,11 +163,17 @@ TEST(SearchTest, RandomInstancesAllSolversAgree) {
     dfs_moves += b.oracle_moves;
     mrs_moves += a.oracle_moves;
     pruned += c.r.pruned_moves;
+    if (a.r.solved) {
+      cirs_solvable += c.oracle_moves;
+      dfs_solvable += b.oracle_moves;
+    }
   }
   const double ratio = static_cast<double>(cirs_moves) / static_cast<double>(dfs_moves);
   std::printf("[ synthetic ] %d instances, %d monotone-solvable; move() calls: mRS %ld, DFS_DP %ld, CIRS %ld "
               "(CIRS/DFS_DP = %.3f), CIRS pruned %ld moves\n",
               instances, solvable, mrs_moves, dfs_moves, cirs_moves, ratio, pruned);
+  std::printf("[ synthetic ] on the monotone-solvable ones only: DFS_DP %ld, CIRS %ld (ratio %.3f)\n", dfs_solvable,
+              cirs_solvable, static_cast<double>(cirs_solvable) / static_cast<double>(dfs_solvable));
   EXPECT_GE(instances, 200);
   EXPECT_GT(solvable, 20);
   EXPECT_LT(solvable, instances - 20);

@@ -52,7 +52,9 @@ class InvalidityDetector {
     long grasp_queries = 0;        // graspCells() calls (cache misses)
   };
 
-  explicit InvalidityDetector(int max_sets = 4096) : max_sets_(max_sets) {}
+  // max_sets bounds the minimal hitting sets kept per object side (and so the O(m^2)
+  // minimisation work); beyond it that side falls back to no pruning.
+  explicit InvalidityDetector(int max_sets = 512) : max_sets_(max_sets) {}
 
   // Builds A_invalid for the monotone problem root -> goal (goal.where[k] = goal cell of k).
   // graspCells() answers are cached per (object, where) across builds with the same goal (PERTS

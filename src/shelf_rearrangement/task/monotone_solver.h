@@ -55,7 +55,10 @@ class MrsSolver : public MonotoneSolver {
 };
 
 // DFS_DP: depth-first over arrangements, each arrangement explored once (an arrangement already
-// in the tree is not planned to again), O(2^n).
+// in the tree is not planned to again), O(2^n). The memo spans every subtree in the tree: under
+// PERTS, an arrangement first reached from another root was already explored to exhaustion with
+// the same remaining problem (every object not at its goal moves once, directly to its goal) --
+// unless that search was cut by the deadline, which then has expired for this search too.
 class DfsDpSolver : public MonotoneSolver {
  public:
   using MonotoneSolver::MonotoneSolver;
@@ -71,7 +74,7 @@ class DfsDpSolver : public MonotoneSolver {
 // CIRS: DetectInvalidity on the root arrangement, then CIDFS_DP.
 class CirsSolver : public DfsDpSolver {
  public:
-  explicit CirsSolver(MoveOracle& oracle, int max_constraint_sets = 4096)
+  explicit CirsSolver(MoveOracle& oracle, int max_constraint_sets = 512)
       : DfsDpSolver(oracle), detector_(max_constraint_sets) {}
   const char* name() const override { return "CIRS"; }
   SolveResult solve(SearchTree& tree, int root_node, const Arrangement& goal, const Deadline& deadline) override;
