@@ -1,0 +1,133 @@
+// Grasps of every grid cell: coverage, poses, pre-grasps, footprints and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "shelf_rearrangement/grasps/grasp_set.h"
+#include "test_support.h"
+
+using namespace shelf;
+
+namespace {
+
+class GraspsOfAllCells : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    world_ = std::make_unique<CollisionWorld>(test::scene(), test::robot());
+    gen_ = std::make_unique<GraspGenerator>(*world_);
+    all_ = std::make_unique<std::vector<PositionGrasps>>(gen_->forAllCells(1));
+  }
+  static void TearDownTestSuite() {
+    all_.reset();
+    gen_.reset();
+    world_.reset();
+  }
+  static std::unique_ptr<CollisionWorld> world_;
+  static std::unique_ptr<GraspGenerator> gen_;
+  static std::unique_ptr<std::vector<PositionGrasps>> all_;
+};
+std::unique_ptr<CollisionWorld> GraspsOfAllCells::world_;
+std::unique_ptr<GraspGenerator> GraspsOfAllCells::gen_;
+std::unique_ptr<std::vector<PositionGrasps>> GraspsOfAllCells::all_;
+
+}  // namespace
+
+TEST_F(GraspsOfAllCells, CoverageReachesTheFigures) {
+  const Scene& s = test::scene();
+  ASSERT_EQ(static_cast<int>(all_->size()), s.grid.size());
+  int with = 0, total = 0;
+  std::string missing;
+  for (const PositionGrasps& pg : *all_) {
+    EXPECT_LE(pg.grasps.size(), s.grasp.approach_yaws.size());
+    if (!pg.grasps.empty()) ++with;
+    else {
+      missing += " cell " + std::to_string(pg.cell) + " (" + pg.failure + ")";
+      EXPECT_FALSE(pg.failure.empty());
+    }
+    total += static_cast<int>(pg.grasps.size());
+  }
+  EXPECT_GE(with, 145) << "cells without a grasp:" << missing;
+  EXPECT_GE(total, 850);
+  RecordProperty("cells_with_grasp", with);
+  RecordProperty("grasps_total", total);
+  RecordProperty("cells_without_grasp", missing);
+}
+
+TEST_F(GraspsOfAllCells, GraspAndPregraspPosesMatchTheirTargets) {
+  const Scene& s = test::scene();
+  Kinematics& kin = world_->kinematics();
+  for (const PositionGrasps& pg : *all_) {
+    EXPECT_EQ(pg.cell, &pg - all_->data());
+    for (const Grasp& g : pg.grasps) {
+      const auto [dp, dr] = Kinematics::poseError(kin.toolPose(g.q_grasp), gen_->toolTarget(pg.xy, g.yaw, 0.0));
+      EXPECT_LE(dp, s.ik.position_tolerance + 1e-9);
+      EXPECT_LE(dr, s.ik.orientation_tolerance + 1e-9);
+      const Eigen::Isometry3d pre_target = gen_->toolTarget(pg.xy, g.yaw, 0.05);
+      const auto [pp, pr] = Kinematics::poseError(kin.toolPose(g.q_pregrasp), pre_target);
+      EXPECT_LE(pp, s.ik.position_tolerance + 1e-9);
+      EXPECT_LE(pr, s.ik.orientation_tolerance + 1e-9);
+      // The pre-grasp is 0.05 back along the horizontal approach.
+      const Eigen::Vector3d back = gen_->toolTarget(pg.xy, g.yaw, 0.0).translation() - pre_target.translation();
+      EXPECT_NEAR(back.norm(), 0.05, 1e-12);
+      EXPECT_NEAR(back.z(), 0.0, 1e-12);
+      EXPECT_NEAR(std::atan2(back.y(), back.x()), g.yaw, 1e-9);
+      EXPECT_NEAR((kin.toolPose(g.q_grasp).translation() - kin.toolPose(g.q_pregrasp).translation()).norm(), 0.05,
+                  2 * s.ik.position_tolerance);
+      // Grasp point: on the axis, below_top under the top.
+      EXPECT_NEAR(kin.toolPose(g.q_grasp).translation().z(), s.graspZ(), s.ik.position_tolerance);
+      EXPECT_TRUE(kin.robot().withinLimits(g.q_grasp));
+      EXPECT_TRUE(kin.robot().withinLimits(g.q_pregrasp));
+    }
+  }
+}
+
+TEST_F(GraspsOfAllCells, OwnFootprintIsNeverAColliderAndGraspsAreValid) {
+  const Scene& s = test::scene();
+  for (const PositionGrasps& pg : *all_) {
+    ASSERT_GE(pg.cell, 0);
+    EXPECT_TRUE(pg.footprint.test(pg.cell));
+    EXPECT_EQ(pg.footprint.count(), 1u);
+    for (const Grasp& g : pg.grasps) {
+      EXPECT_FALSE(g.grasp_cells.test(pg.cell));
+      EXPECT_FALSE(g.pregrasp_cells.test(pg.cell));
+      EXPECT_FALSE(g.approach_cells.test(pg.cell));
+      EXPECT_FALSE(g.holding_cells.test(pg.cell));
+      EXPECT_FALSE(g.allCells().test(pg.cell));
+      // Both configurations are valid against the shelf with the planner's margin.
+      world_->setConfiguration(g.q_grasp);
+      EXPECT_TRUE(world_->robotValid(s.safety_margin));
+      world_->setConfiguration(g.q_pregrasp);
+      EXPECT_TRUE(world_->robotValid(s.safety_margin));
+    }
+  }
+}
+
+TEST_F(GraspsOfAllCells, SameSeedGivesIdenticalGrasps) {
+  const Scene& s = test::scene();
+  // A second, independent world and generator, on a sample of cells.
+  CollisionWorld other(s, test::robot());
+  GraspGenerator gen(other);
+  for (int c : {0, 10, 20, 31, 52, 73, 94, 115, 136, 146}) {
+    const PositionGrasps again = gen.generate(s.grid.center(c), 1u * 7919u + c);
+    const PositionGrasps& first = (*all_)[c];
+    ASSERT_EQ(again.grasps.size(), first.grasps.size()) << "cell " << c;
+    for (std::size_t k = 0; k < again.grasps.size(); ++k) {
+      EXPECT_EQ(again.grasps[k].yaw, first.grasps[k].yaw);
+      EXPECT_EQ(again.grasps[k].q_grasp, first.grasps[k].q_grasp);
+      EXPECT_EQ(again.grasps[k].q_pregrasp, first.grasps[k].q_pregrasp);
+      EXPECT_EQ(again.grasps[k].allCells(), first.grasps[k].allCells());
+      EXPECT_EQ(again.grasps[k].holding_cells, first.grasps[k].holding_cells);
+    }
+  }
+}
+
+TEST(Grasps, InterpolationSegmentsRespectTheStep) {
+  JointVector a = JointVector::Zero(8), b = JointVector::Zero(8);
+  b[3] = 0.1;
+  b[5] = -0.05;
+  const int n = interpolationSegments(a, b, 0.0087);
+  EXPECT_EQ(n, static_cast<int>(std::ceil(0.1 / 0.0087)));
+  EXPECT_LE(0.1 / n, 0.0087 + 1e-12);
+  EXPECT_EQ(interpolationSegments(a, a, 0.0087), 1);
+}

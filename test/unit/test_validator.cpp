@@ -1,0 +1,314 @@
+// The independent SolutionValidator on plans built by hand from grasps (no motion planner): one
+// object picked at its cell and put back, with straight transits from home.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/grasps/grasp_set.h"
+#include "shelf_rearrangement/task/solution_validator.h"
+#include "test_support.h"
+
+using namespace shelf;
+
+namespace {
+
+// True when the straight joint-space line a -> b is clear of the shelf (CollisionWorld, with
+// the planner's margin) at the validator step.
+bool straightLineClear(CollisionWorld& world, const JointVector& a, const JointVector& b, const HeldObject* held = nullptr) {
+  const Scene& s = world.scene();
+  const int n = interpolationSegments(a, b, s.validator_step);
+  for (int i = 0; i <= n; ++i) {
+    world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), held);
+    if (!world.robotValid(s.safety_margin) || (held && !world.heldValid(s.safety_margin))) return false;
+  }
+  return true;
+}
+
+TrajectorySegment segment(TrajectorySegment::Kind kind, bool holding, std::vector<JointVector> wps) {
+  TrajectorySegment s;
+  s.kind = kind;
+  s.holding = holding;
+  s.waypoints = std::move(wps);
+  return s;
+}
+
+// Picks the object standing at `cell` and puts it back: transit home -> pre-grasp, approach,
+// transfer back to the pre-grasp and place again holding it, retreat.
+Motion pickAndPutBack(int object, int cell, const Grasp& g, const JointVector& home) {
+  Motion m;
+  m.object = object;
+  m.from = Arrangement::kAtStart;
+  m.to = static_cast<int16_t>(cell);
+  using K = TrajectorySegment::Kind;
+  m.segments.push_back(segment(K::Transit, false, {home, g.q_pregrasp}));
+  m.segments.push_back(segment(K::Approach, false, {g.q_pregrasp, g.q_grasp}));
+  m.segments.push_back(segment(K::Transfer, true, {g.q_grasp, g.q_pregrasp}));
+  m.segments.push_back(segment(K::Place, true, {g.q_pregrasp, g.q_grasp}));
+  m.segments.push_back(segment(K::Retreat, false, {g.q_grasp, g.q_pregrasp}));
+  return m;
+}
+
+ObjectSpec objectAt(int id, const Eigen::Vector2d& start, int goal_cell) {
+  ObjectSpec o;
+  o.id = id;
+  o.start = start;
+  o.goal_cell = goal_cell;
+  o.goal = test::scene().grid.center(goal_cell);
+  return o;
+}
+
+// A cell and grasp whose straight transit from home is clear of the shelf, found once.
+struct HandMade {
+  int cell = -1;
+  Grasp grasp;
+};
+
+class Validator : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Scene& s = test::scene();
+    world_ = new CollisionWorld(s, test::robot());
+    GraspGenerator gen(*world_);
+    const JointVector home = test::robot()->home();
+    for (int col : {10, 8, 12, 6, 14, 4, 16}) {
+      for (int row : {0, 1, 2}) {
+        const int cell = s.grid.index(row, col);
+        for (const Grasp& g : gen.generate(s.grid.center(cell), 5).grasps)
+          if (straightLineClear(*world_, home, g.q_pregrasp)) {
+            plan_ = HandMade{cell, g};
+            return;
+          }
+      }
+    }
+  }
+  static void TearDownTestSuite() {
+    delete world_;
+    world_ = nullptr;
+  }
+  void SetUp() override { ASSERT_TRUE(plan_.has_value()) << "no cell with a straight transit from home"; }
+
+  static Instance oneObject() {
+    Instance inst;
+    inst.source = "hand-made";
+    inst.objects.push_back(objectAt(0, test::scene().grid.center(plan_->cell), plan_->cell));
+    return inst;
+  }
+  static Solution validPlan() {
+    Solution sol;
+    sol.motions.push_back(pickAndPutBack(0, plan_->cell, plan_->grasp, test::robot()->home()));
+    return sol;
+  }
+  static ValidationReport validate(const Instance& inst, const Solution& sol) {
+    return validateSolution(test::scene(), test::robot(), inst, sol);
+  }
+
+  static CollisionWorld* world_;
+  static std::optional<HandMade> plan_;
+};
+CollisionWorld* Validator::world_ = nullptr;
+std::optional<HandMade> Validator::plan_;
+
+}  // namespace
+
+TEST_F(Validator, HandMadePickAndPlacePasses) {
+  const ValidationReport r = validate(oneObject(), validPlan());
+  EXPECT_TRUE(r.valid) << r.message << " at motion " << r.motion << " segment " << r.segment << " waypoint " << r.waypoint;
+  EXPECT_NE(r.message.find("valid"), std::string::npos);
+  // The same plan twice (picked and put back again) is valid too.
+  Solution twice = validPlan();
+  Motion again = twice.motions[0];
+  again.from = static_cast<int16_t>(plan_->cell);
+  again.segments[0].waypoints = {plan_->grasp.q_pregrasp, test::robot()->home(), plan_->grasp.q_pregrasp};
+  twice.motions.push_back(again);
+  const ValidationReport r2 = validate(oneObject(), twice);
+  EXPECT_TRUE(r2.valid) << r2.message;
+}
+
+TEST_F(Validator, EmptySolutionOfANonTrivialInstanceIsInvalid) {
+  const ValidationReport r = validate(oneObject(), Solution());
+  EXPECT_FALSE(r.valid);
+  // Only an instance without objects is solved by the empty plan (a start position, even on
+  // the goal cell, is not the goal arrangement).
+  Instance none;
+  EXPECT_TRUE(validate(none, Solution()).valid);
+}
+
+TEST_F(Validator, WaypointMovedIntoAnObjectIsRejectedAndLocated) {
+  const Scene& s = test::scene();
+  const JointVector home = test::robot()->home();
+  GraspGenerator gen(*world_);
+  // A second object that stands 3 cm nearer the robot than a cell B far from the plan's cell:
+  // at B's grasp configuration X, the palm is inside it. X is inserted into the transit
+  // (home -> X -> pre-grasp), which is otherwise clear.
+  const int plan_col = s.grid.colOf(plan_->cell);
+  bool tested = false;
+  for (int col : {plan_col - 5, plan_col + 5, plan_col - 7, plan_col + 7, plan_col - 4, plan_col + 4}) {
+    if (col < 0 || col >= s.grid.cols() || tested) continue;
+    for (int row : {1, 2, 3}) {
+      if (tested) break;
+      const int cell_b = s.grid.index(row, col);
+      for (const Grasp& gb : gen.generate(s.grid.center(cell_b), 9).grasps) {
+        const JointVector& x = gb.q_grasp;
+        if (!straightLineClear(*world_, home, x) || !straightLineClear(*world_, x, plan_->grasp.q_pregrasp)) continue;
+        const Eigen::Vector2d approach(std::cos(gb.yaw), std::sin(gb.yaw));
+        const Eigen::Vector2d obstacle = s.grid.center(cell_b) - 0.03 * approach;
+        // Independent confirmation by CollisionWorld: X is in that object.
+        world_->setConfiguration(x);
+        ASSERT_FALSE(world_->clearOfObjects(&obstacle, 1, 0.0));
+
+        Solution bad = validPlan();
+        bad.motions[0].segments[0].waypoints = {home, x, plan_->grasp.q_pregrasp};
+        // Control: without the second object the detour is valid.
+        const ValidationReport control = validate(oneObject(), bad);
+        if (!control.valid) continue;
+
+        Instance two = oneObject();
+        two.objects.push_back(objectAt(1, obstacle, s.grid.index(6, col)));
+        // The unmodified plan meets no collision with the second object (it fails only at the
+        // end: object 1 never reaches its goal).
+        const ValidationReport plain = validate(two, validPlan());
+        ASSERT_FALSE(plain.valid);
+        if (plain.motion != -1) continue;  // the plain transit already passes that object
+        EXPECT_NE(plain.message.find("final arrangement"), std::string::npos) << plain.message;
+
+        const ValidationReport r = validate(two, bad);
+        EXPECT_FALSE(r.valid);
+        EXPECT_EQ(r.motion, 0) << r.message;
+        EXPECT_EQ(r.segment, 0) << r.message;
+        EXPECT_TRUE(r.waypoint == 0 || r.waypoint == 1) << r.waypoint << ": " << r.message;
+        EXPECT_NE(r.message.find("object 1"), std::string::npos) << r.message;
+        // Exactly at X (the piece's end when the piece before it is clear), or on the way in.
+        RecordProperty("rejection", r.message);
+        tested = true;
+        break;
+      }
+    }
+  }
+  EXPECT_TRUE(tested) << "found no clear detour configuration to move into an object";
+}
+
+TEST_F(Validator, ObjectInTheGripperPathIsRejected) {
+  // A second object standing just in front of the plan's cell (touching-distance plus 5 mm,
+  // on the approach line): the palm runs into it on the approach.
+  const Scene& s = test::scene();
+  const Eigen::Vector2d approach(std::cos(plan_->grasp.yaw), std::sin(plan_->grasp.yaw));
+  Instance two = oneObject();
+  two.objects.push_back(objectAt(1, s.grid.center(plan_->cell) - 0.065 * approach, s.grid.index(6, 0)));
+  const ValidationReport r = validate(two, validPlan());
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.motion, 0);
+  EXPECT_GE(r.segment, 0);
+  EXPECT_LE(r.segment, 1);  // the transit or the approach
+  EXPECT_NE(r.message.find("object 1"), std::string::npos) << r.message;
+}
+
+TEST_F(Validator, JointLimitViolationIsRejected) {
+  Solution bad = validPlan();
+  JointVector over = test::robot()->home();
+  over[0] = test::robot()->upper()[0] + 0.05;
+  bad.motions[0].segments[0].waypoints = {test::robot()->home(), over, plan_->grasp.q_pregrasp};
+  const ValidationReport r = validate(oneObject(), bad);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.motion, 0);
+  EXPECT_EQ(r.segment, 0);
+  EXPECT_EQ(r.waypoint, 1);
+  EXPECT_NE(r.message.find("torso_joint_b1"), std::string::npos) << r.message;
+}
+
+TEST_F(Validator, DiscontinuityIsRejected) {
+  {  // Between segments.
+    Solution bad = validPlan();
+    bad.motions[0].segments[1].waypoints.front()[3] += 0.01;
+    const ValidationReport r = validate(oneObject(), bad);
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.motion, 0);
+    EXPECT_EQ(r.segment, 1);
+    EXPECT_EQ(r.waypoint, 0);
+    EXPECT_NE(r.message.find("does not start"), std::string::npos) << r.message;
+  }
+  {  // The first motion not starting at home.
+    Solution bad = validPlan();
+    bad.motions[0].segments[0].waypoints.front()[1] += 0.01;
+    const ValidationReport r = validate(oneObject(), bad);
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.segment, 0);
+    EXPECT_NE(r.message.find("home"), std::string::npos) << r.message;
+  }
+  {  // Between motions.
+    Solution bad = validPlan();
+    Motion again = bad.motions[0];
+    again.from = static_cast<int16_t>(plan_->cell);
+    bad.motions.push_back(again);  // starts at home, but motion 0 ended at the pre-grasp
+    const ValidationReport r = validate(oneObject(), bad);
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.motion, 1);
+    EXPECT_EQ(r.segment, 0);
+    EXPECT_NE(r.message.find("motion 0 ended"), std::string::npos) << r.message;
+  }
+}
+
+TEST_F(Validator, WrongFinalArrangementIsRejected) {
+  const Scene& s = test::scene();
+  Instance inst = oneObject();
+  // The goal is another cell; the plan puts the object back where it stood.
+  const int other = s.grid.index(6, s.grid.colOf(plan_->cell));
+  inst.objects[0] = objectAt(0, s.grid.center(plan_->cell), other);
+  const ValidationReport r = validate(inst, validPlan());
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.motion, -1);
+  EXPECT_NE(r.message.find("final arrangement"), std::string::npos) << r.message;
+}
+
+TEST_F(Validator, InconsistentMotionsAreRejected) {
+  const Scene& s = test::scene();
+  {  // Claims to place at another cell while the tool releases at the plan's cell.
+    Solution bad = validPlan();
+    bad.motions[0].to = static_cast<int16_t>(s.grid.index(6, 0));
+    const ValidationReport r = validate(oneObject(), bad);
+    EXPECT_FALSE(r.valid);
+    EXPECT_EQ(r.motion, 0);
+    EXPECT_NE(r.message.find("away from cell"), std::string::npos) << r.message;
+  }
+  {  // Never holds the object.
+    Solution bad = validPlan();
+    for (auto& seg : bad.motions[0].segments) seg.holding = false;
+    const ValidationReport r = validate(oneObject(), bad);
+    EXPECT_FALSE(r.valid);
+    EXPECT_NE(r.message.find("never grasped"), std::string::npos) << r.message;
+  }
+  {  // Wrong `from`.
+    Solution bad = validPlan();
+    bad.motions[0].from = static_cast<int16_t>(plan_->cell);
+    EXPECT_FALSE(validate(oneObject(), bad).valid);
+  }
+  {  // An object index that does not exist.
+    Solution bad = validPlan();
+    bad.motions[0].object = 3;
+    EXPECT_FALSE(validate(oneObject(), bad).valid);
+  }
+}
+
+TEST_F(Validator, HeldObjectIsCheckedAgainstTheShelf) {
+  // Carrying the object down into the support: the transfer holds it while the tool goes
+  // 5 cm lower than the grasp (the held cylinder enters the shelf's support box).
+  const Scene& s = test::scene();
+  GraspGenerator gen(*world_);
+  Eigen::Isometry3d low = gen.toolTarget(s.grid.center(plan_->cell), plan_->grasp.yaw, 0.0);
+  low.translation().z() -= 0.05;
+  std::mt19937_64 rng(3);
+  JointVector q_low;
+  ASSERT_TRUE(world_->kinematics().solve(low, plan_->grasp.q_grasp, rng, q_low));
+  // Without the object the arm alone stays clear there.
+  world_->setConfiguration(q_low);
+  ASSERT_TRUE(world_->robotValid(0.0));
+  Solution bad = validPlan();
+  bad.motions[0].segments[2].waypoints = {plan_->grasp.q_grasp, q_low, plan_->grasp.q_pregrasp};
+  const ValidationReport r = validate(oneObject(), bad);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.motion, 0);
+  EXPECT_EQ(r.segment, 2);
+  EXPECT_NE(r.message.find("held object"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("support"), std::string::npos) << r.message;
+}
