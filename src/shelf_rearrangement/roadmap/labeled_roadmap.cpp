@@ -1,0 +1,468 @@
+#include "shelf_rearrangement/roadmap/labeled_roadmap.h"
+
+#include "shelf_rearrangement/roadmap/roadmap_planner.h"  // OMPL GNAT, with its missing include
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "shelf_rearrangement/roadmap/parallel.h"
+
+namespace shelf {
+namespace {
+
+constexpr char kMagic[8] = {'S', 'H', 'R', 'M', 'A', 'P', '\0', '\1'};
+constexpr uint32_t kFormatVersion = 1;
+constexpr int kSampleAttempts = 200;
+
+uint64_t fnv1a(const void* data, std::size_t n, uint64_t h = 1469598103934665603ull) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::mt19937_64 rngFor(unsigned seed, uint64_t stream, uint64_t index) {
+  std::seed_seq seq{static_cast<uint64_t>(seed), stream, index};
+  return std::mt19937_64(seq);
+}
+
+// Samples one node: with the tool in the shelf above the objects (biased) or uniform in the
+// joint limits; valid against robot and shelf. False when no valid sample was found.
+bool sampleNode(CollisionWorld& world, GraspGenerator& grasps, bool biased, std::mt19937_64& rng, JointVector& q) {
+  const Scene& s = world.scene();
+  const RobotModel& robot = world.kinematics().robot();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int attempt = 0; attempt < kSampleAttempts; ++attempt) {
+    if (biased) {
+      const Eigen::Vector3d p = s.roadmap.biased_region_min +
+                                (s.roadmap.biased_region_max - s.roadmap.biased_region_min)
+                                    .cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
+      const double yaw = s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()];
+      Eigen::Isometry3d target = grasps.toolTarget(p.head<2>(), yaw, 0.0);
+      target.translation() = p;
+      if (!world.kinematics().solve(target, uniformConfiguration(robot, rng), rng, q, 0)) continue;
+    } else {
+      q = uniformConfiguration(robot, rng);
+    }
+    world.setConfiguration(q);
+    if (world.robotValid(s.safety_margin)) return true;
+  }
+  return false;
+}
+
+struct EdgeLabel {
+  bool valid = false;
+  bool holdable = true;
+  CellMask transit, transfer;
+};
+
+EdgeLabel labelEdge(CollisionWorld& world, const HeldObject& held, const JointVector& a, const JointVector& b) {
+  const Scene& s = world.scene();
+  EdgeLabel label;
+  // A coarse pass at the edge step rejects most invalid edges cheaply.
+  const int coarse = interpolationSegments(a, b, s.roadmap.edge_step);
+  for (int i = 1; i < coarse; ++i) {
+    world.setConfiguration(a + (b - a) * (static_cast<double>(i) / coarse));
+    if (!world.robotValid(s.safety_margin)) return label;
+  }
+  const int n = interpolationSegments(a, b, s.roadmap.label_step);
+  for (int i = 0; i <= n; ++i) {
+    world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), &held);
+    if (!world.robotValid(s.safety_margin)) return label;
+    const CellMask arm = world.armCells(s.safety_margin);
+    label.transit |= arm;
+    label.transfer |= arm | world.heldCells(s.safety_margin);
+    if (label.holdable && !world.heldValid(s.safety_margin)) label.holdable = false;
+  }
+  label.valid = true;
+  return label;
+}
+
+// --- binary cache ---
+
+class Writer {
+ public:
+  template <class T>
+  void pod(const T& v) {
+    const auto* p = reinterpret_cast<const char*>(&v);
+    buf_.insert(buf_.end(), p, p + sizeof(T));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    pod<uint64_t>(v.size());
+    const auto* p = reinterpret_cast<const char*>(v.data());
+    buf_.insert(buf_.end(), p, p + v.size() * sizeof(T));
+  }
+  void mask(const CellMask& m) {
+    for (std::size_t w = 0; w < kMaxCells / 64; ++w) {
+      uint64_t word = 0;
+      for (int b = 0; b < 64; ++b) word |= static_cast<uint64_t>(m[w * 64 + b]) << b;
+      pod(word);
+    }
+  }
+  void joints(const JointVector& q) {
+    pod<uint32_t>(q.size());
+    for (int i = 0; i < q.size(); ++i) pod(q[i]);
+  }
+  void text(const std::string& s) {
+    pod<uint64_t>(s.size());
+    buf_.insert(buf_.end(), s.begin(), s.end());
+  }
+  const std::vector<char>& data() const { return buf_; }
+
+ private:
+  std::vector<char> buf_;
+};
+
+class Reader {
+ public:
+  Reader(const char* p, std::size_t n) : p_(p), end_(p + n) {}
+  template <class T>
+  T pod() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, p_, sizeof(T));
+    p_ += sizeof(T);
+    return v;
+  }
+  template <class T>
+  std::vector<T> vec() {
+    const uint64_t n = pod<uint64_t>();
+    if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T)) throw std::runtime_error("truncated");
+    std::vector<T> v(n);
+    std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
+    p_ += n * sizeof(T);
+    return v;
+  }
+  CellMask mask() {
+    CellMask m;
+    for (std::size_t w = 0; w < kMaxCells / 64; ++w) {
+      const uint64_t word = pod<uint64_t>();
+      for (int b = 0; b < 64; ++b)
+        if (word >> b & 1u) m.set(w * 64 + b);
+    }
+    return m;
+  }
+  JointVector joints() {
+    const uint32_t n = pod<uint32_t>();
+    if (n > kMaxDof) throw std::runtime_error("bad joint vector");
+    JointVector q(n);
+    for (uint32_t i = 0; i < n; ++i) q[i] = pod<double>();
+    return q;
+  }
+  std::string text() {
+    const uint64_t n = pod<uint64_t>();
+    need(n);
+    std::string s(p_, p_ + n);
+    p_ += n;
+    return s;
+  }
+  bool atEnd() const { return p_ == end_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (static_cast<std::size_t>(end_ - p_) < n) throw std::runtime_error("truncated");
+  }
+  const char* p_;
+  const char* end_;
+};
+
+}  // namespace
+
+uint64_t sourceHash(const Scene& scene) {
+  const std::string f = scene.fingerprint();
+  return fnv1a(f.data(), f.size());
+}
+
+std::string defaultCachePath(const Scene& scene) { return scene.roadmap.cache_dir + "/roadmap.bin"; }
+
+LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot, int threads,
+                            const Progress::Sink& progress) {
+  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::unique_ptr<CollisionWorld>> worlds;
+  std::vector<std::unique_ptr<GraspGenerator>> generators;
+  for (int t = 0; t < threads; ++t) {
+    worlds.push_back(std::make_unique<CollisionWorld>(scene, robot));
+    generators.push_back(std::make_unique<GraspGenerator>(*worlds.back()));
+  }
+  LabeledRoadmap rm;
+  rm.dof = robot->dof();
+  const unsigned seed = scene.roadmap.seed;
+
+  // 1. Grasps of every cell.
+  rm.cell_grasps.resize(scene.grid.size());
+  {
+    Progress bar("grasps", scene.grid.size(), progress);
+    parallelFor(scene.grid.size(), threads, [&](int t, int c) {
+      rm.cell_grasps[c] = generators[t]->generate(scene.grid.center(c), seed * 7919u + c);
+      bar.tick();
+    });
+    bar.finish();
+  }
+
+  // 2. Nodes: home, pre-grasps, biased and uniform samples.
+  std::vector<JointVector> nodes{robot->home()};
+  rm.pregrasp_node.resize(scene.grid.size());
+  for (int c = 0; c < scene.grid.size(); ++c)
+    for (const Grasp& g : rm.cell_grasps[c].grasps) {
+      rm.pregrasp_node[c].push_back(scene.roadmap.include_pregrasps ? static_cast<int>(nodes.size()) : -1);
+      if (scene.roadmap.include_pregrasps) nodes.push_back(g.q_pregrasp);
+    }
+  const int samples = scene.roadmap.nodes;
+  const int biased = static_cast<int>(std::lround(samples * scene.roadmap.biased_fraction));
+  std::vector<JointVector> sampled(samples);
+  std::vector<uint8_t> ok(samples, 0);
+  {
+    Progress bar("nodes", samples, progress);
+    parallelFor(samples, threads, [&](int t, int i) {
+      std::mt19937_64 rng = rngFor(seed, 1, i);
+      ok[i] = sampleNode(*worlds[t], *generators[t], i < biased, rng, sampled[i]);
+      bar.tick();
+    });
+    bar.finish();
+  }
+  for (int i = 0; i < samples; ++i)
+    if (ok[i]) nodes.push_back(sampled[i]);
+  const int n = static_cast<int>(nodes.size());
+  rm.configs.resize(static_cast<std::size_t>(n) * rm.dof);
+  for (int v = 0; v < n; ++v)
+    for (int j = 0; j < rm.dof; ++j) rm.configs[static_cast<std::size_t>(v) * rm.dof + j] = nodes[v][j];
+
+  // 3. k nearest neighbours (OMPL's GNAT), k = k_scale * e * (1 + 1/d) * ln n.
+  const int k = std::min(n - 1, static_cast<int>(std::floor(scene.roadmap.k_scale * M_E * (1.0 + 1.0 / rm.dof) *
+                                                            std::log(static_cast<double>(n)))));
+  ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
+  nn.setDistanceFunction([&](const int& a, const int& b) { return (rm.node(a) - rm.node(b)).norm(); });
+  std::vector<int> all(n);
+  for (int v = 0; v < n; ++v) all[v] = v;
+  nn.add(all);
+  std::vector<std::pair<int, int>> candidates;
+  std::vector<int> near;
+  for (int v = 0; v < n; ++v) {
+    nn.nearestK(v, k + 1, near);
+    for (int u : near)
+      if (u != v) candidates.emplace_back(std::min(u, v), std::max(u, v));
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+
+  // 4. Check and label every edge.
+  const HeldObject held = HeldObject::standard(scene);
+  std::vector<EdgeLabel> labels(candidates.size());
+  {
+    Progress bar("edges", static_cast<long>(candidates.size()), progress);
+    parallelFor(static_cast<int>(candidates.size()), threads, [&](int t, int e) {
+      labels[e] = labelEdge(*worlds[t], held, nodes[candidates[e].first], nodes[candidates[e].second]);
+      bar.tick();
+    });
+    bar.finish();
+  }
+
+  // 5. CSR adjacency of the valid edges.
+  std::vector<int> degree(n, 0);
+  for (std::size_t e = 0; e < candidates.size(); ++e) {
+    if (!labels[e].valid) continue;
+    rm.edges.push_back(candidates[e]);
+    rm.transit.push_back(labels[e].transit);
+    rm.transfer.push_back(labels[e].transfer);
+    rm.holdable.push_back(labels[e].holdable);
+    rm.edge_length.push_back(
+        static_cast<float>((nodes[candidates[e].first] - nodes[candidates[e].second]).norm()));
+    ++degree[candidates[e].first];
+    ++degree[candidates[e].second];
+  }
+  rm.offsets.assign(n + 1, 0);
+  for (int v = 0; v < n; ++v) rm.offsets[v + 1] = rm.offsets[v] + degree[v];
+  rm.targets.resize(rm.offsets[n]);
+  rm.edge_of.resize(rm.offsets[n]);
+  std::vector<int> fill(rm.offsets.begin(), rm.offsets.end() - 1);
+  for (int e = 0; e < rm.edgeCount(); ++e) {
+    const auto [a, b] = rm.edges[e];
+    rm.targets[fill[a]] = b;
+    rm.edge_of[fill[a]++] = e;
+    rm.targets[fill[b]] = a;
+    rm.edge_of[fill[b]++] = e;
+  }
+  rm.home_node = 0;
+  return rm;
+}
+
+void saveRoadmap(const LabeledRoadmap& rm, uint64_t source_hash, const std::string& path) {
+  Writer w;
+  w.pod<int32_t>(rm.dof);
+  w.vec(rm.configs);
+  w.vec(rm.offsets);
+  w.vec(rm.targets);
+  w.vec(rm.edge_of);
+  w.vec(rm.edge_length);
+  w.vec(rm.holdable);
+  w.vec(rm.edges);
+  for (int e = 0; e < rm.edgeCount(); ++e) {
+    w.mask(rm.transit[e]);
+    w.mask(rm.transfer[e]);
+  }
+  w.pod<int32_t>(rm.home_node);
+  w.pod<uint64_t>(rm.cell_grasps.size());
+  for (std::size_t c = 0; c < rm.cell_grasps.size(); ++c) {
+    const PositionGrasps& p = rm.cell_grasps[c];
+    w.pod(p.xy.x());
+    w.pod(p.xy.y());
+    w.pod<int32_t>(p.cell);
+    w.mask(p.footprint);
+    w.text(p.failure);
+    w.pod<uint64_t>(p.grasps.size());
+    for (const Grasp& g : p.grasps) {
+      w.pod(g.yaw);
+      w.joints(g.q_grasp);
+      w.joints(g.q_pregrasp);
+      w.mask(g.grasp_cells);
+      w.mask(g.pregrasp_cells);
+      w.mask(g.approach_cells);
+      w.mask(g.holding_cells);
+    }
+    w.vec(rm.pregrasp_node[c]);
+  }
+  const std::vector<char>& payload = w.data();
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write roadmap cache " + tmp);
+    out.write(kMagic, sizeof kMagic);
+    const uint32_t version = kFormatVersion;
+    const uint64_t size = payload.size(), checksum = fnv1a(payload.data(), payload.size());
+    out.write(reinterpret_cast<const char*>(&version), sizeof version);
+    out.write(reinterpret_cast<const char*>(&source_hash), sizeof source_hash);
+    out.write(reinterpret_cast<const char*>(&size), sizeof size);
+    out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    if (!out) throw std::runtime_error("writing roadmap cache " + tmp + " failed");
+  }
+  std::filesystem::rename(tmp, path);  // atomic: a reader never sees half a file
+}
+
+bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = "no cache file at " + path;
+    return false;
+  }
+  char magic[8];
+  uint32_t version = 0;
+  uint64_t hash = 0, size = 0, checksum = 0;
+  in.read(magic, sizeof magic);
+  in.read(reinterpret_cast<char*>(&version), sizeof version);
+  in.read(reinterpret_cast<char*>(&hash), sizeof hash);
+  in.read(reinterpret_cast<char*>(&size), sizeof size);
+  in.read(reinterpret_cast<char*>(&checksum), sizeof checksum);
+  if (!in || std::memcmp(magic, kMagic, sizeof magic) != 0) {
+    why = path + " is not a roadmap cache";
+    return false;
+  }
+  if (version != kFormatVersion) {
+    why = path + " has format version " + std::to_string(version) + ", expected " + std::to_string(kFormatVersion);
+    return false;
+  }
+  if (hash != source_hash) {
+    why = path + " was built from another scene, robot or parameters (stale)";
+    return false;
+  }
+  std::vector<char> payload(size);
+  in.read(payload.data(), static_cast<std::streamsize>(size));
+  if (static_cast<uint64_t>(in.gcount()) != size || in.peek() != EOF) {
+    why = path + " is truncated or has trailing bytes";
+    return false;
+  }
+  if (fnv1a(payload.data(), payload.size()) != checksum) {
+    why = path + " is damaged (checksum mismatch)";
+    return false;
+  }
+  try {
+    Reader r(payload.data(), payload.size());
+    LabeledRoadmap rm;
+    rm.dof = r.pod<int32_t>();
+    if (rm.dof != dof) throw std::runtime_error("dof mismatch");
+    rm.configs = r.vec<double>();
+    rm.offsets = r.vec<int>();
+    rm.targets = r.vec<int>();
+    rm.edge_of = r.vec<int>();
+    rm.edge_length = r.vec<float>();
+    rm.holdable = r.vec<uint8_t>();
+    rm.edges = r.vec<std::pair<int, int>>();
+    rm.transit.resize(rm.edges.size());
+    rm.transfer.resize(rm.edges.size());
+    for (std::size_t e = 0; e < rm.edges.size(); ++e) {
+      rm.transit[e] = r.mask();
+      rm.transfer[e] = r.mask();
+    }
+    rm.home_node = r.pod<int32_t>();
+    const uint64_t cells = r.pod<uint64_t>();
+    rm.cell_grasps.resize(cells);
+    rm.pregrasp_node.resize(cells);
+    for (uint64_t c = 0; c < cells; ++c) {
+      PositionGrasps& p = rm.cell_grasps[c];
+      p.xy.x() = r.pod<double>();
+      p.xy.y() = r.pod<double>();
+      p.cell = r.pod<int32_t>();
+      p.footprint = r.mask();
+      p.failure = r.text();
+      const uint64_t count = r.pod<uint64_t>();
+      for (uint64_t i = 0; i < count; ++i) {
+        Grasp g;
+        g.yaw = r.pod<double>();
+        g.q_grasp = r.joints();
+        g.q_pregrasp = r.joints();
+        g.grasp_cells = r.mask();
+        g.pregrasp_cells = r.mask();
+        g.approach_cells = r.mask();
+        g.holding_cells = r.mask();
+        p.grasps.push_back(g);
+      }
+      rm.pregrasp_node[c] = r.vec<int>();
+    }
+    const int n = rm.nodeCount();
+    if (!r.atEnd() || n <= 0 || rm.configs.size() != static_cast<std::size_t>(n) * dof ||
+        rm.targets.size() != rm.edge_of.size() || rm.offsets.back() != static_cast<int>(rm.targets.size()))
+      throw std::runtime_error("inconsistent sizes");
+    for (int t : rm.targets)
+      if (t < 0 || t >= n) throw std::runtime_error("edge to a missing node");
+    out = std::move(rm);
+    return true;
+  } catch (const std::exception& e) {
+    why = path + " is damaged (" + e.what() + ")";
+    return false;
+  }
+}
+
+LabeledRoadmap loadOrBuildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                  const std::string& cache_path, bool force_rebuild, int threads,
+                                  const Progress::Sink& progress, RoadmapBuildInfo& info) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const uint64_t hash = sourceHash(scene);
+  info.cache_path = cache_path;
+  LabeledRoadmap rm;
+  if (!force_rebuild && loadRoadmap(cache_path, hash, robot->dof(), rm, info.cache_note)) {
+    info.loaded_from_cache = true;
+  } else {
+    if (force_rebuild) info.cache_note = "rebuild requested";
+    if (progress) progress("warning: building the roadmap: " + info.cache_note + "\n");
+    rm = buildRoadmap(scene, robot, threads, progress);
+    try {
+      saveRoadmap(rm, hash, cache_path);
+    } catch (const std::exception& e) {
+      if (progress) progress(std::string("warning: roadmap not cached: ") + e.what() + "\n");
+    }
+  }
+  info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rm;
+}
+
+}  // namespace shelf

@@ -1,0 +1,65 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shelf_rearrangement/grasps/grasp_set.h"
+#include "shelf_rearrangement/scene/progress.h"
+
+namespace shelf {
+
+// The paper's labeled roadmap (section IV-C), built once offline. Nodes are configurations
+// valid against robot and shelf: the home configuration, the pre-grasps of every cell's grasps,
+// samples with the tool in the shelf above the objects, and uniform samples. Edges join k
+// nearest neighbours and are valid against robot and shelf at the label step. Each edge carries
+// as bitsets over the grid cells:
+//   transit  - cells whose standing object the arm's sweep touches,
+//   transfer - the same plus the cells the held object touches,
+// and whether the held object can pass at all. Adjacency is CSR: the neighbours of node v are
+// targets[offsets[v] .. offsets[v+1]), with the undirected edge index in edge_of.
+struct LabeledRoadmap {
+  int dof = 0;
+  std::vector<double> configs;  // node-major, dof values per node
+  std::vector<int> offsets, targets, edge_of;
+  std::vector<float> edge_length;  // joint-space Euclidean, per undirected edge
+  std::vector<CellMask> transit, transfer;
+  std::vector<uint8_t> holdable;  // per edge: the held object touches neither shelf nor arm
+  std::vector<std::pair<int, int>> edges;  // endpoints per undirected edge
+  std::vector<PositionGrasps> cell_grasps;  // per grid cell (its pre-grasps are nodes)
+  std::vector<std::vector<int>> pregrasp_node;  // [cell][grasp] -> node
+  int home_node = 0;
+
+  int nodeCount() const { return static_cast<int>(offsets.size()) - 1; }
+  int edgeCount() const { return static_cast<int>(edges.size()); }
+  Eigen::Map<const Eigen::VectorXd> node(int v) const {
+    return Eigen::Map<const Eigen::VectorXd>(configs.data() + static_cast<std::size_t>(v) * dof, dof);
+  }
+  JointVector nodeConfig(int v) const { return JointVector(node(v)); }
+};
+
+struct RoadmapBuildInfo {
+  double seconds = 0.0;
+  bool loaded_from_cache = false;
+  std::string cache_path;
+  std::string cache_note;  // why the cache was not used, if it was not
+};
+
+// Builds the roadmap on `threads` threads (0: all cores), one CollisionWorld per thread.
+// Deterministic for a given scene (roadmap.seed), whatever the thread count.
+LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot, int threads,
+                            const Progress::Sink& progress);
+
+// The cache file: a format version, a hash of everything the roadmap was built from
+// (Scene::fingerprint, which includes the URDF text) and a checksum of the payload.
+std::string defaultCachePath(const Scene& scene);
+void saveRoadmap(const LabeledRoadmap& roadmap, uint64_t source_hash, const std::string& path);
+// Returns false (with the reason) when the file is missing, truncated, damaged or stale.
+bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why);
+uint64_t sourceHash(const Scene& scene);
+
+// Load when the cache matches, otherwise build (warning through `progress` why) and save.
+LabeledRoadmap loadOrBuildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                  const std::string& cache_path, bool force_rebuild, int threads,
+                                  const Progress::Sink& progress, RoadmapBuildInfo& info);
+
+}  // namespace shelf

@@ -1,0 +1,196 @@
+#include "shelf_rearrangement/roadmap/roadmap_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shelf {
+namespace {
+constexpr int kMaxConnections = 4;       // roadmap nodes kept per joined configuration
+constexpr double kDirectTryDistance = 0.6;  // rad: try the straight motion first when this close
+constexpr int kDeadlinePollMask = 255;
+}  // namespace
+
+RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world)
+    : roadmap_(roadmap), world_(world), held_(HeldObject::standard(world.scene())) {
+  const int n = roadmap_.nodeCount();
+  nn_.setDistanceFunction([this](const int& a, const int& b) {
+    const auto qa = a < 0 ? Eigen::Map<const Eigen::VectorXd>(probe_.data(), probe_.size()) : roadmap_.node(a);
+    const auto qb = b < 0 ? Eigen::Map<const Eigen::VectorXd>(probe_.data(), probe_.size()) : roadmap_.node(b);
+    return (qa - qb).norm();
+  });
+  std::vector<int> all(n);
+  for (int v = 0; v < n; ++v) all[v] = v;
+  nn_.add(all);
+  g_.assign(n + 1, 0.0);
+  sink_cost_.assign(n + 1, 0.0);
+  parent_.assign(n + 1, -1);
+  parent_edge_.assign(n + 1, -1);
+  seen_.assign(n + 1, 0);
+  closed_.assign(n + 1, 0);
+  sink_of_.assign(n + 1, 0);
+  edge_checked_.assign(roadmap_.edgeCount(), 0);
+  edge_ok_.assign(roadmap_.edgeCount(), 0);
+  heap_.reserve(4 * static_cast<std::size_t>(roadmap_.targets.size()) + 16);
+}
+
+bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
+                                  bool holding, bool check_robot) {
+  const Scene& s = world_.scene();
+  const int n = interpolationSegments(a, b, s.roadmap.label_step);
+  for (int i = 0; i <= n; ++i) {
+    world_.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), holding ? &held_ : nullptr);
+    ++counters_.collision_checks;
+    if (check_robot && !world_.robotValid(s.safety_margin)) return false;
+    if (holding && !world_.heldValid(s.safety_margin)) return false;
+    if (!world_.clearOfObjects(objects.xy, objects.count, s.safety_margin)) return false;
+  }
+  return true;
+}
+
+void RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, bool holding,
+                             std::vector<std::pair<int, double>>& out) {
+  out.clear();
+  probe_ = q;
+  nn_.nearestK(-1, world_.scene().motion.connect_neighbours, near_);
+  for (int u : near_) {
+    const JointVector qu = roadmap_.nodeConfig(u);
+    const double d = (qu - q).norm();
+    if (d < 1e-9) {  // q is this node
+      out.assign(1, {u, 0.0});
+      return;
+    }
+    if (static_cast<int>(out.size()) < kMaxConnections && segmentValid(q, qu, objects, holding, true))
+      out.emplace_back(u, d);
+  }
+}
+
+bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, MotionMode mode) {
+  if (edge_checked_[e] == query_id_) return edge_ok_[e];
+  const auto [a, b] = roadmap_.edges[e];
+  const bool holding = mode == MotionMode::Transfer;
+  const bool ok = (!holding || roadmap_.holdable[e]) &&
+                  segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, false);
+  edge_checked_[e] = query_id_;
+  edge_ok_[e] = ok;
+  return ok;
+}
+
+bool RoadmapPlanner::edgeUsable(int e, const SceneObjects& objects, MotionMode mode) {
+  if (!labeled_) return edgeExactlyValid(e, objects, mode);
+  if (edge_checked_[e] == query_id_ && !edge_ok_[e]) return false;  // failed the exact check
+  if (mode == MotionMode::Transit) return !intersects(roadmap_.transit[e], objects.occupied);
+  return roadmap_.holdable[e] && !intersects(roadmap_.transfer[e], objects.occupied);
+}
+
+bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
+                           const std::vector<std::pair<int, double>>& sinks, const JointVector& goal,
+                           const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
+                           std::vector<int>& nodes, std::vector<int>& edges) {
+  ++counters_.queries;
+  ++search_id_;
+  const int n = roadmap_.nodeCount();  // index n is the goal configuration itself
+  const auto heuristic = [&](int v) {
+    return v == n ? 0.0 : (roadmap_.node(v) - Eigen::Map<const Eigen::VectorXd>(goal.data(), goal.size())).norm();
+  };
+  const auto greater = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a.first > b.first; };
+  heap_.clear();
+  for (const auto& [v, cost] : sinks) {
+    sink_of_[v] = search_id_;
+    sink_cost_[v] = cost;
+  }
+  for (const auto& [v, cost] : sources) {
+    if (seen_[v] == search_id_ && g_[v] <= cost) continue;
+    seen_[v] = search_id_;
+    g_[v] = cost;
+    parent_[v] = -1;
+    parent_edge_[v] = -1;
+    heap_.emplace_back(cost + heuristic(v), v);
+    std::push_heap(heap_.begin(), heap_.end(), greater);
+  }
+  long pops = 0;
+  while (!heap_.empty()) {
+    if ((++pops & kDeadlinePollMask) == 0 && deadline.expired()) return false;
+    std::pop_heap(heap_.begin(), heap_.end(), greater);
+    const int v = heap_.back().second;
+    heap_.pop_back();
+    if (closed_[v] == search_id_) continue;
+    closed_[v] = search_id_;
+    if (v == n) {
+      nodes.clear();
+      edges.clear();
+      for (int u = parent_[n]; u >= 0; u = parent_[u]) {
+        nodes.push_back(u);
+        edges.push_back(parent_edge_[u]);
+      }
+      std::reverse(nodes.begin(), nodes.end());
+      std::reverse(edges.begin(), edges.end());  // edges[i] joins nodes[i-1] and nodes[i]; edges[0] = -1
+      return true;
+    }
+    auto relax = [&](int u, double ng, int edge) {
+      if (closed_[u] == search_id_ || (seen_[u] == search_id_ && g_[u] <= ng)) return;
+      seen_[u] = search_id_;
+      g_[u] = ng;
+      parent_[u] = v;
+      parent_edge_[u] = edge;
+      heap_.emplace_back(ng + heuristic(u), u);
+      std::push_heap(heap_.begin(), heap_.end(), greater);
+    };
+    if (sink_of_[v] == search_id_) relax(n, g_[v] + sink_cost_[v], -1);
+    for (int h = roadmap_.offsets[v]; h < roadmap_.offsets[v + 1]; ++h) {
+      const int u = roadmap_.targets[h], e = roadmap_.edge_of[h];
+      if (closed_[u] == search_id_) continue;
+      if (!edgeUsable(e, objects, mode)) continue;
+      relax(u, g_[v] + roadmap_.edge_length[e], e);
+    }
+  }
+  return false;
+}
+
+bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const SceneObjects& objects,
+                           MotionMode mode, const Deadline& deadline, std::vector<JointVector>& path) {
+  ++query_id_;
+  const bool holding = mode == MotionMode::Transfer;
+  path.clear();
+  if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance && segmentValid(from, to, objects, holding, true)) {
+    path = {from, to};
+    return true;
+  }
+  connect(from, objects, holding, sources_);
+  if (sources_.empty()) return false;
+  connect(to, objects, holding, sinks_);
+  if (sinks_.empty()) return false;
+  const int repairs = world_.scene().motion.max_lazy_repairs;
+  for (int attempt = 0; attempt <= repairs; ++attempt) {
+    if (deadline.expired()) return false;
+    if (!astar(sources_, sinks_, to, objects, mode, deadline, path_nodes_, path_edges_)) return false;
+    bool clean = true;
+    if (labeled_)
+      for (int e : path_edges_)
+        if (e >= 0 && !edgeExactlyValid(e, objects, mode)) {
+          clean = false;
+          ++counters_.lazy_repairs;
+        }
+    if (!clean) continue;
+    path.push_back(from);
+    for (int v : path_nodes_) {
+      const JointVector q = roadmap_.nodeConfig(v);
+      if ((q - path.back()).norm() > 1e-12) path.push_back(q);
+    }
+    if ((to - path.back()).norm() > 1e-12) path.push_back(to);
+    return true;
+  }
+  return false;
+}
+
+void RoadmapPlanner::shortcut(std::vector<JointVector>& path, const SceneObjects& objects, bool holding,
+                              int iterations, std::mt19937_64& rng) {
+  for (int it = 0; it < iterations && path.size() > 2; ++it) {
+    const int n = static_cast<int>(path.size());
+    int i = static_cast<int>(rng() % n), j = static_cast<int>(rng() % n);
+    if (i > j) std::swap(i, j);
+    if (j - i < 2) continue;
+    if (segmentValid(path[i], path[j], objects, holding, true)) path.erase(path.begin() + i + 1, path.begin() + j);
+  }
+}
+
+}  // namespace shelf
