@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <optional>
+#include <sstream>
+#include <random>
 
 #include "shelf_rearrangement/collision/collision_world.h"
 #include "shelf_rearrangement/grasps/grasp_set.h"
@@ -311,4 +315,92 @@ TEST_F(Validator, HeldObjectIsCheckedAgainstTheShelf) {
   EXPECT_EQ(r.segment, 2);
   EXPECT_NE(r.message.find("held object"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("support"), std::string::npos) << r.message;
+}
+
+namespace {
+
+// 1000 configurations (half uniform in the limits, half with the tool in the shelf above the
+// objects), the 12 goal objects, CollisionWorld's and the validator's verdicts on each.
+struct Agreement {
+  int n = 0, cw_contact = 0, cw_clear = 0;
+  std::vector<std::string> contact_missed;    // CollisionWorld: contact at margin 0; validator: none
+  std::vector<std::string> margin_violated;   // CollisionWorld: safety margin clear; validator: penetration
+  int clear_1mm_but_penetrating = 0;
+};
+
+const Agreement& agreement() {
+  static const Agreement a = [] {
+    Agreement r;
+    const Scene& s = test::scene();
+    const auto robot = test::robot();
+    CollisionWorld world(s, robot);
+    GraspGenerator gen(world);
+    IndependentCollisionCheck check(s, robot, 12);
+    std::vector<Eigen::Vector2d> objects;
+    for (int k = 0; k < 12; ++k) {
+      objects.push_back(s.grid.center(s.goal_cells[k]));
+      check.setObject(k, objects.back());
+    }
+    r.n = std::getenv("SHELF_AGREEMENT_SAMPLES") ? std::atoi(std::getenv("SHELF_AGREEMENT_SAMPLES")) : 1000;
+    std::mt19937_64 rng(99);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<JointVector> configs;
+    while (static_cast<int>(configs.size()) < r.n / 2) configs.push_back(uniformConfiguration(*robot, rng));
+    for (int tries = 0; static_cast<int>(configs.size()) < r.n && tries < 20 * r.n; ++tries) {
+      const Eigen::Vector3d p = s.roadmap.biased_region_min.array() +
+                                (s.roadmap.biased_region_max - s.roadmap.biased_region_min).array() *
+                                    Eigen::Array3d(u(rng), u(rng), u(rng));
+      Eigen::Isometry3d t =
+          gen.toolTarget(p.head<2>(), s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()], 0.0);
+      t.translation() = p;
+      JointVector q;
+      if (world.kinematics().solve(t, uniformConfiguration(*robot, rng), rng, q, 5)) configs.push_back(q);
+    }
+    r.n = static_cast<int>(configs.size());
+    for (const JointVector& q : configs) {
+      world.setConfiguration(q);
+      const std::string hit = check.collision(q);
+      std::ostringstream where;
+      where.precision(17);
+      where << " at q = [" << q.transpose() << "]";
+      if (!world.valid(objects.data(), 12, 0.0)) {
+        ++r.cw_contact;
+        if (hit.empty()) r.contact_missed.push_back("validator finds no penetration" + where.str());
+      }
+      if (world.valid(objects.data(), 12, s.safety_margin)) {
+        ++r.cw_clear;
+        if (!hit.empty()) r.margin_violated.push_back(hit + where.str());
+      }
+      if (world.valid(objects.data(), 12, 0.001) && !hit.empty()) ++r.clear_1mm_but_penetrating;
+    }
+    return r;
+  }();
+  return a;
+}
+
+}  // namespace
+
+// The validator's own Bullet world (margin-free shapes, contactTest plus GJK/EPA penetration)
+// finds every contact CollisionWorld (GJK on shapes rounded by a 0.5 mm margin, which lie
+// inside the true ones) finds with no margin.
+TEST(IndependentCollisionCheck, FindsEveryContactCollisionWorldFinds) {
+  const Agreement& a = agreement();
+  ASSERT_EQ(a.n, 1000) << "set SHELF_AGREEMENT_SAMPLES only for exploration";
+  EXPECT_GT(a.cw_contact, a.n / 5);
+  EXPECT_TRUE(a.contact_missed.empty()) << a.contact_missed.size() << " missed, first: " << a.contact_missed.front();
+}
+
+// What should hold as well: a configuration CollisionWorld finds clear with the planner's
+// safety margin (2 mm) is free of penetration, so planner and validator never disagree.
+// It does not hold today: Bullet's btGjkPairDetector on the 0.5 mm-rounded shapes reports
+// distances over 2 mm for boxes that penetrate an object's cylinder (seed 99 has one: link_4_u
+// 0.25 mm into object 1, confirmed by btGjkEpaSolver2::Penetration and by sampling the box's
+// surface, 0.46 mm). Disabled until CollisionWorld's narrow phase is fixed; run it with
+// --gtest_also_run_disabled_tests.
+TEST(IndependentCollisionCheck, DISABLED_SafetyMarginClearMeansNoPenetration) {
+  const Agreement& a = agreement();
+  EXPECT_GT(a.cw_clear, a.n / 10);
+  EXPECT_TRUE(a.margin_violated.empty()) << a.margin_violated.size() << " violations, first: "
+                                         << a.margin_violated.front();
+  RecordProperty("collisionworld_1mm_clear_but_penetrating", a.clear_1mm_but_penetrating);
 }

@@ -1,5 +1,6 @@
 #include "shelf_rearrangement/task/solution_validator.h"
 
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <btBulletCollisionCommon.h>
 
 #include <cmath>
@@ -29,6 +30,8 @@ std::string fmt(double v, int precision = 4) {
   s << std::fixed << v;
   return s.str();
 }
+
+}  // namespace
 
 // A Bullet collision world of its own: the robot's link primitives, the shelf boxes, one
 // cylinder per object and the held cylinder. Shapes have no margin; only penetration counts.
@@ -105,15 +108,16 @@ class ReplayWorld {
     for (Entry& e : entries_) world_.removeCollisionObject(e.object.get());
   }
 
-  void placeObjects(const Scene& scene, const Instance& inst, const Arrangement& a, int except) {
-    for (int k = 0; k < static_cast<int>(object_entry_.size()); ++k) {
-      Entry& e = entries_[object_entry_[k]];
-      e.active = k != except;
-      const Eigen::Vector2d xy = positionOf(scene, inst, a, k);
-      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-      t.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene.objectCenterZ());
-      e.object->setWorldTransform(toBt(t));
-    }
+  int objects() const { return static_cast<int>(object_entry_.size()); }
+  void setObject(int k, const Eigen::Vector2d& xy, bool present) {
+    Entry& e = entries_[object_entry_.at(k)];
+    e.active = present;
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene_.objectCenterZ());
+    e.object->setWorldTransform(toBt(t));
+  }
+  void placeObjects(const Instance& inst, const Arrangement& a, int except) {
+    for (int k = 0; k < objects(); ++k) setObject(k, positionOf(scene_, inst, a, k), k != except);
   }
   void setHolding(bool holding) { entries_[held_entry_].active = holding; }
   Kinematics& kinematics() { return kin_; }
@@ -133,6 +137,24 @@ class ReplayWorld {
       world_.contactTest(e.object.get(), cb);
       if (cb.hit)
         return e.name + " penetrates " + entries_[cb.other].name + " by " + fmt(-cb.depth * 1000.0, 2) + " mm";
+      // Second opinion on every pair whose bounding boxes overlap: GJK/EPA's penetration query
+      // straight on the two margin-free shapes. contactTest's closest-point GJK misses some
+      // shallow penetrations (seen: 0.67 mm of a box into a cylinder); this query finds them.
+      const btBroadphaseProxy* pa = e.object->getBroadphaseHandle();
+      for (int j = 0; j < static_cast<int>(entries_.size()); ++j) {
+        if (!checked(i, j)) continue;
+        const Entry& f = entries_[j];
+        const btBroadphaseProxy* pb = f.object->getBroadphaseHandle();
+        if (!TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax)) continue;
+        btGjkEpaSolver2::sResults res;
+        const btTransform& ta = e.object->getWorldTransform();
+        const btTransform& tb = f.object->getWorldTransform();
+        if (btGjkEpaSolver2::Penetration(static_cast<const btConvexShape*>(e.shape.get()), ta,
+                                         static_cast<const btConvexShape*>(f.shape.get()), tb,
+                                         tb.getOrigin() - ta.getOrigin(), res) &&
+            res.distance < 0)
+          return e.name + " penetrates " + f.name + " by " + fmt(-res.distance * 1000.0, 2) + " mm";
+      }
     }
     return {};
   }
@@ -220,6 +242,18 @@ class ReplayWorld {
   std::vector<Eigen::Isometry3d> poses_;
 };
 
+IndependentCollisionCheck::IndependentCollisionCheck(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                                     int objects)
+    : world_(std::make_unique<ReplayWorld>(scene, std::move(robot), objects)) {}
+IndependentCollisionCheck::~IndependentCollisionCheck() = default;
+void IndependentCollisionCheck::setObject(int k, const Eigen::Vector2d& xy, bool present) {
+  world_->setObject(k, xy, present);
+}
+void IndependentCollisionCheck::setHolding(bool holding) { world_->setHolding(holding); }
+std::string IndependentCollisionCheck::collision(const JointVector& q) { return world_->collision(q); }
+
+namespace {
+
 std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" : "cell " + std::to_string(w); }
 
 }  // namespace
@@ -280,7 +314,7 @@ ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const Robo
       if (j != k && (positionOf(scene, instance, cur, j) - to_xy).norm() < 2.0 * scene.object_radius - 1e-9)
         return fail(m, -1, -1, mname + ": target cell " + std::to_string(mo.to) + " is occupied by object " +
                                    std::to_string(j));
-    world.placeObjects(scene, instance, cur, k);
+    world.placeObjects(instance, cur, k);
 
     bool grasped = false, released = false;
     for (int s = 0; s < static_cast<int>(mo.segments.size()); ++s) {

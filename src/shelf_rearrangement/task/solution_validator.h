@@ -29,6 +29,22 @@ struct ValidationReport {
 // ended, every segment where the last ended), that each object is grasped where it stands and
 // released at its target cell, and that the final arrangement is the instance's goal.
 // Every straight piece is replayed at scene.validator_step with interpolationSegments().
+// The validator's collision check of single configurations, for tests and diagnostics: `objects`
+// cylinder slots (all absent until set), the held object attached when holding.
+class ReplayWorld;
+class IndependentCollisionCheck {
+ public:
+  IndependentCollisionCheck(const Scene& scene, std::shared_ptr<const RobotModel> robot, int objects);
+  ~IndependentCollisionCheck();
+  void setObject(int index, const Eigen::Vector2d& xy, bool present = true);
+  void setHolding(bool holding);
+  // Empty when q is free of penetration, otherwise which shapes penetrate and by how much.
+  std::string collision(const JointVector& q);
+
+ private:
+  std::unique_ptr<ReplayWorld> world_;
+};
+
 ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                   const Instance& instance, const Solution& solution);
 
