@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -217,4 +218,54 @@ TEST(BadInput, RearrangeCheckExitsNonZeroNamingTheFile) {
   const RunResult ok = run("check --instance '" + good + "'");
   EXPECT_TRUE(ok.exited);
   EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+// ---- The files in test/data/bad_instances: each names what its error must mention ----
+
+namespace {
+
+std::vector<std::pair<std::string, std::string>> badInstanceFiles() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SHELF_TEST_DATA_DIR) + "/bad_instances")) {
+    if (e.path().extension() != ".yaml") continue;
+    std::ifstream in(e.path());
+    std::string first;
+    std::getline(in, first);
+    const std::string tag = "# expect: ";
+    out.emplace_back(e.path().string(), first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : std::string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(BadInput, EveryBadInstanceFileGetsOneClearError) {
+  const auto files = badInstanceFiles();
+  ASSERT_GE(files.size(), 10u);
+  for (const auto& [path, expect] : files) {
+    SCOPED_TRACE(path);
+    ASSERT_FALSE(expect.empty()) << "first line must be '# expect: ...'";
+    expectInputError([&] { loadInstance(path, test::scene()); }, {path, expect});
+  }
+}
+
+TEST(BadInput, RearrangeCheckRejectsEveryBadInstanceFile) {
+  for (const auto& [path, expect] : badInstanceFiles()) {
+    const RunResult r = run("check --instance '" + path + "'");
+    EXPECT_TRUE(r.exited) << path << ": killed by signal " << r.signal;
+    EXPECT_EQ(r.status, 1) << path << ": " << r.err;
+    EXPECT_NE(r.err.find(fileName(path)), std::string::npos) << path << ": stderr was: " << r.err;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << path << ": stderr was: " << r.err;
+    // One clear error: a single line, no stack trace or core dump message.
+    EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+  }
+}
+
+TEST(BadInput, BrokenUrdfFilesFromTestData) {
+  for (const std::string name : {"not_xml.urdf", "no_links.urdf"}) {
+    const std::string urdf = std::string(SHELF_TEST_DATA_DIR) + "/bad_urdf/" + name;
+    const std::string p = test::sceneVariant("data_" + name + ".yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
+    expectInputError([&] { loadSceneAndRobot(p); }, {urdf});
+  }
 }

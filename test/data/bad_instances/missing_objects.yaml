@@ -1,0 +1,3 @@
+# expect: objects
+things:
+  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}
