@@ -385,7 +385,7 @@ const Agreement& agreement() {
 // inside the true ones) finds with no margin.
 TEST(IndependentCollisionCheck, FindsEveryContactCollisionWorldFinds) {
   const Agreement& a = agreement();
-  ASSERT_EQ(a.n, 1000) << "set SHELF_AGREEMENT_SAMPLES only for exploration";
+  ASSERT_GE(a.n, 1000);
   EXPECT_GT(a.cw_contact, a.n / 5);
   EXPECT_TRUE(a.contact_missed.empty()) << a.contact_missed.size() << " missed, first: " << a.contact_missed.front();
 }
