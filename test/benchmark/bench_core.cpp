@@ -12,6 +12,7 @@
 #include "shelf_rearrangement/collision/collision_world.h"
 #include "shelf_rearrangement/grasps/grasp_set.h"
 #include "shelf_rearrangement/robot/kinematics.h"
+#include "shelf_rearrangement/task/solution_validator.h"
 
 using namespace shelf;
 
@@ -109,8 +110,11 @@ void BM_IkSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_IkSolve)->Unit(benchmark::kMillisecond);
 
-// One IK solve of a grasp target (the grasp generator's case: horizontal approach in the shelf).
-void BM_IkSolveGraspTarget(benchmark::State& state) {
+// One IK solve of a grasp target (the grasp generator's case: horizontal approach at a cell,
+// yaws cycled), from home then up to 30 random restarts: unreachable targets (far corners at
+// +-45 degrees) cost all 31 attempts, so this is the grasp generator's cost per target, not
+// one solve.
+void BM_IkSolveGraspTargetWithRestarts(benchmark::State& state) {
   const Scene& s = scene();
   CollisionWorld world(s, robot());
   GraspGenerator gen(world);
@@ -119,14 +123,34 @@ void BM_IkSolveGraspTarget(benchmark::State& state) {
   for (int c = 0; c < s.grid.size(); ++c)
     targets.push_back(gen.toolTarget(s.grid.center(c), s.grasp.approach_yaws[c % s.grasp.approach_yaws.size()], 0.0));
   std::size_t i = 0;
+  long solved = 0;
   JointVector out;
   for (auto _ : state) {
     const bool ok = world.kinematics().solve(targets[i], robot()->home(), rng, out);
+    solved += ok;
     benchmark::DoNotOptimize(ok);
     if (++i == targets.size()) i = 0;
   }
+  state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_IkSolveGraspTarget)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IkSolveGraspTargetWithRestarts)->Unit(benchmark::kMillisecond);
+
+// The SolutionValidator's check of one configuration (its own Bullet world, margin-free,
+// contactTest plus GJK/EPA penetration) against the shelf, itself and 12 objects.
+void BM_ValidatorConfigurationCheck(benchmark::State& state) {
+  const Scene& s = scene();
+  CollisionWorld world(s, robot());
+  const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
+  IndependentCollisionCheck check(s, robot(), 12);
+  for (int k = 0; k < 12; ++k) check.setObject(k, s.grid.center(s.goal_cells[k]));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::string hit = check.collision(qs[i]);
+    benchmark::DoNotOptimize(hit.data());
+    if (++i == qs.size()) i = 0;
+  }
+}
+BENCHMARK(BM_ValidatorConfigurationCheck)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
