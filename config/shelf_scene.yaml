@@ -89,12 +89,14 @@ roadmap:
   biased_region_max: [1.255, 0.605, 1.525]
   include_pregrasps: true
   k_scale: 3.5           # k = floor(k_scale * e * (1 + 1/dof) * ln n)
-  edge_step_deg: 2.0     # robot/shelf check of edges
-  label_step_deg: 0.5    # labels and every exact check of a motion
+  # Edges are checked against robot and shelf at this step, and labelled over the whole sweep
+  # between consecutive waypoints (not only at them), so labels hold at any finer step.
+  edge_step_deg: 2.0
   seed: 1
   cache_dir: ~/.ros/shelf_rearrangement
 
 motion:
+  check_step_deg: 0.5          # every exact check of a motion (and the validator) steps this finely
   connect_neighbours: 20       # nearest nodes tried when joining a configuration to the roadmap
   max_lazy_repairs: 30         # A* reruns after an edge fails the exact check
   shortcut_iterations: 40

@@ -45,6 +45,45 @@ std::vector<int> rigidBodyOf(const RobotModel& robot) {
   return body;
 }
 
+// Separating-axis test of two oriented boxes (15 axes). True when some axis separates them by
+// more than `margin`, which proves their distance exceeds it; false otherwise (touching, or
+// within the margin up to the corner rounding the test ignores, which errs on the safe side).
+bool boxesSeparated(const btTransform& ta, const btVector3& ha, const btTransform& tb, const btVector3& hb,
+                    btScalar margin) {
+  const btMatrix3x3& A = ta.getBasis();
+  const btMatrix3x3& B = tb.getBasis();
+  const btVector3 d = tb.getOrigin() - ta.getOrigin();
+  btScalar R[3][3], AR[3][3], t[3];
+  for (int i = 0; i < 3; ++i) {
+    const btVector3 ai = A.getColumn(i);
+    for (int j = 0; j < 3; ++j) {
+      R[i][j] = ai.dot(B.getColumn(j));
+      AR[i][j] = std::abs(R[i][j]) + btScalar(1e-6);
+    }
+    t[i] = ai.dot(d);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const btScalar rb = hb[0] * AR[i][0] + hb[1] * AR[i][1] + hb[2] * AR[i][2];
+    if (std::abs(t[i]) > ha[i] + rb + margin) return true;
+  }
+  for (int j = 0; j < 3; ++j) {
+    const btScalar ra = ha[0] * AR[0][j] + ha[1] * AR[1][j] + ha[2] * AR[2][j];
+    const btScalar tj = t[0] * R[0][j] + t[1] * R[1][j] + t[2] * R[2][j];
+    if (std::abs(tj) > ra + hb[j] + margin) return true;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const btScalar ra = ha[i1] * AR[i2][j] + ha[i2] * AR[i1][j];
+      const btScalar rb = hb[j1] * AR[i][j2] + hb[j2] * AR[i][j1];
+      const btScalar tl = t[i2] * R[i1][j] - t[i1] * R[i2][j];
+      if (std::abs(tl) > ra + rb + margin) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 HeldObject HeldObject::standard(const Scene& scene) {
@@ -64,6 +103,10 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
     for (const Primitive& p : links[l].collision) {
       Shape s;
       s.shape = makeShape(p);
+      s.is_box = p.type == Primitive::Type::Box;
+      if (p.type == Primitive::Type::Box) s.half_extents = btVector3(p.dims.x() / 2, p.dims.y() / 2, p.dims.z() / 2);
+      if (p.type == Primitive::Type::Cylinder) s.half_extents = btVector3(p.dims.x(), p.dims.x(), p.dims.y() / 2);
+      if (p.type == Primitive::Type::Sphere) s.half_extents = btVector3(p.dims.x(), p.dims.x(), p.dims.x());
       s.link = static_cast<int>(l);
       s.local = toBt(p.origin);
       robot_shapes_.push_back(std::move(s));
@@ -73,6 +116,8 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
     Primitive p;
     p.dims = b.size;
     s.shape = makeShape(p);
+    s.is_box = true;
+    s.half_extents = btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2);
     s.world = btTransform(btMatrix3x3::getIdentity(), btVector3(b.center.x(), b.center.y(), b.center.z()));
     s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
     static_shapes_.push_back(std::move(s));
@@ -85,6 +130,18 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
   held_.shape = std::make_unique<btCylinderShapeZ>(
       btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2));
   held_.shape->setMargin(kShapeMargin);
+  held_.half_extents = btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2);
+
+  // Reach: the chain's joint offsets, the farthest shape corner of any link, the held object.
+  double chain = 0.0, farthest = 0.0;
+  for (std::size_t i = 0; i < robot_->chain().getNrOfSegments(); ++i)
+    chain += robot_->chain().getSegment(i).getFrameToTip().p.Norm();
+  for (const Shape& s : robot_shapes_)
+    farthest = std::max(farthest, static_cast<double>(s.local.getOrigin().length() + s.half_extents.length()));
+  const Eigen::Isometry3d held_pose = HeldObject::standard(scene).tool_T_object;
+  farthest = std::max(farthest, held_pose.translation().norm() + std::hypot(scene.object_radius * std::sqrt(2.0),
+                                                                            scene.object_height / 2));
+  reach_bound_ = chain + farthest;
 
   const std::vector<int> body = rigidBodyOf(*robot_);
   auto disabled = [&](int a, int b) {
@@ -128,6 +185,7 @@ bool CollisionWorld::aabbOverlap(const Shape& s, const btVector3& lo, const btVe
 
 bool CollisionWorld::touches(const Shape& a, const Shape& b, double margin) const {
   if (!aabbOverlap(a, b.aabb_min, b.aabb_max, margin)) return false;
+  if (a.is_box && b.is_box) return !boxesSeparated(a.world, a.half_extents, b.world, b.half_extents, margin);
   btGjkPairDetector detector(a.shape.get(), b.shape.get(), &simplex_, &epa_);
   btGjkPairDetector::ClosestPointInput input;
   input.m_transformA = a.world;
@@ -142,10 +200,14 @@ bool CollisionWorld::touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy
   const btVector3 lo(xy.x() - r, xy.y() - r, scene_.surface_z);
   const btVector3 hi(xy.x() + r, xy.y() + r, scene_.surface_z + scene_.object_height);
   if (!aabbOverlap(s, lo, hi, margin)) return false;
+  const btTransform object(btMatrix3x3::getIdentity(), btVector3(xy.x(), xy.y(), scene_.objectCenterZ()));
+  if (s.is_box && boxesSeparated(s.world, s.half_extents, object,
+                                 btVector3(r, r, static_cast<btScalar>(scene_.object_height / 2)), margin))
+    return false;
   btGjkPairDetector detector(s.shape.get(), object_shape_.get(), &simplex_, &epa_);
   btGjkPairDetector::ClosestPointInput input;
   input.m_transformA = s.world;
-  input.m_transformB = btTransform(btMatrix3x3::getIdentity(), btVector3(xy.x(), xy.y(), scene_.objectCenterZ()));
+  input.m_transformB = object;
   btPointCollector result;
   detector.getClosestPoints(input, result, nullptr);
   return result.m_hasResult && result.m_distance < margin;
@@ -195,6 +257,20 @@ CellMask CollisionWorld::cellsTouchedBy(const Shape& s, double margin) const {
       if (touchesCylinderAt(s, g.center(cell), margin)) mask.set(cell);
     }
   return mask;
+}
+
+void CollisionWorld::boxCorners(std::vector<BoxCorners>& robot, BoxCorners& held) const {
+  auto corners = [](const Shape& s, BoxCorners& out) {
+    for (int k = 0; k < 8; ++k) {
+      const btVector3 local((k & 1 ? 1 : -1) * s.half_extents.x(), (k & 2 ? 1 : -1) * s.half_extents.y(),
+                            (k & 4 ? 1 : -1) * s.half_extents.z());
+      const btVector3 w = s.world * local;
+      out[k] = Eigen::Vector3d(w.x(), w.y(), w.z());
+    }
+  };
+  robot.resize(robot_shapes_.size());
+  for (std::size_t i = 0; i < robot_shapes_.size(); ++i) corners(robot_shapes_[i], robot[i]);
+  if (has_held_) corners(held_, held);
 }
 
 CellMask CollisionWorld::armCells(double margin) const {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "shelf_rearrangement/collision/swept_cells.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/scene/cell_mask.h"
 #include "shelf_rearrangement/scene/scene.h"
@@ -26,7 +27,9 @@ struct HeldObject {
 };
 
 // Exact collision checking with Bullet's convex shapes and GJK/EPA narrow phase, after an
-// axis-aligned bounding-box cull. Usage: setConfiguration(q[, held]) once, then any of the
+// axis-aligned bounding-box cull. Box against box (all links and the shelf) is decided by the
+// separating-axis test, which is exact for boxes and ten times cheaper than GJK; a box against
+// an object first meets that test against the cylinder's bounding box. Usage: setConfiguration(q[, held]) once, then any of the
 // queries. One per thread; a query allocates nothing.
 //
 // `margin` is a clearance: two shapes closer than it count as touching (negative margins are
@@ -56,6 +59,13 @@ class CollisionWorld {
   CellMask armCells(double margin) const;
   CellMask heldCells(double margin) const;
 
+  // Corners of every robot shape's box (cylinders and spheres: their bounding boxes) and of the
+  // held object's bounding box, at the last configuration set: the input of SweptCellLabeler.
+  void boxCorners(std::vector<BoxCorners>& robot, BoxCorners& held) const;
+  // A bound on the distance of any robot point (held object included) from the base: the R of
+  // the chord bound R * (sum |dq|)^2 / 8 on how far a joint-linear motion strays from the chord.
+  double reachBound() const { return reach_bound_; }
+
   // Tool pose of the last configuration set.
   const Eigen::Isometry3d& toolPose() const { return link_poses_.back(); }
   const std::vector<Eigen::Isometry3d>& linkPoses() const { return link_poses_; }
@@ -67,6 +77,8 @@ class CollisionWorld {
     btTransform local;  // link frame -> shape
     btTransform world;
     btVector3 aabb_min, aabb_max;
+    bool is_box = false;
+    btVector3 half_extents;  // boxes: for the separating-axis fast path
   };
   bool touches(const Shape& a, const Shape& b, double margin) const;
   bool touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const;
@@ -84,6 +96,7 @@ class CollisionWorld {
   std::vector<int> held_check_shapes_;           // robot shapes the held object may hit
   std::unique_ptr<btCylinderShapeZ> object_shape_;
   std::vector<Eigen::Isometry3d> link_poses_;
+  double reach_bound_ = 0.0;
   mutable btVoronoiSimplexSolver simplex_;
   mutable btGjkEpaPenetrationDepthSolver epa_;
 };

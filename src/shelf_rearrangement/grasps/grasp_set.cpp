@@ -39,7 +39,7 @@ bool GraspGenerator::solveIk(const Eigen::Isometry3d& target, const JointVector&
 bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm,
                            CellMask& holding) {
   const Scene& s = world_.scene();
-  const int n = interpolationSegments(from, to, s.roadmap.label_step);
+  const int n = interpolationSegments(from, to, s.motion.check_step);
   for (int i = 0; i <= n; ++i) {
     const JointVector q = from + (to - from) * (static_cast<double>(i) / n);
     world_.setConfiguration(q, held);

@@ -64,27 +64,42 @@ struct EdgeLabel {
   CellMask transit, transfer;
 };
 
-EdgeLabel labelEdge(CollisionWorld& world, const HeldObject& held, const JointVector& a, const JointVector& b) {
-  const Scene& s = world.scene();
-  EdgeLabel label;
-  // A coarse pass at the edge step rejects most invalid edges cheaply.
-  const int coarse = interpolationSegments(a, b, s.roadmap.edge_step);
-  for (int i = 1; i < coarse; ++i) {
-    world.setConfiguration(a + (b - a) * (static_cast<double>(i) / coarse));
-    if (!world.robotValid(s.safety_margin)) return label;
+// Per-thread state of the edge labelling.
+struct EdgeLabeler {
+  EdgeLabeler(CollisionWorld& w) : world(w), swept(w.scene()), held(HeldObject::standard(w.scene())) {}
+  CollisionWorld& world;
+  SweptCellLabeler swept;
+  HeldObject held;
+  std::vector<BoxCorners> robot_prev, robot_now;
+  BoxCorners held_prev, held_now;
+
+  // Checks the edge against robot and shelf at the edge step and labels the whole sweep between
+  // consecutive waypoints (SweptCellLabeler), so the labels hold at any finer step.
+  EdgeLabel label(const JointVector& a, const JointVector& b) {
+    const Scene& s = world.scene();
+    EdgeLabel out;
+    const int n = interpolationSegments(a, b, s.roadmap.edge_step);
+    const double dq = (b - a).cwiseAbs().sum() / n;
+    const double deviation = world.reachBound() * dq * dq / 8.0;
+    CellMask held_cells;
+    for (int i = 0; i <= n; ++i) {
+      world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), &held);
+      if (!world.robotValid(s.safety_margin)) return out;
+      if (out.holdable && !world.heldValid(s.safety_margin)) out.holdable = false;
+      world.boxCorners(robot_now, held_now);
+      if (i > 0) {
+        for (std::size_t k = 0; k < robot_now.size(); ++k)
+          swept.add(robot_prev[k], robot_now[k], s.safety_margin, deviation, out.transit);
+        swept.add(held_prev, held_now, s.safety_margin, deviation, held_cells);
+      }
+      std::swap(robot_prev, robot_now);
+      std::swap(held_prev, held_now);
+    }
+    out.transfer = out.transit | held_cells;
+    out.valid = true;
+    return out;
   }
-  const int n = interpolationSegments(a, b, s.roadmap.label_step);
-  for (int i = 0; i <= n; ++i) {
-    world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), &held);
-    if (!world.robotValid(s.safety_margin)) return label;
-    const CellMask arm = world.armCells(s.safety_margin);
-    label.transit |= arm;
-    label.transfer |= arm | world.heldCells(s.safety_margin);
-    if (label.holdable && !world.heldValid(s.safety_margin)) label.holdable = false;
-  }
-  label.valid = true;
-  return label;
-}
+};
 
 // --- binary cache ---
 
@@ -255,12 +270,13 @@ LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
 
   // 4. Check and label every edge.
-  const HeldObject held = HeldObject::standard(scene);
+  std::vector<EdgeLabeler> labelers;
+  for (auto& w : worlds) labelers.emplace_back(*w);
   std::vector<EdgeLabel> labels(candidates.size());
   {
     Progress bar("edges", static_cast<long>(candidates.size()), progress);
     parallelFor(static_cast<int>(candidates.size()), threads, [&](int t, int e) {
-      labels[e] = labelEdge(*worlds[t], held, nodes[candidates[e].first], nodes[candidates[e].second]);
+      labels[e] = labelers[t].label(nodes[candidates[e].first], nodes[candidates[e].second]);
       bar.tick();
     });
     bar.finish();

@@ -36,7 +36,7 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
                                   bool holding, bool check_robot) {
   const Scene& s = world_.scene();
-  const int n = interpolationSegments(a, b, s.roadmap.label_step);
+  const int n = interpolationSegments(a, b, s.motion.check_step);
   for (int i = 0; i <= n; ++i) {
     world_.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), holding ? &held_ : nullptr);
     ++counters_.collision_checks;

@@ -159,16 +159,15 @@ void readRoadmap(const YamlReader& root, Scene& s) {
   m.k_scale = r.number("k_scale");
   requirePositive(r, "k_scale", m.k_scale);
   m.edge_step = r.number("edge_step_deg") * kDegToRad;
-  m.label_step = r.number("label_step_deg") * kDegToRad;
   requirePositive(r, "edge_step_deg", m.edge_step);
-  requirePositive(r, "label_step_deg", m.label_step);
-  if (m.label_step > m.edge_step) r.fail("label_step_deg", "must not exceed edge_step_deg");
   m.seed = static_cast<unsigned>(r.integer("seed"));
   m.cache_dir = expandHome(r.textOr("cache_dir", "~/.ros/shelf_rearrangement"));
 }
 
 void readPlanning(const YamlReader& root, Scene& s) {
   const YamlReader m = root.child("motion");
+  s.motion.check_step = m.number("check_step_deg") * kDegToRad;
+  requirePositive(m, "check_step_deg", s.motion.check_step);
   s.motion.connect_neighbours = m.integer("connect_neighbours");
   s.motion.max_lazy_repairs = m.integer("max_lazy_repairs");
   s.motion.shortcut_iterations = m.integer("shortcut_iterations");
@@ -230,7 +229,7 @@ std::string Scene::fingerprint() const {
   out << ik.restarts << ik.max_iterations << ik.position_tolerance << ik.orientation_tolerance;
   out << roadmap.nodes << roadmap.biased_fraction << roadmap.biased_region_min.transpose()
       << roadmap.biased_region_max.transpose() << roadmap.include_pregrasps << roadmap.k_scale
-      << roadmap.edge_step << roadmap.label_step << roadmap.seed << safety_margin << ';';
+      << roadmap.edge_step << motion.check_step << roadmap.seed << safety_margin << ';';
   // The URDF's text itself, so an edited robot invalidates every cache built from it.
   std::ifstream urdf(robot.urdf_path);
   out << urdf.rdbuf();

@@ -44,13 +44,13 @@ struct RoadmapSettings {
   Eigen::Vector3d biased_region_min, biased_region_max;
   bool include_pregrasps = true;
   double k_scale = 3.5;
-  double edge_step = 0.0349;   // radians, max-norm
-  double label_step = 0.0087;  // radians, max-norm
+  double edge_step = 0.0349;  // radians, max-norm: edges checked and labelled at this step
   unsigned seed = 1;
   std::string cache_dir;  // with ~ expanded
 };
 
 struct MotionSettings {
+  double check_step = 0.0087;  // radians, max-norm: every exact check of a motion
   int connect_neighbours = 20;
   int max_lazy_repairs = 30;
   int shortcut_iterations = 40;

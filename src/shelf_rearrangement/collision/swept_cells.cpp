@@ -1,0 +1,101 @@
+#include "shelf_rearrangement/collision/swept_cells.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shelf {
+namespace {
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain; `pts` is reordered. Hull counter-clockwise, no repeated first point.
+void convexHull(std::vector<Eigen::Vector2d>& pts, std::vector<Eigen::Vector2d>& hull) {
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  hull.assign(2 * pts.size(), Eigen::Vector2d::Zero());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(pts.size() > 1 ? k - 1 : pts.size());
+}
+
+// Distance from p to a convex polygon (0 inside).
+double distanceToPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
+  if (poly.size() == 1) return (p - poly[0]).norm();
+  bool inside = poly.size() >= 3;
+  double best = 1e300;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
+    if (cross(a, b, p) < 0) inside = false;
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return inside ? 0.0 : best;
+}
+
+}  // namespace
+
+SweptCellLabeler::SweptCellLabeler(const Scene& scene) : scene_(scene) {
+  points_.reserve(16 + 120 * 2);
+  hull_.reserve(2 * (16 + 120 * 2));
+}
+
+void SweptCellLabeler::add(const BoxCorners& a, const BoxCorners& b, double clearance, double deviation,
+                           CellMask& cells) {
+  const double c = clearance + deviation;
+  const double lo = scene_.surface_z - c, hi = scene_.surface_z + scene_.object_height + c;
+  const double reach = scene_.object_radius + c;
+  std::array<Eigen::Vector3d, 16> v;
+  for (int i = 0; i < 8; ++i) {
+    v[i] = a[i];
+    v[8 + i] = b[i];
+  }
+  // Quick rejection: the corners' box against the slab and the grid's extent.
+  Eigen::Vector3d mn = v[0], mx = v[0];
+  for (const auto& p : v) {
+    mn = mn.cwiseMin(p);
+    mx = mx.cwiseMax(p);
+  }
+  const CellGrid& g = scene_.grid;
+  if (mx.z() < lo || mn.z() > hi) return;
+  const int row_lo = std::max(0, static_cast<int>(std::ceil((mn.x() - reach - g.origin().x()) / g.step())));
+  const int row_hi = std::min(g.rows() - 1, static_cast<int>(std::floor((mx.x() + reach - g.origin().x()) / g.step())));
+  const int col_lo = std::max(0, static_cast<int>(std::ceil((mn.y() - reach - g.origin().y()) / g.step())));
+  const int col_hi = std::min(g.cols() - 1, static_cast<int>(std::floor((mx.y() + reach - g.origin().y()) / g.step())));
+  if (row_lo > row_hi || col_lo > col_hi) return;
+
+  points_.clear();
+  for (const auto& p : v)
+    if (p.z() >= lo && p.z() <= hi) points_.emplace_back(p.x(), p.y());
+  for (int i = 0; i < 16; ++i)
+    for (int j = i + 1; j < 16; ++j) {
+      const double zi = v[i].z(), zj = v[j].z();
+      for (double plane : {lo, hi})
+        if ((zi - plane) * (zj - plane) < 0) {
+          const double t = (plane - zi) / (zj - zi);
+          const Eigen::Vector3d p = v[i] + t * (v[j] - v[i]);
+          points_.emplace_back(p.x(), p.y());
+        }
+    }
+  if (points_.empty()) return;
+  convexHull(points_, hull_);
+  for (int row = row_lo; row <= row_hi; ++row)
+    for (int col = col_lo; col <= col_hi; ++col) {
+      const int cell = g.index(row, col);
+      if (!cells.test(cell) && distanceToPolygon(g.center(cell), hull_) < reach) cells.set(cell);
+    }
+}
+
+}  // namespace shelf
