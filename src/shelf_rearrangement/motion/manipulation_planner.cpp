@@ -1,0 +1,143 @@
+#include "shelf_rearrangement/motion/manipulation_planner.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace shelf {
+namespace {
+
+TrajectorySegment segment(TrajectorySegment::Kind kind, bool holding, std::vector<JointVector> waypoints) {
+  TrajectorySegment s;
+  s.kind = kind;
+  s.holding = holding;
+  s.waypoints = std::move(waypoints);
+  return s;
+}
+
+}  // namespace
+
+ManipulationPlanner::ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
+                                         const Instance& instance, unsigned seed)
+    : roadmap_(roadmap),
+      world_(world),
+      instance_(instance),
+      seed_(seed),
+      roadmap_planner_(roadmap, world),
+      grasp_generator_(world),
+      start_grasps_(instance.size()),
+      start_grasps_ready_(instance.size(), 0),
+      rng_(seed) {}
+
+const MotionStats& ManipulationPlanner::stats() const {
+  stats_.motion_queries = roadmap_planner_.counters().queries;
+  stats_.collision_checks = roadmap_planner_.counters().collision_checks;
+  return stats_;
+}
+
+const PositionGrasps& ManipulationPlanner::graspsAt(int object, int16_t where) {
+  if (where >= 0) return roadmap_.cell_grasps[where];
+  if (!start_grasps_ready_[object]) {
+    start_grasps_[object] = grasp_generator_.generate(instance_.objects[object].start, seed_ * 104729u + object);
+    start_grasps_ready_[object] = 1;
+  }
+  return start_grasps_[object];
+}
+
+std::vector<CellMask> ManipulationPlanner::graspCells(int object, int16_t where) {
+  std::vector<CellMask> out;
+  for (const Grasp& g : graspsAt(object, where).grasps) out.push_back(g.allCells() | g.holding_cells);
+  return out;
+}
+
+bool ManipulationPlanner::exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding) {
+  return roadmap_planner_.segmentValid(a, b, objects, holding, false);
+}
+
+bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
+                               const Deadline& deadline, Motion& out, std::string* why) {
+  const Scene& scene = world_.scene();
+  ++stats_.moves_planned;
+  auto fail = [&](const char* stage) {
+    ++stats_.moves_failed;
+    if (why) *why = stage;
+    return false;
+  };
+  // The scene around the move: the others, the object itself where it stands, and where it lands.
+  std::array<Eigen::Vector2d, kMaxObjects + 1> xy;
+  std::array<Eigen::Vector2d, kMaxObjects> others;
+  const int n = positionsExcept(scene, instance_, before, object, others);
+  std::copy(others.begin(), others.begin() + n, xy.begin());
+  const CellMask occupied = occupiedCells(scene, instance_, before, object);
+  const int16_t where = before.where[object];
+  const CellMask own = where >= 0 ? CellMask().set(where)
+                                  : scene.grid.overlapping(instance_.objects[object].start, scene.object_radius);
+  xy[n] = positionOf(scene, instance_, before, object);
+  const SceneObjects with_self{xy.data(), n + 1, occupied | own};
+  const SceneObjects without_self{xy.data(), n, occupied};
+  std::array<Eigen::Vector2d, kMaxObjects + 1> xy_after = xy;
+  xy_after[n] = scene.grid.center(target);
+  const SceneObjects after{xy_after.data(), n + 1, occupied | CellMask().set(target)};
+
+  const PositionGrasps& picks = graspsAt(object, where);
+  const PositionGrasps& places = roadmap_.cell_grasps[target];
+  if (picks.grasps.empty()) return fail("no grasp where the object stands");
+  if (places.grasps.empty()) return fail("no grasp at the target");
+
+  // Place grasps whose labels are clear and whose straight motions pass the exact check.
+  std::vector<int> place_ok;
+  for (int h = 0; h < static_cast<int>(places.grasps.size()); ++h) {
+    const Grasp& g = places.grasps[h];
+    if (intersects(g.allCells() | g.holding_cells, occupied)) continue;
+    if (!exact(g.q_pregrasp, g.q_grasp, without_self, true) || !exact(g.q_grasp, g.q_pregrasp, after, false)) continue;
+    place_ok.push_back(h);
+  }
+  if (place_ok.empty()) return fail("every grasp at the target is blocked");
+
+  // Pick grasps, nearest pre-grasp first.
+  std::vector<int> order(picks.grasps.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return (picks.grasps[a].q_pregrasp - q_start).norm() < (picks.grasps[b].q_pregrasp - q_start).norm();
+  });
+  const char* stage = "every grasp of the object is blocked";
+  for (int k : order) {
+    if (deadline.expired()) return fail("time limit");
+    const Grasp& g = picks.grasps[k];
+    if (intersects(g.allCells() | g.holding_cells, occupied)) continue;
+    if (!exact(g.q_pregrasp, g.q_grasp, with_self, false) || !exact(g.q_grasp, g.q_pregrasp, without_self, true)) continue;
+    if (!roadmap_planner_.query(q_start, g.q_pregrasp, with_self, MotionMode::Transit, deadline, transit_path_)) {
+      stage = "no transit path to a pre-grasp";
+      continue;
+    }
+    std::vector<int> place_order = place_ok;
+    std::sort(place_order.begin(), place_order.end(), [&](int a, int b) {
+      return (places.grasps[a].q_pregrasp - g.q_pregrasp).norm() < (places.grasps[b].q_pregrasp - g.q_pregrasp).norm();
+    });
+    for (int h : place_order) {
+      if (deadline.expired()) return fail("time limit");
+      const Grasp& p = places.grasps[h];
+      if (!roadmap_planner_.query(g.q_pregrasp, p.q_pregrasp, without_self, MotionMode::Transfer, deadline,
+                                  transfer_path_)) {
+        stage = "no transfer path to the target";
+        continue;
+      }
+      roadmap_planner_.shortcut(transit_path_, with_self, false, scene.motion.shortcut_iterations, rng_);
+      roadmap_planner_.shortcut(transfer_path_, without_self, true, scene.motion.shortcut_iterations, rng_);
+      std::vector<JointVector> transfer{g.q_grasp};
+      transfer.insert(transfer.end(), transfer_path_.begin(), transfer_path_.end());
+      out = Motion();
+      out.object = object;
+      out.from = where;
+      out.to = target;
+      out.segments.push_back(segment(TrajectorySegment::Kind::Transit, false, transit_path_));
+      out.segments.push_back(segment(TrajectorySegment::Kind::Approach, false, {g.q_pregrasp, g.q_grasp}));
+      out.segments.push_back(segment(TrajectorySegment::Kind::Transfer, true, transfer));
+      out.segments.push_back(segment(TrajectorySegment::Kind::Place, true, {p.q_pregrasp, p.q_grasp}));
+      out.segments.push_back(segment(TrajectorySegment::Kind::Retreat, false, {p.q_grasp, p.q_pregrasp}));
+      return true;
+    }
+  }
+  return fail(stage);
+}
+
+}  // namespace shelf

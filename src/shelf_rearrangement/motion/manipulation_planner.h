@@ -1,0 +1,47 @@
+#pragma once
+#include <random>
+#include <vector>
+
+#include "shelf_rearrangement/motion/motion_types.h"
+#include "shelf_rearrangement/roadmap/roadmap_planner.h"
+
+namespace shelf {
+
+// One pick-and-place on the labeled roadmap (the MoveOracle the rearrangement search uses):
+// for each grasp of the object where it stands, transit to its pre-grasp, the straight
+// approach, the retreat with the object in hand, the transfer to a pre-grasp at the target,
+// the straight placing motion and the retreat without it. Every segment is checked exactly
+// against the objects at their true positions; roadmap paths are shortcut afterwards.
+class ManipulationPlanner : public MoveOracle {
+ public:
+  ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world, const Instance& instance, unsigned seed);
+
+  void setLabeled(bool labeled) { roadmap_planner_.setLabeled(labeled); }
+
+  std::vector<CellMask> graspCells(int object, int16_t where) override;
+  bool move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
+            const Deadline& deadline, Motion& out, std::string* why = nullptr) override;
+  JointVector home() const override { return roadmap_.nodeConfig(roadmap_.home_node); }
+  const MotionStats& stats() const override;
+
+  // Grasps of `object` standing at `where` (its start: generated on first use; a cell: the
+  // roadmap's).
+  const PositionGrasps& graspsAt(int object, int16_t where);
+
+ private:
+  bool exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding);
+
+  const LabeledRoadmap& roadmap_;
+  CollisionWorld& world_;
+  const Instance& instance_;
+  unsigned seed_;
+  RoadmapPlanner roadmap_planner_;
+  GraspGenerator grasp_generator_;
+  std::vector<PositionGrasps> start_grasps_;
+  std::vector<uint8_t> start_grasps_ready_;
+  std::mt19937_64 rng_;
+  mutable MotionStats stats_;
+  std::vector<JointVector> transit_path_, transfer_path_;
+};
+
+}  // namespace shelf

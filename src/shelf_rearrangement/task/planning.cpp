@@ -1,0 +1,96 @@
+#include "shelf_rearrangement/task/planning.h"
+
+#include <chrono>
+
+#include "shelf_rearrangement/motion/manipulation_planner.h"
+#include "shelf_rearrangement/scene/input_error.h"
+#include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/perts.h"
+#include "shelf_rearrangement/task/solution_validator.h"
+
+namespace shelf {
+
+RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot, Log log,
+                                           const std::string& cache_path)
+    : scene_(scene), robot_(std::move(robot)) {
+  roadmap_ = loadOrBuildRoadmap(scene_, robot_, cache_path.empty() ? defaultCachePath(scene_) : cache_path, false, 0,
+                                log, roadmap_info_);
+  world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+}
+
+RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                           LabeledRoadmap roadmap)
+    : scene_(scene), robot_(std::move(robot)), roadmap_(std::move(roadmap)) {
+  world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+}
+
+RearrangementPlanner::~RearrangementPlanner() = default;
+
+PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Deadline deadline = Deadline::in(request.time_limit);
+  ManipulationPlanner oracle(roadmap_, *world_, instance, request.seed);
+  oracle.setLabeled(request.labeled);
+  std::unique_ptr<MonotoneSolver> solver = makeMonotoneSolver(request.method, oracle);
+  if (!solver) throw InputError("request", "method", "unknown method '" + request.method + "' (CIRS, DFSDP or mRS)");
+
+  PlanResult r;
+  r.objects = instance.size();
+  r.method = request.local_only ? std::string(solver->name()) : "PERTS(" + std::string(solver->name()) + ")";
+  const Arrangement start = Arrangement::start(instance), goal = Arrangement::goal(instance);
+  bool found = false;
+  if (request.local_only) {
+    SearchTree tree;
+    const int root = tree.addRoot(start, oracle.home());
+    const SolveResult s = solver->solve(tree, root, goal, deadline);
+    found = s.solved;
+    if (found) r.solution = tree.traceBack(s.goal_node);
+    r.moves_tried = s.moves_tried;
+    r.pruned_moves = s.pruned_moves;
+    r.message = found ? "solved monotonically" : (s.timed_out ? "time limit reached" : "no monotone solution");
+  } else {
+    PertsOptions options;
+    options.seed = request.seed;
+    options.max_perturbations = scene_.planner.perts_max_perturbations;
+    Perts perts(scene_, instance, oracle, *solver, options);
+    const PertsResult p = perts.solve(start, goal, oracle.home(), deadline);
+    found = p.solved;
+    if (found) r.solution = p.solution;
+    r.moves_tried = p.moves_tried;
+    r.pruned_moves = p.pruned_moves;
+    r.message = found ? "solved" : (p.timed_out ? "time limit reached" : "search exhausted without a solution");
+  }
+  r.stats = oracle.stats();
+  r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (found) {
+    const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution);
+    r.validated = v.valid;
+    r.solved = v.valid;
+    if (!v.valid) r.message = "planner's solution rejected by the validator: " + v.message;
+    r.actions = static_cast<int>(r.solution.motions.size());
+    r.buffers = r.solution.buffers(instance.size());
+    for (const Motion& m : r.solution.motions) {
+      r.order.push_back(instance.objects[m.object].id);
+      if (m.to != instance.objects[m.object].goal_cell) r.buffer_cells.push_back(m.to);
+    }
+  }
+  return r;
+}
+
+std::vector<RearrangementPlanner::TimedPoint> RearrangementPlanner::timeParameterize(const Solution& s) const {
+  std::vector<TimedPoint> out;
+  const JointVector vmax = robot_->maxVelocity() * scene_.motion.velocity_scale;
+  for (int m = 0; m < static_cast<int>(s.motions.size()); ++m)
+    for (const TrajectorySegment& seg : s.motions[m].segments)
+      for (const JointVector& q : seg.waypoints) {
+        if (!out.empty() && (q - out.back().q).cwiseAbs().maxCoeff() < 1e-12) {
+          out.back().holding = seg.holding;  // a segment boundary: the next piece decides
+          continue;
+        }
+        const double dt = out.empty() ? 0.0 : (q - out.back().q).cwiseAbs().cwiseQuotient(vmax).maxCoeff();
+        out.push_back({q, out.empty() ? 0.0 : out.back().t + dt, seg.holding, m});
+      }
+  return out;
+}
+
+}  // namespace shelf

@@ -1,0 +1,74 @@
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shelf_rearrangement/motion/motion_types.h"
+#include "shelf_rearrangement/roadmap/labeled_roadmap.h"
+
+namespace shelf {
+
+struct PlanRequest {
+  std::string method = "CIRS";  // local solver: CIRS, DFSDP, mRS
+  bool local_only = false;      // the monotone solver alone (no buffers)
+  bool labeled = true;          // false: the paper's non-labeled baseline on the same roadmap
+  double time_limit = 180.0;    // seconds
+  unsigned seed = 1;
+};
+
+struct PlanResult {
+  bool solved = false;     // a plan was found AND it passed the independent validator
+  bool validated = false;
+  std::string message;
+  std::string method;      // e.g. "PERTS(CIRS)" or "CIRS"
+  int objects = 0;
+  int actions = 0;
+  int buffers = 0;
+  double planning_seconds = 0.0;
+  std::vector<int> order;  // object ids, one per action
+  std::vector<int> buffer_cells;  // cells used as buffers
+  Solution solution;
+  MotionStats stats;
+  long moves_tried = 0;
+  long pruned_moves = 0;
+};
+
+// The whole pipeline behind every front end (CLI, ROS node, benchmarks): the roadmap (loaded
+// from its cache or built), the motion layer, the chosen solver, PERTS, and the validator.
+class RearrangementPlanner {
+ public:
+  using Log = std::function<void(const std::string&)>;
+  // Loads or builds the roadmap at `cache_path` (empty: the scene's default cache file).
+  RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot, Log log = {},
+                       const std::string& cache_path = "");
+  RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot, LabeledRoadmap roadmap);
+  ~RearrangementPlanner();
+
+  // Throws InputError for an unknown method; otherwise always returns (solved or not).
+  PlanResult plan(const Instance& instance, const PlanRequest& request);
+
+  // Timing of a solution within the URDF's velocity limits (scaled by motion.velocity_scale):
+  // every straight joint-space piece takes the time its slowest joint needs.
+  struct TimedPoint {
+    JointVector q;
+    double t = 0.0;
+    bool holding = false;  // the moved object is in the gripper from this point to the next
+    int motion = -1;       // index of the motion this point belongs to
+  };
+  std::vector<TimedPoint> timeParameterize(const Solution& solution) const;
+
+  const Scene& scene() const { return scene_; }
+  const RobotModel& robot() const { return *robot_; }
+  const LabeledRoadmap& roadmap() const { return roadmap_; }
+  const RoadmapBuildInfo& roadmapInfo() const { return roadmap_info_; }
+
+ private:
+  const Scene& scene_;
+  std::shared_ptr<const RobotModel> robot_;
+  LabeledRoadmap roadmap_;
+  RoadmapBuildInfo roadmap_info_;
+  std::unique_ptr<CollisionWorld> world_;
+};
+
+}  // namespace shelf

@@ -1,0 +1,77 @@
+#include "shelf_rearrangement/task/solution_io.h"
+
+#include <fstream>
+#include <iomanip>
+
+#include "shelf_rearrangement/scene/yaml_reader.h"
+
+namespace shelf {
+namespace {
+
+TrajectorySegment::Kind kindFrom(const YamlReader& r, const std::string& name) {
+  for (auto k : {TrajectorySegment::Kind::Transit, TrajectorySegment::Kind::Approach, TrajectorySegment::Kind::Transfer,
+                 TrajectorySegment::Kind::Place, TrajectorySegment::Kind::Retreat})
+    if (name == kindName(k)) return k;
+  r.fail("kind", "unknown segment kind '" + name + "'");
+}
+
+}  // namespace
+
+void saveSolution(const Solution& solution, const std::string& method, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError(path, "", "cannot write file");
+    out << std::setprecision(17);
+    out << "method: " << method << "\nmotions:\n";
+    for (const Motion& m : solution.motions) {
+      out << "  - object: " << m.object << "\n    from: " << m.from << "\n    to: " << m.to << "\n    segments:\n";
+      for (const TrajectorySegment& s : m.segments) {
+        out << "      - kind: " << kindName(s.kind) << "\n        holding: " << (s.holding ? "true" : "false")
+            << "\n        waypoints:\n";
+        for (const JointVector& q : s.waypoints) {
+          out << "          - [";
+          for (int i = 0; i < q.size(); ++i) out << (i ? ", " : "") << q[i];
+          out << "]\n";
+        }
+      }
+    }
+    if (!out) throw InputError(path, "", "write failed");
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+Solution loadSolution(const std::string& path, const Instance& instance, int dof) {
+  const YamlReader root = YamlReader::parseFile(path);
+  const YamlReader motions = root.child("motions");
+  Solution s;
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    const YamlReader m = motions.at(i);
+    Motion motion;
+    motion.object = m.integer("object");
+    if (motion.object < 0 || motion.object >= instance.size()) m.fail("object", "not an object of the instance");
+    motion.from = static_cast<int16_t>(m.integer("from"));
+    motion.to = static_cast<int16_t>(m.integer("to"));
+    const YamlReader segments = m.child("segments");
+    if (segments.size() == 0) segments.fail("", "a motion needs segments");
+    for (std::size_t j = 0; j < segments.size(); ++j) {
+      const YamlReader sr = segments.at(j);
+      TrajectorySegment seg;
+      seg.kind = kindFrom(sr, sr.text("kind"));
+      seg.holding = sr.flagOr("holding", false);
+      const YamlReader wps = sr.child("waypoints");
+      if (wps.size() == 0) wps.fail("", "a segment needs waypoints");
+      for (std::size_t k = 0; k < wps.size(); ++k) {
+        const std::vector<double> q = wps.at(k).asNumbers();
+        if (static_cast<int>(q.size()) != dof)
+          wps.at(k).fail("", "expected " + std::to_string(dof) + " joint values");
+        seg.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), dof));
+      }
+      motion.segments.push_back(std::move(seg));
+    }
+    s.motions.push_back(std::move(motion));
+  }
+  return s;
+}
+
+}  // namespace shelf

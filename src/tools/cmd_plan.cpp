@@ -1,0 +1,141 @@
+// `rearrange plan`, `rearrange validate` and `rearrange demo`.
+#include <iomanip>
+#include <iostream>
+
+#include "cli.h"
+#include "shelf_rearrangement/task/planning.h"
+#include "shelf_rearrangement/task/solution_io.h"
+#include "shelf_rearrangement/task/solution_validator.h"
+
+namespace shelf::cli {
+namespace {
+
+std::string orderJson(const std::vector<int>& order) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < order.size(); ++i) s += (i ? ", " : "") + std::to_string(order[i]);
+  return s + "]";
+}
+
+Instance instanceFrom(const Args& args, const Scene& scene) {
+  if (args.has("instance")) {
+    if (args.has("objects")) throw UsageError("give --instance or --objects, not both");
+    return loadInstance(args.text("instance"), scene);
+  }
+  if (!args.has("objects")) throw UsageError("--instance FILE or --objects N [--seed K] is required");
+  return generateInstance(scene, args.integer("objects", 0), args.integer("seed", 1));
+}
+
+void printSummary(const PlanResult& r, const Instance& inst) {
+  std::cout << std::fixed << std::setprecision(3) << r.method << " on " << inst.source << " (" << r.objects
+            << " objects): " << (r.solved ? "solved" : "NOT solved") << " - " << r.message << "\n";
+  if (!r.solved) return;
+  std::cout << "  actions " << r.actions << ", buffers " << r.buffers << ", planning " << r.planning_seconds
+            << " s, motion queries " << r.stats.motion_queries << " ("
+            << static_cast<double>(r.stats.motion_queries) / r.actions << " per action)\n  order:";
+  for (std::size_t i = 0; i < r.solution.motions.size(); ++i) {
+    const Motion& m = r.solution.motions[i];
+    std::cout << " " << r.order[i] << (m.to != inst.objects[m.object].goal_cell ? "(buffer)" : "");
+  }
+  std::cout << "\n  validated by the independent checker: " << (r.validated ? "yes" : "no") << "\n";
+}
+
+const char* kPlanUsage =
+    "rearrange plan (--instance FILE | --objects N [--seed K]) [--method CIRS|DFSDP|mRS] [--local-only]\n"
+    "               [--non-labeled] [--time-limit S] [--planner-seed K] [--scene FILE] [--cache FILE]\n"
+    "               [--json] [--out PLAN.yaml]\n"
+    "  Plans the rearrangement with PERTS over the chosen monotone solver (default CIRS), or the\n"
+    "  monotone solver alone with --local-only. Every plan reported solved passed the validator.\n"
+    "  Exit 0 when solved, 3 when not.";
+
+int plan(int argc, char** argv) {
+  const Args args(argc, argv,
+                  {"instance", "objects", "seed", "method", "time-limit", "planner-seed", "scene", "cache", "out"},
+                  {"local-only", "non-labeled", "json"});
+  const Context ctx = loadContext(args);
+  const Instance inst = instanceFrom(args, ctx.scene);
+  PlanRequest req;
+  req.method = args.text("method", ctx.scene.planner.method);
+  req.local_only = args.flag("local-only");
+  req.labeled = !args.flag("non-labeled");
+  req.time_limit = args.number("time-limit", ctx.scene.planner.time_limit);
+  req.seed = static_cast<unsigned>(args.integer("planner-seed", ctx.scene.planner.seed));
+  if (req.time_limit <= 0) throw UsageError("--time-limit must be positive");
+  RearrangementPlanner planner(ctx.scene, ctx.robot, Progress::stderrSink(), args.text("cache", ""));
+  const PlanResult r = planner.plan(inst, req);
+  if (r.solved && args.has("out")) saveSolution(r.solution, r.method, args.text("out"));
+  if (args.flag("json")) {
+    std::cout << Json()
+                     .add("solved", r.solved)
+                     .add("validated", r.validated)
+                     .add("message", r.message)
+                     .add("method", r.method)
+                     .add("labeled", req.labeled)
+                     .add("objects", r.objects)
+                     .add("actions", r.actions)
+                     .add("buffers", r.buffers)
+                     .add("planning_seconds", r.planning_seconds)
+                     .add("motion_queries", r.stats.motion_queries)
+                     .add("motion_queries_per_action", r.actions ? double(r.stats.motion_queries) / r.actions : 0.0)
+                     .add("collision_checks", r.stats.collision_checks)
+                     .add("moves_tried", r.moves_tried)
+                     .add("pruned_moves", r.pruned_moves)
+                     .addRaw("ordering", orderJson(r.order))
+                     .add("roadmap_loaded_from_cache", planner.roadmapInfo().loaded_from_cache)
+                     .str()
+              << "\n";
+  } else {
+    printSummary(r, inst);
+    if (r.solved && args.has("out")) std::cout << "  plan written to " << args.text("out") << "\n";
+  }
+  return r.solved ? 0 : 3;
+}
+
+const char* kValidateUsage =
+    "rearrange validate --instance FILE --plan PLAN.yaml [--scene FILE] [--json]\n"
+    "  Replays a saved plan against the independent exact collision check, joint limits,\n"
+    "  continuity and the goal arrangement. Exit 0 when valid, 3 when not.";
+
+int validate(int argc, char** argv) {
+  const Args args(argc, argv, {"instance", "plan", "scene"}, {"json"});
+  if (!args.has("instance") || !args.has("plan")) throw UsageError("--instance and --plan are required");
+  const Context ctx = loadContext(args);
+  const Instance inst = loadInstance(args.text("instance"), ctx.scene);
+  const Solution s = loadSolution(args.text("plan"), inst, ctx.robot->dof());
+  const ValidationReport v = validateSolution(ctx.scene, ctx.robot, inst, s);
+  if (args.flag("json"))
+    std::cout << Json()
+                     .add("valid", v.valid)
+                     .add("message", v.message)
+                     .add("motion", v.motion)
+                     .add("segment", v.segment)
+                     .add("waypoint", v.waypoint)
+                     .add("actions", static_cast<int>(s.motions.size()))
+                     .str()
+              << "\n";
+  else
+    std::cout << args.text("plan") << ": " << (v.valid ? "valid" : "INVALID: " + v.message) << "\n";
+  return v.valid ? 0 : 3;
+}
+
+const char* kDemoUsage =
+    "rearrange demo [--objects N] [--seed K] [--time-limit S] [--scene FILE]\n"
+    "  Plans the default non-monotone 10-object instance with PERTS(CIRS) and prints the summary.";
+
+int demo(int argc, char** argv) {
+  const Args args(argc, argv, {"objects", "seed", "time-limit", "scene"}, {});
+  const Context ctx = loadContext(args);
+  const Instance inst = generateInstance(ctx.scene, args.integer("objects", 10), args.integer("seed", 2));
+  RearrangementPlanner planner(ctx.scene, ctx.robot, Progress::stderrSink());
+  PlanRequest req;
+  req.time_limit = args.number("time-limit", 120);
+  const PlanResult r = planner.plan(inst, req);
+  printSummary(r, inst);
+  return r.solved ? 0 : 3;
+}
+
+const Register kPlan({"plan", "plan a rearrangement (PERTS over CIRS by default)", kPlanUsage, plan});
+const Register kValidate({"validate", "check a saved plan with the independent validator", kValidateUsage, validate});
+const Register kDemo({"demo", "plan the default 10-object instance and print the plan", kDemoUsage, demo});
+
+}  // namespace
+}  // namespace shelf::cli
