@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <tuple>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -403,4 +405,107 @@ TEST(IndependentCollisionCheck, DISABLED_SafetyMarginClearMeansNoPenetration) {
   EXPECT_TRUE(a.margin_violated.empty()) << a.margin_violated.size() << " violations, first: "
                                          << a.margin_violated.front();
   RecordProperty("collisionworld_1mm_clear_but_penetrating", a.clear_1mm_but_penetrating);
+}
+
+namespace {
+
+// Exact overlap of two oriented boxes by the separating-axis theorem: the smallest overlap of
+// their projections over the 15 axes (> 0: they penetrate that deep at least along every axis;
+// < 0: separated).
+double satOverlap(const Eigen::Isometry3d& a, const Eigen::Vector3d& ha, const Eigen::Isometry3d& b,
+                  const Eigen::Vector3d& hb) {
+  const Eigen::Matrix3d& A = a.linear();
+  const Eigen::Matrix3d& B = b.linear();
+  const Eigen::Vector3d d = b.translation() - a.translation();
+  std::vector<Eigen::Vector3d> axes;
+  for (int i = 0; i < 3; ++i) {
+    axes.push_back(A.col(i));
+    axes.push_back(B.col(i));
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d c = A.col(i).cross(B.col(j));
+      if (c.norm() > 1e-9) axes.push_back(c.normalized());
+    }
+  }
+  double overlap = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& u : axes) {
+    double ra = 0, rb = 0;
+    for (int i = 0; i < 3; ++i) {
+      ra += ha[i] * std::abs(u.dot(A.col(i)));
+      rb += hb[i] * std::abs(u.dot(B.col(i)));
+    }
+    overlap = std::min(overlap, ra + rb - std::abs(u.dot(d)));
+  }
+  return overlap;
+}
+
+}  // namespace
+
+// Against the shelf and itself every shape is a box, so the separating-axis test is an exact
+// oracle: on 2000 configurations (half uniform, half reaching into the shelf) the validator
+// finds penetration exactly when some checked pair overlaps (beyond 0.01 mm either way).
+TEST(IndependentCollisionCheck, MatchesExactBoxOracleAgainstShelfAndSelf) {
+  const Scene& s = test::scene();
+  const auto robot = test::robot();
+  Kinematics kin(robot, s.ik);
+  CollisionWorld world(s, robot);
+  GraspGenerator gen(world);
+  IndependentCollisionCheck check(s, robot, 0);
+  const auto& links = robot->links();
+  for (const LinkInfo& l : links)
+    for (const Primitive& p : l.collision) ASSERT_EQ(p.type, Primitive::Type::Box) << l.name;
+  // Rigid bodies as the validator numbers them; pairs on one body or one moving joint apart skip.
+  std::vector<int> body(links.size(), 0);
+  for (std::size_t i = 1; i < links.size(); ++i)
+    body[i] = body[i - 1] + (robot->chain().getSegment(i - 1).getJoint().getType() != KDL::Joint::None);
+  ASSERT_TRUE(s.robot.disabled_collision_pairs.empty());
+
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<JointVector> configs;
+  while (configs.size() < 1000) configs.push_back(uniformConfiguration(*robot, rng));
+  for (int tries = 0; configs.size() < 2000 && tries < 40000; ++tries) {
+    // Tool anywhere in the shelf's interior and around its walls and ceiling.
+    const Eigen::Vector3d p(0.80 + 0.56 * u(rng), -0.80 + 1.6 * u(rng), 1.04 + 0.55 * u(rng));
+    Eigen::Isometry3d t = gen.toolTarget(p.head<2>(), s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()], 0.0);
+    t.translation() = p;
+    JointVector q;
+    if (kin.solve(t, uniformConfiguration(*robot, rng), rng, q, 5)) configs.push_back(q);
+  }
+  ASSERT_EQ(configs.size(), 2000u);
+  int colliding = 0, missed = 0, spurious = 0;
+  std::vector<Eigen::Isometry3d> poses;
+  for (const JointVector& q : configs) {
+    kin.linkPoses(q, poses);
+    std::vector<std::tuple<int, Eigen::Isometry3d, Eigen::Vector3d>> boxes;
+    for (std::size_t l = 0; l < links.size(); ++l)
+      for (const Primitive& p : links[l].collision) boxes.emplace_back(static_cast<int>(l), poses[l] * p.origin, p.dims / 2);
+    double deepest = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const auto& [li, ti, hi] = boxes[i];
+      for (const Box& b : s.obstacles) {
+        Eigen::Isometry3d tb = Eigen::Isometry3d::Identity();
+        tb.translation() = b.center;
+        deepest = std::max(deepest, satOverlap(ti, hi, tb, b.size / 2));
+      }
+      for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+        const auto& [lj, tj, hj] = boxes[j];
+        if (std::abs(body[li] - body[lj]) <= 1) continue;
+        deepest = std::max(deepest, satOverlap(ti, hi, tj, hj));
+      }
+    }
+    const std::string hit = check.collision(q);
+    if (deepest > 0) ++colliding;
+    if (deepest > 1e-5 && hit.empty()) {
+      ++missed;
+      ADD_FAILURE() << "exact overlap " << deepest * 1000 << " mm missed at q = " << q.transpose();
+    }
+    if (deepest < -1e-5 && !hit.empty()) {
+      ++spurious;
+      ADD_FAILURE() << "validator: " << hit << ", but separated by " << -deepest * 1000 << " mm at q = " << q.transpose();
+    }
+  }
+  EXPECT_EQ(missed, 0);
+  EXPECT_EQ(spurious, 0);
+  EXPECT_GT(colliding, 200);
+  EXPECT_LT(colliding, 1900);
 }

@@ -133,33 +133,60 @@ class ReplayWorld {
     for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
       const Entry& e = entries_[i];
       if (!e.active || (e.kind != Kind::Link && e.kind != Kind::Held)) continue;
+      // Bullet's world query first (broadphase, then the dispatcher's closest-point GJK).
       Callback cb(*this, i);
       world_.contactTest(e.object.get(), cb);
-      if (cb.hit)
-        return e.name + " penetrates " + entries_[cb.other].name + " by " + fmt(-cb.depth * 1000.0, 2) + " mm";
-      // Second opinion on every pair whose bounding boxes overlap: GJK/EPA's penetration query
-      // straight on the two margin-free shapes. contactTest's closest-point GJK misses some
-      // shallow penetrations (seen: 0.67 mm of a box into a cylinder); this query finds them.
+      if (cb.hit) {
+        // Margin-free GJK can flip the sign of a tiny separation (seen: boxes 0.07 mm apart
+        // reported 0.07 mm deep); GJK/EPA's penetration query decides.
+        double depth = -cb.depth;
+        if (penetration(e, entries_[cb.other], depth) != Verdict::Separated)
+          return e.name + " penetrates " + entries_[cb.other].name + " by " + fmt(depth * 1000.0, 2) + " mm";
+      }
+      // Then the penetration query on every checked pair whose bounding boxes overlap:
+      // contactTest misses some shallow penetrations (seen: 0.67 mm of a box into a cylinder).
       const btBroadphaseProxy* pa = e.object->getBroadphaseHandle();
       for (int j = 0; j < static_cast<int>(entries_.size()); ++j) {
         if (!checked(i, j)) continue;
         const Entry& f = entries_[j];
         const btBroadphaseProxy* pb = f.object->getBroadphaseHandle();
         if (!TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax)) continue;
-        btGjkEpaSolver2::sResults res;
-        const btTransform& ta = e.object->getWorldTransform();
-        const btTransform& tb = f.object->getWorldTransform();
-        if (btGjkEpaSolver2::Penetration(static_cast<const btConvexShape*>(e.shape.get()), ta,
-                                         static_cast<const btConvexShape*>(f.shape.get()), tb,
-                                         tb.getOrigin() - ta.getOrigin(), res) &&
-            res.distance < 0)
-          return e.name + " penetrates " + f.name + " by " + fmt(-res.distance * 1000.0, 2) + " mm";
+        double depth = 0.0;
+        if (penetration(e, f, depth) != Verdict::Separated)
+          return e.name + " penetrates " + f.name + " by " + fmt(depth * 1000.0, 2) + " mm";
       }
     }
     return {};
   }
 
  private:
+  struct Entry;
+  enum class Verdict { Separated, Penetrating, Inside };
+  // btGjkEpaSolver2::Penetration on the two margin-free shapes. Its GJK depends on the initial
+  // search direction: for a box 0.47 mm into the 5 mm ceiling plate, some directions report
+  // "separated" (Bullet's tolerances are not sub-millimetre on metre-long shapes). So several
+  // directions are tried; penetrating when any finds the shapes overlapping (EPA's depth > 0,
+  // written to depth) or GJK finds them overlapping and EPA fails (Inside, depth kept).
+  Verdict penetration(const Entry& a, const Entry& b, double& depth) const {
+    const btTransform& ta = a.object->getWorldTransform();
+    const btTransform& tb = b.object->getWorldTransform();
+    const btVector3 centres = tb.getOrigin() - ta.getOrigin();
+    const btVector3 guesses[] = {centres, -centres, btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)};
+    Verdict verdict = Verdict::Separated;
+    for (const btVector3& g : guesses) {
+      if (g.length2() < 1e-12) continue;
+      btGjkEpaSolver2::sResults res;
+      const bool ok = btGjkEpaSolver2::Penetration(static_cast<const btConvexShape*>(a.shape.get()), ta,
+                                                   static_cast<const btConvexShape*>(b.shape.get()), tb, g, res);
+      if (ok && res.distance < 0) {
+        depth = -res.distance;
+        return Verdict::Penetrating;
+      }
+      if (!ok && res.status == btGjkEpaSolver2::sResults::EPA_Failed) verdict = Verdict::Inside;
+    }
+    return verdict;
+  }
+
   struct Entry {
     Kind kind;
     int link = -1, index = -1;
