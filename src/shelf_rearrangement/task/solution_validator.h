@@ -24,7 +24,13 @@ struct ValidationReport {
 // btCollisionWorld with the robot's link primitives (posed by KDL forward kinematics), the shelf
 // boxes, every object at its true position in the arrangement before each motion (the moved one
 // left out while its motion runs, and attached to the tool in `holding` segments), with no
-// margin: only real penetration (distance < 0) is a collision. Also checks joint limits at every
+// margin: only real penetration (distance < 0) is a collision. Narrow phase: the world's
+// contactTest, then Bullet's GJK/EPA penetration query (btGjkEpaSolver2, several initial
+// directions) on every checked pair whose bounding boxes overlap, which decides; against the
+// shelf and the robot itself it matches an exact separating-axis oracle to 0.01 mm (tests).
+// Link pairs are skipped as CollisionWorld skips them (one rigid body, one moving joint apart,
+// scene.robot.disabled_collision_pairs), the held object against links rigid with the tool.
+// Also checks joint limits at every
 // waypoint, continuity (the first motion starts at the robot's home, every motion where the last
 // ended, every segment where the last ended), that each object is grasped where it stands and
 // released at its target cell, and that the final arrangement is the instance's goal.
