@@ -15,14 +15,16 @@ export ROS_HOME="${ROS_HOME:-$HOME/.ros}"
 inner=$(mktemp)
 cat > "$inner" <<INNER
 set -u
-roslaunch -p ${ROS_MASTER_URI##*:} shelf_rearrangement demo.launch $* > "$out.log" 2>&1 &
+roslaunch -p ${ROS_MASTER_URI##*:} "$here/launch_files/demo.launch" $* > "$out.log" 2>&1 &
 launch=\$!
 trap 'kill -INT \$launch 2>/dev/null; wait \$launch 2>/dev/null' EXIT
 # Wait until the node reports that playback started (or the scene is up, when no planner).
 for i in \$(seq 1 $timeout_plan); do
   sleep 1
   if grep -q "playing back" "$out.log" 2>/dev/null; then break; fi
-  if grep -q "plan failed\|no planner" "$out.log" 2>/dev/null && [ \$i -gt 20 ]; then break; fi
+  if grep -q "plan failed\|could not be built\|planner_node-[0-9]*\] process has died" "$out.log" 2>/dev/null; then break; fi
+  # A node without planning services: the scene is all there is to show.
+  if grep -q "ready in" "$out.log" && ! grep -q "loading the planner" "$out.log" && [ \$i -gt 5 ]; then break; fi
 done
 sleep $wait_after
 import -window root "$out"

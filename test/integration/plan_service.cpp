@@ -1,0 +1,188 @@
+// Integration test of planner_node's planning side against a real master: ~plan on an 8-object
+// instance, the trajectory it returns and latches, ~execute playback, and bad requests.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/Trigger.h>
+#include <trajectory_msgs/JointTrajectory.h>
+
+#include <future>
+#include <mutex>
+
+#include "shelf_rearrangement/GenerateInstance.h"
+#include "shelf_rearrangement/LoadInstance.h"
+#include "shelf_rearrangement/Plan.h"
+#include "shelf_rearrangement/robot/robot_model.h"
+#include "shelf_rearrangement/scene/scene.h"
+
+namespace {
+
+struct Listener {
+  std::mutex m;
+  trajectory_msgs::JointTrajectory traj;
+  int traj_count = 0;
+  sensor_msgs::JointState joints;
+  ros::WallTime joints_at;
+  void onTraj(const trajectory_msgs::JointTrajectory& t) {
+    std::lock_guard<std::mutex> l(m);
+    traj = t;
+    ++traj_count;
+  }
+  void onJoints(const sensor_msgs::JointState& j) {
+    std::lock_guard<std::mutex> l(m);
+    joints = j;
+    joints_at = ros::WallTime::now();
+  }
+};
+
+class PlanService : public ::testing::Test {
+ protected:
+  static void SetUpTestCase() {
+    std::string scene_file;
+    ros::NodeHandle("~").param<std::string>("scene_file", scene_file, shelf::defaultScenePath());
+    scene = new shelf::Scene(shelf::loadScene(scene_file));
+    robot = shelf::RobotModel::load(*scene);
+  }
+  void SetUp() override {
+    traj_sub = nh.subscribe("/planner_node/trajectory", 1, &Listener::onTraj, &listener);
+    joint_sub = nh.subscribe("/joint_states", 50, &Listener::onJoints, &listener);
+    ASSERT_TRUE(ros::service::waitForService("/planner_node/plan", ros::Duration(30)));
+    ASSERT_TRUE(ros::service::waitForService("/planner_node/execute", ros::Duration(5)));
+  }
+  // Calls ~plan, retrying while the node is still loading its roadmap.
+  static shelf_rearrangement::Plan plan(shelf_rearrangement::Plan::Request req) {
+    shelf_rearrangement::Plan srv;
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(60);
+    while (true) {
+      srv.request = req;
+      EXPECT_TRUE(ros::service::call("/planner_node/plan", srv));
+      if (srv.response.message.find("still loading") == std::string::npos || ros::WallTime::now() > until) break;
+      ros::WallDuration(0.5).sleep();
+    }
+    return srv;
+  }
+  static shelf_rearrangement::Plan::Request drawn(int objects, int seed, double limit) {
+    shelf_rearrangement::Plan::Request r;
+    r.objects = objects;
+    r.seed = seed;
+    r.method = "CIRS";
+    r.time_limit = limit;
+    return r;
+  }
+  ros::NodeHandle nh;
+  Listener listener;
+  ros::Subscriber traj_sub, joint_sub;
+  static shelf::Scene* scene;
+  static std::shared_ptr<const shelf::RobotModel> robot;
+};
+shelf::Scene* PlanService::scene = nullptr;
+std::shared_ptr<const shelf::RobotModel> PlanService::robot;
+
+TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
+  auto srv = plan(drawn(8, 1, 40));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_EQ(srv.response.objects, 8);
+  EXPECT_GE(srv.response.actions, 8);
+  EXPECT_EQ(srv.response.buffers, srv.response.actions - 8);
+  EXPECT_EQ(int(srv.response.order.size()), srv.response.actions);
+
+  const auto& t = srv.response.trajectory;
+  EXPECT_EQ(t.joint_names, scene->robot.planning_joints);
+  EXPECT_EQ(t.joint_names, robot->jointNames());
+  ASSERT_GE(t.points.size(), 2u);
+  for (std::size_t i = 0; i < t.points.size(); ++i) {
+    const auto& p = t.points[i];
+    ASSERT_EQ(p.positions.size(), t.joint_names.size());
+    for (std::size_t j = 0; j < p.positions.size(); ++j) {
+      EXPECT_GE(p.positions[j], robot->lower()[j] - 1e-9) << "point " << i << " joint " << t.joint_names[j];
+      EXPECT_LE(p.positions[j], robot->upper()[j] + 1e-9) << "point " << i << " joint " << t.joint_names[j];
+    }
+    if (i > 0) EXPECT_GT(p.time_from_start, t.points[i - 1].time_from_start) << "point " << i;
+  }
+  EXPECT_GE(t.points.front().time_from_start.toSec(), 0.0);
+
+  // The same trajectory is latched on ~trajectory.
+  for (int i = 0; i < 100; ++i) {
+    {
+      std::lock_guard<std::mutex> l(listener.m);
+      if (listener.traj_count > 0 && listener.traj.points.size() == t.points.size()) break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  {
+    std::lock_guard<std::mutex> l(listener.m);
+    EXPECT_EQ(listener.traj.points.size(), t.points.size());
+    EXPECT_EQ(listener.traj.joint_names, t.joint_names);
+  }
+
+  // ~execute plays it back (the test launch plays 8x faster) and stops at the last point.
+  std_srvs::Trigger exec;
+  ASSERT_TRUE(ros::service::call("/planner_node/execute", exec));
+  ASSERT_TRUE(exec.response.success) << exec.response.message;
+  const double wall = t.points.back().time_from_start.toSec() / 8.0 + 1.5;
+  ros::WallDuration(wall).sleep();
+  std::lock_guard<std::mutex> l(listener.m);
+  EXPECT_LT((ros::WallTime::now() - listener.joints_at).toSec(), 0.5);
+  ASSERT_EQ(listener.joints.name, t.joint_names);
+  for (std::size_t j = 0; j < t.joint_names.size(); ++j)
+    EXPECT_NEAR(listener.joints.position[j], t.points.back().positions[j], 1e-6) << t.joint_names[j];
+}
+
+TEST_F(PlanService, BadRequestsFailAndNodeStaysUp) {
+  auto unknown = drawn(8, 1, 10);
+  unknown.method = "NOPE";
+  auto a = plan(unknown);
+  EXPECT_FALSE(a.response.success);
+  EXPECT_NE(a.response.message.find("NOPE"), std::string::npos) << a.response.message;
+
+  shelf_rearrangement::Plan::Request missing;
+  missing.instance_file = "/tmp/shelf_rearrangement_no_such_plan_instance.yaml";
+  auto b = plan(missing);
+  EXPECT_FALSE(b.response.success);
+  EXPECT_NE(b.response.message.find(missing.instance_file), std::string::npos) << b.response.message;
+
+  auto negative = drawn(8, 1, -1);
+  EXPECT_FALSE(plan(negative).response.success);
+  auto too_many = drawn(99, 1, 10);
+  EXPECT_FALSE(plan(too_many).response.success);
+
+  // A plan requested while one runs is refused; so is replacing the instance.
+  auto big = drawn(12, 3, 4);
+  auto first = std::async(std::launch::async, [&] { return plan(big); });
+  ros::WallDuration(0.3).sleep();
+  if (first.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    shelf_rearrangement::Plan second;
+    second.request = drawn(8, 1, 10);
+    ASSERT_TRUE(ros::service::call("/planner_node/plan", second));
+    EXPECT_FALSE(second.response.success);
+    EXPECT_NE(second.response.message.find("running"), std::string::npos) << second.response.message;
+    shelf_rearrangement::GenerateInstance gen;
+    gen.request.objects = 4;
+    gen.request.seed = 1;
+    ASSERT_TRUE(ros::service::call("/planner_node/generate_instance", gen));
+    EXPECT_FALSE(gen.response.success);
+  }
+  first.wait();
+
+  // The node still answers.
+  shelf_rearrangement::GenerateInstance gen;
+  gen.request.objects = 6;
+  gen.request.seed = 2;
+  ASSERT_TRUE(ros::service::call("/planner_node/generate_instance", gen));
+  EXPECT_TRUE(gen.response.success) << gen.response.message;
+  std_srvs::Trigger exec;  // the instance changed: no plan to play
+  ASSERT_TRUE(ros::service::call("/planner_node/execute", exec));
+  EXPECT_FALSE(exec.response.success);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "plan_service_test");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  int r = RUN_ALL_TESTS();
+  ros::shutdown();
+  return r;
+}
