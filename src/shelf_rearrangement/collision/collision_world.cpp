@@ -131,6 +131,9 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
       btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2));
   held_.shape->setMargin(kShapeMargin);
   held_.half_extents = btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2);
+  // Against the shelf and the arm the held cylinder counts as its bounding box (the box test is
+  // exact and conservative; Bullet's GJK misjudged some box-cylinder contacts).
+  held_.is_box = true;
 
   // Reach: the chain's joint offsets, the farthest shape corner of any link, the held object.
   double chain = 0.0, farthest = 0.0;
@@ -165,6 +168,7 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
 }
 
 void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* held) {
+  ++config_stamp_;
   kin_.linkPoses(q, link_poses_);
   for (Shape& s : robot_shapes_) {
     s.world = toBt(link_poses_[s.link]) * s.local;
@@ -174,7 +178,24 @@ void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* he
   if (has_held_) {
     held_.world = toBt(link_poses_.back() * held->tool_T_object);
     held_.shape->getAabb(held_.world, held_.aabb_min, held_.aabb_max);
+    held_upright_ = held_.world.getBasis().getColumn(2).z() > 1.0 - 1e-9;
   }
+}
+
+const std::vector<Eigen::Vector2d>& CollisionWorld::shadowOf(const Shape& s, double margin) const {
+  if (s.shadow_stamp == config_stamp_ && s.shadow_margin == margin) return s.shadow;
+  BoxCorners corners;
+  for (int k = 0; k < 8; ++k) {
+    const btVector3 local((k & 1 ? 1 : -1) * s.half_extents.x(), (k & 2 ? 1 : -1) * s.half_extents.y(),
+                          (k & 4 ? 1 : -1) * s.half_extents.z());
+    const btVector3 w = s.world * local;
+    corners[k] = Eigen::Vector3d(w.x(), w.y(), w.z());
+  }
+  slabShadow(corners.data(), 8, scene_.surface_z - margin, scene_.surface_z + scene_.object_height + margin,
+             shadow_scratch_, s.shadow);
+  s.shadow_stamp = config_stamp_;
+  s.shadow_margin = margin;
+  return s.shadow;
 }
 
 bool CollisionWorld::aabbOverlap(const Shape& s, const btVector3& lo, const btVector3& hi, double margin) const {
@@ -200,17 +221,12 @@ bool CollisionWorld::touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy
   const btVector3 lo(xy.x() - r, xy.y() - r, scene_.surface_z);
   const btVector3 hi(xy.x() + r, xy.y() + r, scene_.surface_z + scene_.object_height);
   if (!aabbOverlap(s, lo, hi, margin)) return false;
-  const btTransform object(btMatrix3x3::getIdentity(), btVector3(xy.x(), xy.y(), scene_.objectCenterZ()));
-  if (s.is_box && boxesSeparated(s.world, s.half_extents, object,
-                                 btVector3(r, r, static_cast<btScalar>(scene_.object_height / 2)), margin))
-    return false;
-  btGjkPairDetector detector(s.shape.get(), object_shape_.get(), &simplex_, &epa_);
-  btGjkPairDetector::ClosestPointInput input;
-  input.m_transformA = s.world;
-  input.m_transformB = object;
-  btPointCollector result;
-  detector.getClosestPoints(input, result, nullptr);
-  return result.m_hasResult && result.m_distance < margin;
+  if (&s == &held_ && held_upright_) {  // two upright cylinders; the z ranges overlap (AABB test)
+    const btVector3& c = s.world.getOrigin();
+    return std::hypot(c.x() - xy.x(), c.y() - xy.y()) < 2.0 * scene_.object_radius + margin;
+  }
+  const std::vector<Eigen::Vector2d>& shadow = shadowOf(s, margin);
+  return !shadow.empty() && distanceToPolygon(xy, shadow) < scene_.object_radius + margin;
 }
 
 bool CollisionWorld::robotValid(double margin) const {

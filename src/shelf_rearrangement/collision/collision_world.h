@@ -26,10 +26,15 @@ struct HeldObject {
   static HeldObject standard(const Scene& scene);
 };
 
-// Exact collision checking with Bullet's convex shapes and GJK/EPA narrow phase, after an
+// Collision checking on Bullet's convex shapes (transforms, bounding boxes, GJK/EPA), after an
 // axis-aligned bounding-box cull. Box against box (all links and the shelf) is decided by the
-// separating-axis test, which is exact for boxes and ten times cheaper than GJK; a box against
-// an object first meets that test against the cylinder's bounding box. Usage: setConfiguration(q[, held]) once, then any of the
+// separating-axis test, exact for boxes and far cheaper than GJK. A shape against a standing
+// object (an upright cylinder) is decided in the plane: the shape's box, cut to the objects'
+// height slab widened by the margin, casts a convex shadow; it touches the object when the
+// object's axis comes within radius + margin of that shadow. This never misses a contact (it
+// errs by at most the margin at box corners), is the same test the edge labels use, and
+// replaces Bullet's GJK distance there, which misjudged a few box-cylinder penetrations of
+// several millimetres as clear. An upright held object against an object is two circles. Usage: setConfiguration(q[, held]) once, then any of the
 // queries. One per thread; a query allocates nothing.
 //
 // `margin` is a clearance: two shapes closer than it count as touching (negative margins are
@@ -78,8 +83,14 @@ class CollisionWorld {
     btTransform world;
     btVector3 aabb_min, aabb_max;
     bool is_box = false;
-    btVector3 half_extents;  // boxes: for the separating-axis fast path
+    btVector3 half_extents;  // the box, or the bounding box of a cylinder or sphere
+    // Planar shadow of the shape within the objects' height slab (see objectTouches), cached
+    // per configuration and margin.
+    mutable std::vector<Eigen::Vector2d> shadow;
+    mutable long shadow_stamp = -1;
+    mutable double shadow_margin = -1.0;
   };
+  const std::vector<Eigen::Vector2d>& shadowOf(const Shape& s, double margin) const;
   bool touches(const Shape& a, const Shape& b, double margin) const;
   bool touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const;
   bool aabbOverlap(const Shape& s, const btVector3& lo, const btVector3& hi, double margin) const;
@@ -97,6 +108,9 @@ class CollisionWorld {
   std::unique_ptr<btCylinderShapeZ> object_shape_;
   std::vector<Eigen::Isometry3d> link_poses_;
   double reach_bound_ = 0.0;
+  long config_stamp_ = 0;
+  bool held_upright_ = false;
+  mutable std::vector<Eigen::Vector2d> shadow_scratch_;
   mutable btVoronoiSimplexSolver simplex_;
   mutable btGjkEpaPenetrationDepthSolver epa_;
 };

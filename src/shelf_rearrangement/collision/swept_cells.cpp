@@ -28,7 +28,8 @@ void convexHull(std::vector<Eigen::Vector2d>& pts, std::vector<Eigen::Vector2d>&
   hull.resize(pts.size() > 1 ? k - 1 : pts.size());
 }
 
-// Distance from p to a convex polygon (0 inside).
+}  // namespace
+
 double distanceToPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
   if (poly.size() == 1) return (p - poly[0]).norm();
   bool inside = poly.size() >= 3;
@@ -45,7 +46,23 @@ double distanceToPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vect
   return inside ? 0.0 : best;
 }
 
-}  // namespace
+void slabShadow(const Eigen::Vector3d* v, int count, double lo, double hi, std::vector<Eigen::Vector2d>& scratch,
+                std::vector<Eigen::Vector2d>& hull) {
+  scratch.clear();
+  for (int i = 0; i < count; ++i)
+    if (v[i].z() >= lo && v[i].z() <= hi) scratch.emplace_back(v[i].x(), v[i].y());
+  for (int i = 0; i < count; ++i)
+    for (int j = i + 1; j < count; ++j) {
+      const double zi = v[i].z(), zj = v[j].z();
+      for (double plane : {lo, hi})
+        if ((zi - plane) * (zj - plane) < 0) {
+          const double t = (plane - zi) / (zj - zi);
+          scratch.emplace_back(v[i].x() + t * (v[j].x() - v[i].x()), v[i].y() + t * (v[j].y() - v[i].y()));
+        }
+    }
+  hull.clear();
+  if (!scratch.empty()) convexHull(scratch, hull);
+}
 
 SweptCellLabeler::SweptCellLabeler(const Scene& scene) : scene_(scene) {
   points_.reserve(16 + 120 * 2);
@@ -76,21 +93,8 @@ void SweptCellLabeler::add(const BoxCorners& a, const BoxCorners& b, double clea
   const int col_hi = std::min(g.cols() - 1, static_cast<int>(std::floor((mx.y() + reach - g.origin().y()) / g.step())));
   if (row_lo > row_hi || col_lo > col_hi) return;
 
-  points_.clear();
-  for (const auto& p : v)
-    if (p.z() >= lo && p.z() <= hi) points_.emplace_back(p.x(), p.y());
-  for (int i = 0; i < 16; ++i)
-    for (int j = i + 1; j < 16; ++j) {
-      const double zi = v[i].z(), zj = v[j].z();
-      for (double plane : {lo, hi})
-        if ((zi - plane) * (zj - plane) < 0) {
-          const double t = (plane - zi) / (zj - zi);
-          const Eigen::Vector3d p = v[i] + t * (v[j] - v[i]);
-          points_.emplace_back(p.x(), p.y());
-        }
-    }
-  if (points_.empty()) return;
-  convexHull(points_, hull_);
+  slabShadow(v.data(), 16, lo, hi, points_, hull_);
+  if (hull_.empty()) return;
   for (int row = row_lo; row <= row_hi; ++row)
     for (int col = col_lo; col <= col_hi; ++col) {
       const int cell = g.index(row, col);

@@ -11,6 +11,15 @@ namespace shelf {
 
 using BoxCorners = std::array<Eigen::Vector3d, 8>;
 
+// The planar shadow of a convex body given by `count` points (its hull): the convex hull, in
+// the xy plane, of the part of the body inside the slab lo <= z <= hi. Built from the points in
+// the slab and the slab-plane crossings of every point-to-point segment (the hull's edges are
+// among them). `scratch` and `hull` are reused buffers. An empty hull: the body misses the slab.
+void slabShadow(const Eigen::Vector3d* points, int count, double lo, double hi, std::vector<Eigen::Vector2d>& scratch,
+                std::vector<Eigen::Vector2d>& hull);
+// Distance from p to a convex polygon in counter-clockwise order (0 inside).
+double distanceToPolygon(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& polygon);
+
 // Grid cells whose standing cylinder a box can touch anywhere on a joint-linear motion between
 // two configurations, given the box's corners at both ends.
 //

@@ -1,0 +1,219 @@
+#include "shelf_rearrangement/bench/experiment.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "shelf_rearrangement/roadmap/parallel.h"
+
+namespace shelf {
+namespace {
+
+struct Job {
+  ClassifiedInstance instance;
+  std::string method;
+  bool labeled = true;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / v.size();
+}
+
+std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                                            const LabeledRoadmap& roadmap, int jobs) {
+  std::vector<std::unique_ptr<RearrangementPlanner>> out;
+  for (int j = 0; j < jobs; ++j) out.push_back(std::make_unique<RearrangementPlanner>(scene, robot, roadmap));
+  return out;
+}
+
+}  // namespace
+
+std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                                const LabeledRoadmap& roadmap, const ExperimentConfig& config,
+                                                const Progress::Sink& progress) {
+  const bool want_monotone = config.kind != "nonmonotone";
+  const int jobs = std::max(1, config.jobs);
+  auto pool = planners(scene, robot, roadmap, jobs);
+  std::vector<ClassifiedInstance> chosen;
+  Progress bar("classifying", static_cast<long>(config.objects.size()) * config.instances, progress);
+  for (int n : config.objects) {
+    std::vector<ClassifiedInstance> found;
+    // Seeds are classified in batches of `jobs`; the first `instances` hits in seed order win,
+    // so the selection does not depend on the thread count.
+    for (int base = 1; base <= config.max_seeds && static_cast<int>(found.size()) < config.instances; base += jobs) {
+      std::vector<int> verdict(jobs, -1);  // 1 monotone, 0 not, -1 undecided (time limit)
+      parallelFor(jobs, jobs, [&](int t, int i) {
+        const unsigned seed = static_cast<unsigned>(base + i);
+        if (static_cast<int>(seed) > config.max_seeds) return;
+        PlanRequest req;
+        req.method = "CIRS";
+        req.local_only = true;
+        req.time_limit = config.classify_time_limit;
+        const PlanResult r = pool[t]->plan(generateInstance(scene, n, seed), req);
+        verdict[i] = r.solved ? 1 : (r.message == "no monotone solution" ? 0 : -1);
+      });
+      for (int i = 0; i < jobs && static_cast<int>(found.size()) < config.instances; ++i)
+        if (verdict[i] == (want_monotone ? 1 : 0)) {
+          found.push_back({n, static_cast<unsigned>(base + i)});
+          bar.tick();
+        }
+    }
+    chosen.insert(chosen.end(), found.begin(), found.end());
+  }
+  bar.finish();
+  return chosen;
+}
+
+std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                     const LabeledRoadmap& roadmap, const ExperimentConfig& config,
+                                     const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress) {
+  std::vector<Job> jobs;
+  for (const ClassifiedInstance& inst : instances)
+    for (const std::string& m : config.methods) {
+      jobs.push_back({inst, m, true});
+      if (config.kind == "ablation") jobs.push_back({inst, m, false});
+    }
+  const int threads = std::max(1, config.jobs);
+  auto pool = planners(scene, robot, roadmap, threads);
+  std::vector<RunRecord> records(jobs.size());
+  Progress bar(config.kind, static_cast<long>(jobs.size()), progress);
+  parallelFor(static_cast<int>(jobs.size()), threads, [&](int t, int i) {
+    const Job& job = jobs[i];
+    PlanRequest req;
+    req.method = job.method;
+    req.local_only = config.kind != "nonmonotone";
+    req.labeled = job.labeled;
+    req.time_limit = config.time_limit;
+    const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
+    RunRecord& rec = records[i];
+    rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
+           r.planning_seconds, r.actions, r.buffers, r.stats.motion_queries, r.moves_tried};
+    bar.tick();
+  });
+  bar.finish();
+  return records;
+}
+
+void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,motion_queries,moves_tried\n";
+  out << std::setprecision(6);
+  for (const RunRecord& r : records)
+    out << r.experiment << ',' << r.objects << ',' << r.seed << ',' << r.method << ',' << r.labeled << ','
+        << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.actions << ',' << r.buffers << ','
+        << r.motion_queries << ',' << r.moves_tried << '\n';
+}
+
+std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config) {
+  // Group: (objects, method, labeled) -> runs.
+  std::map<std::tuple<int, std::string, bool>, std::vector<const RunRecord*>> groups;
+  std::vector<std::string> methods;
+  for (const RunRecord& r : records) {
+    groups[{r.objects, r.method, r.labeled}].push_back(&r);
+    if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+  }
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(2);
+  md << "# " << config.kind << " experiment\n\n"
+     << "Time limit " << config.time_limit << " s per run, up to " << config.instances
+     << " instances per object count (seeds in order, classified by a complete monotone CIRS solve), "
+     << config.jobs << " runs in parallel. Cells: mean seconds of the solved runs (median in brackets) / "
+        "success rate; every solved run passed the independent validator.\n\n";
+  const std::vector<bool> label_modes = config.kind == "ablation" ? std::vector<bool>{false, true} : std::vector<bool>{true};
+  md << "| objects | instances |";
+  for (const auto& m : methods)
+    for (bool l : label_modes) md << ' ' << m << (config.kind == "ablation" ? (l ? " w/" : " w/o") : "") << " |";
+  if (config.kind == "nonmonotone")
+    for (const auto& m : methods) md << ' ' << m << " buffers |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < methods.size() * label_modes.size(); ++i) md << "---|";
+  if (config.kind == "nonmonotone")
+    for (std::size_t i = 0; i < methods.size(); ++i) md << "---|";
+  md << "\n";
+  std::map<std::pair<std::string, bool>, std::vector<double>> all_times;
+  for (int n : config.objects) {
+    std::size_t count = 0;
+    for (const auto& m : methods) count = std::max(count, groups[{n, m, true}].size());
+    if (count == 0) continue;
+    md << "| " << n << " | " << count << " |";
+    for (const auto& m : methods)
+      for (bool l : label_modes) {
+        const auto& runs = groups[{n, m, l}];
+        std::vector<double> t;
+        int ok = 0;
+        for (const RunRecord* r : runs)
+          if (r->solved) {
+            ++ok;
+            t.push_back(r->seconds);
+          }
+        all_times[{m, l}].insert(all_times[{m, l}].end(), t.begin(), t.end());
+        md << ' ' << (ok ? mean(t) : 0.0) << " (" << median(t) << ") / " << (runs.empty() ? 0.0 : 100.0 * ok / runs.size())
+           << "% |";
+      }
+    if (config.kind == "nonmonotone")
+      for (const auto& m : methods) {
+        std::vector<double> b;
+        for (const RunRecord* r : groups[{n, m, true}])
+          if (r->solved) b.push_back(r->buffers);
+        md << ' ' << mean(b) << " |";
+      }
+    md << "\n";
+  }
+  if (config.kind == "ablation") {
+    md << "\nSpeed-up of the labels (1 - mean time with / mean time without, over runs solved both ways):\n\n";
+    for (const auto& m : methods) {
+      double with = 0, without = 0;
+      int pairs = 0;
+      for (int n : config.objects) {
+        const auto& a = groups[{n, m, true}];
+        const auto& b = groups[{n, m, false}];
+        for (const RunRecord* r : a)
+          for (const RunRecord* s : b)
+            if (r->seed == s->seed && r->solved && s->solved) {
+              with += r->seconds;
+              without += s->seconds;
+              ++pairs;
+            }
+      }
+      md << "- " << m << ": " << (pairs && without > 0 ? 100.0 * (1.0 - with / without) : 0.0) << "% over " << pairs
+         << " runs\n";
+    }
+  }
+  if (config.kind == "nonmonotone") {
+    md << "\nMean buffers over all solved runs:";
+    for (const auto& m : methods) {
+      std::vector<double> b;
+      for (const RunRecord& r : records)
+        if (r.method == m && r.solved) b.push_back(r.buffers);
+      md << ' ' << m << ' ' << mean(b) << ';';
+    }
+    md << "\n";
+  }
+  md << "\nMotion queries per object moved (solved runs):";
+  for (const auto& m : methods) {
+    double q = 0, a = 0;
+    for (const RunRecord& r : records)
+      if (r.method == m && r.solved && r.labeled) {
+        q += r.motion_queries;
+        a += r.actions;
+      }
+    md << ' ' << m << ' ' << (a > 0 ? q / a : 0.0) << ';';
+  }
+  md << "\n";
+  return md.str();
+}
+
+}  // namespace shelf

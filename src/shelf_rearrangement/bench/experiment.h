@@ -1,0 +1,60 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "shelf_rearrangement/scene/progress.h"
+#include "shelf_rearrangement/task/planning.h"
+
+namespace shelf {
+
+// The paper's experiment protocol (section V), shared by `rearrange bench` and the tests.
+// Instances are drawn from seeds 1, 2, ... per object count and classified by a complete
+// monotone solve (CIRS alone, one move per object): the monotone and ablation experiments keep
+// the first `instances` monotone ones, the non-monotone experiment the first that are not.
+struct ExperimentConfig {
+  std::string kind = "monotone";  // ablation | monotone | nonmonotone
+  std::vector<int> objects{6, 7, 8, 9, 10, 11, 12};
+  int instances = 20;
+  double time_limit = 180.0;
+  std::vector<std::string> methods{"CIRS", "DFSDP", "mRS"};
+  int jobs = 2;
+  double classify_time_limit = 60.0;  // for the monotone classification solve
+  int max_seeds = 400;                // seeds tried per object count before giving up
+};
+
+struct RunRecord {
+  std::string experiment;
+  int objects = 0;
+  unsigned seed = 0;
+  std::string method;  // as reported, e.g. "PERTS(CIRS)"
+  bool labeled = true;
+  bool solved = false;
+  bool validated = false;
+  double seconds = 0.0;
+  int actions = 0;
+  int buffers = 0;
+  long motion_queries = 0;
+  long moves_tried = 0;
+};
+
+struct ClassifiedInstance {
+  int objects = 0;
+  unsigned seed = 0;
+};
+
+// Classifies seeds until `instances` of the wanted class are found for each object count.
+std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                                const LabeledRoadmap& roadmap, const ExperimentConfig& config,
+                                                const Progress::Sink& progress);
+
+// Runs every (instance, method[, labels on/off]) of the experiment on config.jobs threads.
+std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+                                     const LabeledRoadmap& roadmap, const ExperimentConfig& config,
+                                     const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress);
+
+void writeCsv(const std::vector<RunRecord>& records, const std::string& path);
+// Tables in the paper's format: mean seconds of solved runs and success rate per N and method;
+// buffers for non-monotone; speed-up of labels for the ablation.
+std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config);
+
+}  // namespace shelf

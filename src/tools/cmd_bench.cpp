@@ -1,0 +1,98 @@
+// `rearrange bench`: micro-benchmarks of the motion layer, and the paper's experiments.
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+#include "cli.h"
+#include "shelf_rearrangement/bench/experiment.h"
+#include "shelf_rearrangement/bench/micro.h"
+
+namespace shelf::cli {
+namespace {
+
+const char* kUsage =
+    "rearrange bench --micro [--samples N] [--json]\n"
+    "rearrange bench --experiment ablation|monotone|nonmonotone [--objects 6-12] [--instances N]\n"
+    "                [--time-limit S] [--methods CIRS,DFSDP,mRS] [--jobs J] [--out DIR]\n"
+    "                [--classify-time-limit S] [--json]\n"
+    "  --micro: medians of labeled and non-labeled A*, one collision check, one IK solve and one\n"
+    "  pick-and-place on random queries in 12-object arrangements.\n"
+    "  --experiment: the paper's protocol; writes DIR/results.csv, DIR/summary.md and PNG plots\n"
+    "  (success and time per object count, with Debian's python3-matplotlib).\n"
+    "  Common: [--scene FILE] [--cache FILE].";
+
+std::string plotScript() { return packageDirectory() + "/src/tools/plot_results.py"; }
+
+int run(int argc, char** argv) {
+  const Args args(argc, argv,
+                  {"experiment", "objects", "instances", "time-limit", "methods", "jobs", "out", "samples", "scene",
+                   "cache", "classify-time-limit", "seed"},
+                  {"micro", "json"});
+  if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
+  const Context ctx = loadContext(args);
+  RoadmapBuildInfo info;
+  const LabeledRoadmap roadmap = loadOrBuildRoadmap(ctx.scene, ctx.robot, args.text("cache", defaultCachePath(ctx.scene)),
+                                                    false, 0, Progress::stderrSink(), info);
+  if (args.flag("micro")) {
+    const auto m = runMicroBenchmarks(ctx.scene, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
+    Json j;
+    for (const auto& [k, v] : m) j.add(k, v);
+    j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());
+    if (args.flag("json")) {
+      std::cout << j.str() << "\n";
+    } else {
+      for (const auto& [k, v] : m) std::cout << k << ": " << v << "\n";
+    }
+    return 0;
+  }
+  ExperimentConfig cfg;
+  cfg.kind = args.text("experiment");
+  if (cfg.kind != "ablation" && cfg.kind != "monotone" && cfg.kind != "nonmonotone")
+    throw UsageError("--experiment must be ablation, monotone or nonmonotone");
+  const std::string default_objects = cfg.kind == "ablation" ? "7-10" : cfg.kind == "monotone" ? "6-12" : "9-12";
+  cfg.objects = args.range("objects", default_objects);
+  for (int n : cfg.objects)
+    if (n < 1 || n > static_cast<int>(ctx.scene.goal_cells.size()))
+      throw UsageError("--objects must lie in 1.." + std::to_string(ctx.scene.goal_cells.size()));
+  cfg.instances = args.integer("instances", 20);
+  cfg.time_limit = args.number("time-limit", cfg.kind == "nonmonotone" ? 360 : 180);
+  cfg.classify_time_limit = args.number("classify-time-limit", 60);
+  cfg.methods = args.list("methods", "CIRS,DFSDP,mRS");
+  cfg.jobs = args.integer("jobs", 2);
+  if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0) throw UsageError("--instances, --jobs and --time-limit must be positive");
+  for (const auto& m : cfg.methods)
+    if (m != "CIRS" && m != "DFSDP" && m != "mRS") throw UsageError("unknown method '" + m + "'");
+  const std::string out = args.text("out", "bench_out/" + cfg.kind);
+  std::system(("mkdir -p '" + out + "'").c_str());
+
+  const auto instances = selectInstances(ctx.scene, ctx.robot, roadmap, cfg, Progress::stderrSink());
+  const auto records = runExperiment(ctx.scene, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
+  writeCsv(records, out + "/results.csv");
+  const std::string summary = summaryMarkdown(records, cfg);
+  std::ofstream(out + "/summary.md") << summary;
+  const std::string plot = "/usr/bin/python3 '" + plotScript() + "' '" + out + "/results.csv' '" + out + "' >&2";
+  const bool plotted = std::system(plot.c_str()) == 0;
+  int solved = 0;
+  for (const RunRecord& r : records) solved += r.solved;
+  if (args.flag("json"))
+    std::cout << Json()
+                     .add("experiment", cfg.kind)
+                     .add("runs", static_cast<int>(records.size()))
+                     .add("solved", solved)
+                     .add("instances", static_cast<int>(instances.size()))
+                     .add("out", out)
+                     .add("plots", plotted)
+                     .str()
+              << "\n";
+  else
+    std::cout << summary << "\nwritten: " << out << "/results.csv, " << out << "/summary.md"
+              << (plotted ? ", plots" : " (plots failed)") << "\n";
+  return 0;
+}
+
+const Register kBench({"bench", "micro-benchmarks and the paper's experiments", kUsage, run});
+
+}  // namespace
+}  // namespace shelf::cli
