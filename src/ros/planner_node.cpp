@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <string>
@@ -357,6 +358,7 @@ class PlannerNode {
       return true;
     }
     for (const auto& o : inst.objects) pb->start_positions.push_back(o.start);
+    checkCarries(*pb);
 
     res.trajectory = toMessage(pb->points);
     trajectory_pub_.publish(res.trajectory);
@@ -381,6 +383,23 @@ class PlannerNode {
     ROS_INFO("planner_node: %s; library %.3f s, service overhead %.1f ms, trajectory %zu points over %.2f s", text,
              lib_secs, 1000.0 * (total - lib_secs), pb->points.size(), pb->duration());
     return true;
+  }
+
+  // The carried marker must leave from where the object stood and arrive over its target cell;
+  // a jump means the timing's holding flags and the motions disagree.
+  void checkCarries(const PlaybackPlan& p) {
+    std::vector<Eigen::Vector2d> at = p.start_positions;
+    for (const auto& c : p.carries) {
+      const Eigen::Vector3d pick = heldObjectPose(scene_, kin_->toolPose(sample(p.points, c.t_pick))).translation();
+      const Eigen::Vector3d place = heldObjectPose(scene_, kin_->toolPose(sample(p.points, c.t_place))).translation();
+      const Eigen::Vector3d before(at[c.object].x(), at[c.object].y(), scene_.objectCenterZ());
+      const Eigen::Vector2d cell = scene_.grid.center(c.to_cell);
+      const Eigen::Vector3d after(cell.x(), cell.y(), scene_.objectCenterZ());
+      if ((pick - before).norm() > 0.01 || (place - after).norm() > 0.01)
+        ROS_WARN("planner_node: carried object %d is shown %.3f m off at the pick and %.3f m at the place", c.object,
+                 (pick - before).norm(), (place - after).norm());
+      at[c.object] = cell;
+    }
   }
 
   static bool validTiming(const std::vector<TimedPoint>& pts) {
@@ -541,6 +560,7 @@ class PlannerNode {
 }  // namespace shelf_ros
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // log lines reach launch logs as they happen
   ros::init(argc, argv, "planner_node");
   ros::NodeHandle nh, pnh("~");
   shelf_ros::PlannerNode node(nh, pnh);

@@ -5,8 +5,11 @@
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Trigger.h>
 #include <trajectory_msgs/JointTrajectory.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include <cmath>
 #include <future>
+#include <map>
 #include <mutex>
 
 #include "shelf_rearrangement/GenerateInstance.h"
@@ -23,6 +26,19 @@ struct Listener {
   int traj_count = 0;
   sensor_msgs::JointState joints;
   ros::WallTime joints_at;
+  bool record_objects = false;
+  std::map<int, std::vector<geometry_msgs::Point>> object_track;  // object id -> distinct positions
+  void onScene(const visualization_msgs::MarkerArray& a) {
+    std::lock_guard<std::mutex> l(m);
+    if (!record_objects) return;
+    for (const auto& mk : a.markers) {
+      if (mk.ns != "objects" || mk.action != visualization_msgs::Marker::ADD) continue;
+      auto& track = object_track[mk.id];
+      const auto& p = mk.pose.position;
+      if (track.empty() || std::hypot(std::hypot(track.back().x - p.x, track.back().y - p.y), track.back().z - p.z) > 1e-4)
+        track.push_back(p);
+    }
+  }
   void onTraj(const trajectory_msgs::JointTrajectory& t) {
     std::lock_guard<std::mutex> l(m);
     traj = t;
@@ -46,6 +62,7 @@ class PlanService : public ::testing::Test {
   void SetUp() override {
     traj_sub = nh.subscribe("/planner_node/trajectory", 1, &Listener::onTraj, &listener);
     joint_sub = nh.subscribe("/joint_states", 50, &Listener::onJoints, &listener);
+    scene_sub = nh.subscribe("/planner_node/scene", 50, &Listener::onScene, &listener);
     ASSERT_TRUE(ros::service::waitForService("/planner_node/plan", ros::Duration(30)));
     ASSERT_TRUE(ros::service::waitForService("/planner_node/execute", ros::Duration(5)));
   }
@@ -71,7 +88,7 @@ class PlanService : public ::testing::Test {
   }
   ros::NodeHandle nh;
   Listener listener;
-  ros::Subscriber traj_sub, joint_sub;
+  ros::Subscriber traj_sub, joint_sub, scene_sub;
   static shelf::Scene* scene;
   static std::shared_ptr<const shelf::RobotModel> robot;
 };
@@ -116,12 +133,26 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   }
 
   // ~execute plays it back (the test launch plays 8x faster) and stops at the last point.
+  {
+    std::lock_guard<std::mutex> l(listener.m);
+    listener.record_objects = true;
+  }
   std_srvs::Trigger exec;
   ASSERT_TRUE(ros::service::call("/planner_node/execute", exec));
   ASSERT_TRUE(exec.response.success) << exec.response.message;
   const double wall = t.points.back().time_from_start.toSec() / 8.0 + 1.5;
   ros::WallDuration(wall).sleep();
   std::lock_guard<std::mutex> l(listener.m);
+  // Every moved object's marker travels with the gripper (many distinct poses, inside the shelf)
+  // rather than jumping from start to target.
+  std::map<int, int> moves;
+  for (int id : srv.response.order) ++moves[id];
+  for (const auto& [id, n] : moves) {
+    const auto& track = listener.object_track[id];
+    EXPECT_GE(int(track.size()), 2 + 3 * n) << "object " << id << " moved " << n << " times";
+    ASSERT_FALSE(track.empty());
+    EXPECT_NEAR(track.back().z, scene->objectCenterZ(), 1e-6) << "object " << id << " ends standing";
+  }
   EXPECT_LT((ros::WallTime::now() - listener.joints_at).toSec(), 0.5);
   ASSERT_EQ(listener.joints.name, t.joint_names);
   for (std::size_t j = 0; j < t.joint_names.size(); ++j)
