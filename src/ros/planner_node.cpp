@@ -500,7 +500,10 @@ class PlannerNode {
     std::lock_guard<std::mutex> lock(mutex_);
     if (playing_ && plan_) {
       const double t = playback_rate_ * (ros::WallTime::now() - play_start_).toSec();
+      const int was_held = display_.held;
       showAt(t);
+      if (display_.held >= 0 && display_.held != was_held)
+        ROS_INFO("planner_node: playback %.1f s: carrying object %d", t, instance_.objects[display_.held].id);
       if (t >= plan_->duration()) {
         if (!loop_playback_) {
           playing_ = false;

@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Trigger.h>
+#include <tf2_ros/transform_listener.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -15,6 +16,7 @@
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/LoadInstance.h"
 #include "shelf_rearrangement/Plan.h"
+#include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/scene.h"
 
@@ -133,6 +135,8 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   }
 
   // ~execute plays it back (the test launch plays 8x faster) and stops at the last point.
+  tf2_ros::Buffer tf_buffer;
+  tf2_ros::TransformListener tf_listener(tf_buffer);
   {
     std::lock_guard<std::mutex> l(listener.m);
     listener.record_objects = true;
@@ -142,6 +146,20 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   ASSERT_TRUE(exec.response.success) << exec.response.message;
   const double wall = t.points.back().time_from_start.toSec() / 8.0 + 1.5;
   ros::WallDuration(wall).sleep();
+  // robot_state_publisher's tool frame (from the URDF) agrees with the library's kinematics at
+  // the last point, so the carried markers drawn from the library line up with the robot in RViz.
+  {
+    shelf::Kinematics kin(robot, scene->ik);
+    shelf::JointVector q(robot->dof());
+    for (int j = 0; j < robot->dof(); ++j) q[j] = t.points.back().positions[j];
+    const Eigen::Isometry3d ee = kin.toolPose(q);
+    geometry_msgs::TransformStamped tf;
+    ASSERT_NO_THROW(tf = tf_buffer.lookupTransform(scene->robot.base_link, scene->robot.tool_link, ros::Time(0),
+                                                   ros::Duration(2.0)));
+    EXPECT_NEAR(tf.transform.translation.x, ee.translation().x(), 1e-3);
+    EXPECT_NEAR(tf.transform.translation.y, ee.translation().y(), 1e-3);
+    EXPECT_NEAR(tf.transform.translation.z, ee.translation().z(), 1e-3);
+  }
   std::lock_guard<std::mutex> l(listener.m);
   // Every moved object's marker travels with the gripper (many distinct poses, inside the shelf)
   // rather than jumping from start to target.
