@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Runs the demo (planner + RViz) under Xvfb and saves an RViz screenshot mid-playback to
 # build_ws/snapshot.png (or $SNAPSHOT_OUT). Needs the workspace sourced (make snapshot does it).
-# Env: SNAPSHOT_WAIT seconds to wait after the first object is picked up (default 1.5),
+# Env: SNAPSHOT_WAIT seconds to wait after the first object is picked up (default 1.0),
 #      SNAPSHOT_TIMEOUT seconds to wait for a plan at most (default 240).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${SNAPSHOT_OUT:-$here/build_ws/snapshot.png}"
 mkdir -p "$(dirname "$out")"
-wait_after="${SNAPSHOT_WAIT:-1.5}"
+wait_after="${SNAPSHOT_WAIT:-1.0}"
 timeout_plan="${SNAPSHOT_TIMEOUT:-240}"
 export ROS_MASTER_URI="http://localhost:${SNAPSHOT_PORT:-11391}"
 export ROS_HOME="${ROS_HOME:-$HOME/.ros}"
