@@ -328,6 +328,7 @@ struct Agreement {
   std::vector<std::string> contact_missed;    // CollisionWorld: contact at margin 0; validator: none
   std::vector<std::string> margin_violated;   // CollisionWorld: safety margin clear; validator: penetration
   int clear_1mm_but_penetrating = 0;
+  int clear_0_but_penetrating = 0;  // CollisionWorld clear at margin 0; validator: penetration
 };
 
 const Agreement& agreement() {
@@ -374,6 +375,7 @@ const Agreement& agreement() {
         if (!hit.empty()) r.margin_violated.push_back(hit + where.str());
       }
       if (world.valid(objects.data(), 12, 0.001) && !hit.empty()) ++r.clear_1mm_but_penetrating;
+      if (world.valid(objects.data(), 12, 0.0) && !hit.empty()) ++r.clear_0_but_penetrating;
     }
     return r;
   }();
@@ -382,9 +384,9 @@ const Agreement& agreement() {
 
 }  // namespace
 
-// The validator's own Bullet world (margin-free shapes, contactTest plus GJK/EPA penetration)
-// finds every contact CollisionWorld (GJK on shapes rounded by a 0.5 mm margin, which lie
-// inside the true ones) finds with no margin.
+// The validator (margin-free, link boxes against objects decided exactly in its own code) finds
+// every contact CollisionWorld finds with no margin. CollisionWorld at margin 0 is exact for
+// link boxes against objects, so every contact it finds here (no held object) is real.
 TEST(IndependentCollisionCheck, FindsEveryContactCollisionWorldFinds) {
   const Agreement& a = agreement();
   ASSERT_GE(a.n, 1000);
@@ -392,19 +394,40 @@ TEST(IndependentCollisionCheck, FindsEveryContactCollisionWorldFinds) {
   EXPECT_TRUE(a.contact_missed.empty()) << a.contact_missed.size() << " missed, first: " << a.contact_missed.front();
 }
 
-// What should hold as well: a configuration CollisionWorld finds clear with the planner's
-// safety margin (2 mm) is free of penetration, so planner and validator never disagree.
-// It does not hold today: Bullet's btGjkPairDetector on the 0.5 mm-rounded shapes reports
-// distances over 2 mm for boxes that penetrate an object's cylinder (seed 99 has one: link_4_u
-// 0.25 mm into object 1, confirmed by btGjkEpaSolver2::Penetration and by sampling the box's
-// surface, 0.46 mm). Disabled until CollisionWorld's narrow phase is fixed; run it with
-// --gtest_also_run_disabled_tests.
-TEST(IndependentCollisionCheck, DISABLED_SafetyMarginClearMeansNoPenetration) {
+// A configuration CollisionWorld finds clear with the planner's safety margin (2 mm) is free of
+// penetration by the validator, so planner and validator never disagree on these samples
+// (both decide link boxes against objects exactly; against shelf and self the margin covers
+// the difference between CollisionWorld's checks and the validator's GJK/EPA).
+TEST(IndependentCollisionCheck, SafetyMarginClearMeansNoPenetration) {
   const Agreement& a = agreement();
   EXPECT_GT(a.cw_clear, a.n / 10);
   EXPECT_TRUE(a.margin_violated.empty()) << a.margin_violated.size() << " violations, first: "
                                          << a.margin_violated.front();
   RecordProperty("collisionworld_1mm_clear_but_penetrating", a.clear_1mm_but_penetrating);
+  RecordProperty("collisionworld_0mm_clear_but_penetrating", a.clear_0_but_penetrating);
+}
+
+// The configuration where Bullet's GJK/EPA missed a real penetration (arm_right_link_5_r into
+// object 2 at (0.89, -0.125), the 12 goal objects standing): the exact box-cylinder test finds
+// it, and without the objects nothing penetrates.
+TEST(IndependentCollisionCheck, FindsLinkBoxInObjectBulletMissed) {
+  const Scene& s = test::scene();
+  const auto robot = test::robot();
+  JointVector q(robot->dof());
+  ASSERT_EQ(q.size(), 8);
+  q << 0.58574432083411432, 2.9714787599395982, -1.2396207525320184, 0.97392905587458589,
+      -0.20070625552928986, 0.50363972155352721, 0.72413254520028625, 0.50309381576480439;
+  IndependentCollisionCheck check(s, robot, 12);
+  for (int k = 0; k < 12; ++k) check.setObject(k, s.grid.center(s.goal_cells[k]));
+  ASSERT_LT((s.grid.center(s.goal_cells[2]) - Eigen::Vector2d(0.89, -0.125)).norm(), 1e-3);
+  const std::string hit = check.collision(q);
+  EXPECT_NE(hit.find("object 2"), std::string::npos) << hit;
+  EXPECT_NE(hit.find("link"), std::string::npos) << hit;
+  // Only object 2 there: still found; every object absent: clear.
+  for (int k = 0; k < 12; ++k) check.setObject(k, s.grid.center(s.goal_cells[k]), k == 2);
+  EXPECT_NE(check.collision(q).find("object 2"), std::string::npos);
+  check.setObject(2, s.grid.center(s.goal_cells[2]), false);
+  EXPECT_EQ(check.collision(q), "");
 }
 
 namespace {

@@ -3,7 +3,9 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <btBulletCollisionCommon.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "shelf_rearrangement/collision/collision_world.h"  // HeldObject, kHeldClearance only
@@ -29,6 +31,105 @@ std::string fmt(double v, int precision = 4) {
   s.precision(precision);
   s << std::fixed << v;
   return s.str();
+}
+
+// Exact box-against-upright-cylinder penetration, independent of CollisionWorld's code.
+// The cylinder is {|xy - axis| <= r, z0 <= z <= z1}. Each of the box's 6 face polygons is clipped
+// (Sutherland-Hodgman) to the slab z0 <= z <= z1; every vertex of the cut box B ∩ slab lies on
+// a face, so the kept vertices, projected to xy, span the cut's planar shadow (a convex polygon,
+// their hull). Interiors overlap iff the box's z range overlaps the slab's by more than kTouch
+// and the axis lies strictly (by more than kTouch) within r of the shadow. Returns the signed
+// planar depth: r - distance(axis, shadow) when the axis is outside the shadow, r + distance to
+// its boundary inside; <= 0 (or -inf with no z overlap) means clear.
+constexpr double kTouch = 1e-9;  // m: touching within this is clear
+
+using Poly = std::vector<Eigen::Vector3d>;
+
+// Keeps the part of `in` with sign * (z - plane) >= 0.
+Poly clipZ(const Poly& in, double plane, double sign) {
+  Poly out;
+  const std::size_t n = in.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& a = in[i];
+    const Eigen::Vector3d& b = in[(i + 1) % n];
+    const double da = sign * (a.z() - plane), db = sign * (b.z() - plane);
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) {
+      const double t = da / (da - db);
+      Eigen::Vector3d p = a + t * (b - a);
+      p.z() = plane;
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+double cross2(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Convex hull, counter-clockwise, collinear points dropped (Andrew's monotone chain).
+std::vector<Eigen::Vector2d> hull2(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross2(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+double segmentDistance(const Eigen::Vector2d& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double l2 = ab.squaredNorm();
+  const double t = l2 > 0 ? std::min(1.0, std::max(0.0, (c - a).dot(ab) / l2)) : 0.0;
+  return (a + t * ab - c).norm();
+}
+
+double boxIntoUprightCylinder(const Eigen::Isometry3d& box, const Eigen::Vector3d& half, const Eigen::Vector2d& axis,
+                              double r, double z0, double z1) {
+  const Eigen::Matrix3d& R = box.linear();
+  const double hz = std::abs(R(2, 0)) * half.x() + std::abs(R(2, 1)) * half.y() + std::abs(R(2, 2)) * half.z();
+  const double cz = box.translation().z();
+  if (std::min(cz + hz, z1) - std::max(cz - hz, z0) <= kTouch) return -std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Vector2d> pts;
+  for (int a = 0; a < 3; ++a)
+    for (double s : {-1.0, 1.0}) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      Poly face;
+      const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (const auto& uv : corners) {
+        Eigen::Vector3d local = Eigen::Vector3d::Zero();
+        local[a] = s * half[a];
+        local[b] = uv[0] * half[b];
+        local[c] = uv[1] * half[c];
+        face.push_back(box * local);
+      }
+      face = clipZ(clipZ(face, z0, 1.0), z1, -1.0);
+      for (const Eigen::Vector3d& v : face) pts.push_back(v.head<2>());
+    }
+  const std::vector<Eigen::Vector2d> h = hull2(pts);
+  if (h.empty()) return -std::numeric_limits<double>::infinity();
+  if (h.size() == 1) return r - (h[0] - axis).norm();
+  double d = std::numeric_limits<double>::infinity();
+  bool inside = h.size() >= 3;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const Eigen::Vector2d& a = h[i];
+    const Eigen::Vector2d& b = h[(i + 1) % h.size()];
+    d = std::min(d, segmentDistance(axis, a, b));
+    if (cross2(a, b, axis) < 0) inside = false;
+  }
+  return inside ? r + d : r - d;
 }
 
 }  // namespace
@@ -65,6 +166,8 @@ class ReplayWorld {
         Entry& e = add(Kind::Link, std::move(shape), links[l].name + (links[l].collision.size() > 1 ? "[" + std::to_string(p) + "]" : ""));
         e.link = static_cast<int>(l);
         e.local = prim.origin;
+        e.box = prim.type == Primitive::Type::Box;
+        e.half = prim.dims / 2;
       }
     for (const Box& b : scene.obstacles) {
       Entry& e = add(Kind::Static, std::make_unique<btBoxShape>(btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2)),
@@ -112,9 +215,9 @@ class ReplayWorld {
   void setObject(int k, const Eigen::Vector2d& xy, bool present) {
     Entry& e = entries_[object_entry_.at(k)];
     e.active = present;
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene_.objectCenterZ());
-    e.object->setWorldTransform(toBt(t));
+    e.pose = Eigen::Isometry3d::Identity();
+    e.pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene_.objectCenterZ());
+    e.object->setWorldTransform(toBt(e.pose));
   }
   void placeObjects(const Instance& inst, const Arrangement& a, int except) {
     for (int k = 0; k < objects(); ++k) setObject(k, positionOf(scene_, inst, a, k), k != except);
@@ -126,8 +229,9 @@ class ReplayWorld {
   std::string collision(const JointVector& q) {
     kin_.linkPoses(q, poses_);
     for (Entry& e : entries_) {
-      if (e.kind == Kind::Link) e.object->setWorldTransform(toBt(poses_[e.link] * e.local));
-      if (e.kind == Kind::Held) e.object->setWorldTransform(toBt(poses_.back() * held_.tool_T_object));
+      if (e.kind == Kind::Link) e.pose = poses_[e.link] * e.local;
+      if (e.kind == Kind::Held) e.pose = poses_.back() * held_.tool_T_object;
+      if (e.kind == Kind::Link || e.kind == Kind::Held) e.object->setWorldTransform(toBt(e.pose));
     }
     world_.updateAabbs();
     for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
@@ -140,7 +244,7 @@ class ReplayWorld {
         // Margin-free GJK can flip the sign of a tiny separation (seen: boxes 0.07 mm apart
         // reported 0.07 mm deep); GJK/EPA's penetration query decides.
         double depth = -cb.depth;
-        if (penetration(e, entries_[cb.other], depth) != Verdict::Separated)
+        if (decide(e, entries_[cb.other], depth))
           return e.name + " penetrates " + entries_[cb.other].name + " by " + fmt(depth * 1000.0, 2) + " mm";
       }
       // Then the penetration query on every checked pair whose bounding boxes overlap:
@@ -152,7 +256,7 @@ class ReplayWorld {
         const btBroadphaseProxy* pb = f.object->getBroadphaseHandle();
         if (!TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax)) continue;
         double depth = 0.0;
-        if (penetration(e, f, depth) != Verdict::Separated)
+        if (decide(e, f, depth))
           return e.name + " penetrates " + f.name + " by " + fmt(depth * 1000.0, 2) + " mm";
       }
     }
@@ -162,6 +266,40 @@ class ReplayWorld {
  private:
   struct Entry;
   enum class Verdict { Separated, Penetrating, Inside };
+
+  // Whether a (a link or the held object) penetrates b; on penetration, depth is how deep.
+  // Against an object (an upright cylinder) it is decided exactly, without Bullet: a link box by
+  // boxIntoUprightCylinder, the held cylinder, when its axis is vertical within 1e-9 (as grasped
+  // upright), as two circles whose height ranges overlap. Bullet's GJK/EPA (penetration()) keeps
+  // the other pairs: boxes against the shelf and each other (it matches an exact separating-axis
+  // oracle there, tests), the held cylinder against shelf and links, and the rare tilted held
+  // cylinder against an object (grasps allow up to kGraspTiltTolerance of tilt): no exact
+  // tilted-cylinder test is written, and a conservative bound would reject real plans.
+  bool decide(const Entry& a, const Entry& b, double& depth) const {
+    if (b.kind == Kind::Object) {
+      const Eigen::Vector2d axis = b.pose.translation().head<2>();
+      const double r = scene_.object_radius;
+      const double z0 = b.pose.translation().z() - scene_.object_height / 2;
+      const double z1 = b.pose.translation().z() + scene_.object_height / 2;
+      if (a.kind == Kind::Link && a.box) {
+        const double d = boxIntoUprightCylinder(a.pose, a.half, axis, r, z0, z1);
+        if (d <= kTouch) return false;
+        depth = d;
+        return true;
+      }
+      const Eigen::Vector3d up = a.pose.linear().col(2);
+      if (a.kind == Kind::Held && std::abs(up.x()) <= 1e-9 && std::abs(up.y()) <= 1e-9) {
+        const double hz = scene_.object_height / 2 - kHeldClearance / 2;  // as the held shape
+        const double cz = a.pose.translation().z();
+        if (std::min(cz + hz, z1) - std::max(cz - hz, z0) <= kTouch) return false;
+        const double d = 2 * r - (a.pose.translation().head<2>() - axis).norm();
+        if (d <= kTouch) return false;
+        depth = d;
+        return true;
+      }
+    }
+    return penetration(a, b, depth) != Verdict::Separated;
+  }
   // btGjkEpaSolver2::Penetration on the two margin-free shapes. Its GJK depends on the initial
   // search direction: for a box 0.47 mm into the 5 mm ceiling plate, some directions report
   // "separated" (Bullet's tolerances are not sub-millimetre on metre-long shapes). So several
@@ -195,6 +333,9 @@ class ReplayWorld {
     std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btCollisionObject> object;
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the world, as set in Bullet
+    bool box = false;              // a link's box primitive
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();  // its half extents
   };
 
   // Which pairs are checked, asked from the side of a moving query entry (a link or the held

@@ -24,10 +24,16 @@ struct ValidationReport {
 // btCollisionWorld with the robot's link primitives (posed by KDL forward kinematics), the shelf
 // boxes, every object at its true position in the arrangement before each motion (the moved one
 // left out while its motion runs, and attached to the tool in `holding` segments), with no
-// margin: only real penetration (distance < 0) is a collision. Narrow phase: the world's
-// contactTest, then Bullet's GJK/EPA penetration query (btGjkEpaSolver2, several initial
-// directions) on every checked pair whose bounding boxes overlap, which decides; against the
-// shelf and the robot itself it matches an exact separating-axis oracle to 0.01 mm (tests).
+// margin: only real penetration (distance < 0) is a collision; touching within 1e-9 m is clear.
+// Narrow phase: the world's contactTest, then a decision on every checked pair whose bounding
+// boxes overlap. Against an object (an upright cylinder) it is exact and Bullet-free (Bullet's
+// GJK/EPA missed real box-cylinder penetrations): a link box is cut to the objects' height slab
+// (its faces clipped by Sutherland-Hodgman), and penetrates when the cylinder's axis lies
+// strictly within the radius of the cut's planar shadow; an upright held cylinder (axis vertical
+// within 1e-9) is two circles with overlapping height ranges. Elsewhere Bullet's GJK/EPA
+// penetration query (btGjkEpaSolver2, several initial directions) decides: against the shelf
+// and the robot itself it matches an exact separating-axis oracle to 0.01 mm (tests); it also
+// decides the held cylinder against shelf and links, and a tilted held cylinder against objects.
 // Link pairs are skipped as CollisionWorld skips them (one rigid body, one moving joint apart,
 // scene.robot.disabled_collision_pairs), the held object against links rigid with the tool.
 // Also checks joint limits at every
