@@ -1,0 +1,277 @@
+// The rearrangement planners (issue 4) through RearrangementPlanner on the small roadmap:
+// monotone solvers agreeing, CIRS never pruning a solution, PERTS with one buffer, budgets,
+// the validator catching a colliding waypoint, and reproducibility.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "shelf_rearrangement/scene/arrangement.h"
+#include "shelf_rearrangement/task/planning.h"
+#include "shelf_rearrangement/task/solution_validator.h"
+#include "small_roadmap.h"
+#include "test_support.h"
+
+using namespace shelf;
+
+namespace {
+
+class Planner : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    planner_ = new RearrangementPlanner(test::smallScene(), test::robot(), test::smallRoadmap());
+  }
+  static void TearDownTestSuite() {
+    delete planner_;
+    planner_ = nullptr;
+  }
+  static PlanResult run(const Instance& inst, const std::string& method, bool local_only, double time_limit,
+                        unsigned seed = 1) {
+    PlanRequest r;
+    r.method = method;
+    r.local_only = local_only;
+    r.time_limit = time_limit;
+    r.seed = seed;
+    return planner_->plan(inst, r);
+  }
+  static RearrangementPlanner* planner_;
+  const Scene& s = test::smallScene();
+};
+RearrangementPlanner* Planner::planner_ = nullptr;
+
+ObjectSpec spec(const Scene& s, int id, const Eigen::Vector2d& start, int goal_cell) {
+  ObjectSpec o;
+  o.id = id;
+  o.start = start;
+  o.goal_cell = goal_cell;
+  o.goal = s.grid.center(goal_cell);
+  return o;
+}
+
+std::string summary(const PlanResult& r) {
+  std::ostringstream out;
+  out << r.method << ": solved " << r.solved << " validated " << r.validated << " actions " << r.actions
+      << " buffers " << r.buffers << " " << r.planning_seconds << " s, queries " << r.stats.motion_queries
+      << " (" << r.message << ")";
+  return out.str();
+}
+
+}  // namespace
+
+// Exploration only: which generated instances CIRS solves monotonically on the small roadmap.
+TEST_F(Planner, DISABLED_ExploreSeeds) {
+  for (int n : {3, 4, 5})
+    for (unsigned seed = 1; seed <= 12; ++seed) {
+      const Instance inst = generateInstance(s, n, seed);
+      const PlanResult c = run(inst, "CIRS", true, 20);
+      const PlanResult m = run(inst, "mRS", true, 20);
+      std::cout << "n " << n << " seed " << seed << "  " << summary(c) << " | " << summary(m) << "\n";
+    }
+}
+
+namespace {
+
+// Generated instances CIRS solved monotonically on the small roadmap during exploration
+// (objects, seed); the tests use those it solves in this run (the roadmap is rebuilt per run).
+const std::vector<std::pair<int, unsigned>> kMonotoneCandidates = {{5, 2}, {5, 3}, {5, 7}, {4, 1}, {4, 3}, {5, 11}};
+
+void expectSameMotions(const Solution& a, const Solution& b) {
+  ASSERT_EQ(a.motions.size(), b.motions.size());
+  for (std::size_t m = 0; m < a.motions.size(); ++m) {
+    const Motion &x = a.motions[m], &y = b.motions[m];
+    EXPECT_EQ(x.object, y.object);
+    EXPECT_EQ(x.from, y.from);
+    EXPECT_EQ(x.to, y.to);
+    ASSERT_EQ(x.segments.size(), y.segments.size());
+    for (std::size_t g = 0; g < x.segments.size(); ++g) {
+      EXPECT_EQ(x.segments[g].kind, y.segments[g].kind);
+      EXPECT_EQ(x.segments[g].holding, y.segments[g].holding);
+      EXPECT_EQ(x.segments[g].waypoints, y.segments[g].waypoints) << "motion " << m << " segment " << g;
+    }
+  }
+}
+
+// Two objects on front-row cells, each standing on the other's goal: one needs a buffer.
+Instance swapInstance(const Scene& s) {
+  const int a = s.grid.index(0, 8), b = s.grid.index(0, 12);
+  Instance inst;
+  inst.source = "hand-made swap";
+  inst.objects = {spec(s, 0, s.grid.center(b), a), spec(s, 1, s.grid.center(a), b)};
+  validateInstance(inst, s);
+  return inst;
+}
+
+}  // namespace
+
+TEST_F(Planner, MonotoneInstancesSolvedByAllThreeWithOneMovePerObject) {
+  int found = 0;
+  for (const auto& [n, seed] : kMonotoneCandidates) {
+    if (found == 3) break;
+    const Instance inst = generateInstance(s, n, seed);
+    const PlanResult cirs = run(inst, "CIRS", true, 30);
+    std::cout << "[monotone] n " << n << " seed " << seed << " " << summary(cirs) << "\n";
+    if (!cirs.solved) continue;
+    ++found;
+    EXPECT_TRUE(cirs.validated);
+    EXPECT_EQ(cirs.actions, n);
+    EXPECT_EQ(cirs.buffers, 0);
+    for (const char* method : {"DFSDP", "mRS"}) {
+      const PlanResult r = run(inst, method, true, 60);
+      std::cout << "[monotone]   " << summary(r) << "\n";
+      EXPECT_TRUE(r.solved) << method << " on n " << n << " seed " << seed << ": " << r.message;
+      EXPECT_TRUE(r.validated) << method;
+      EXPECT_EQ(r.actions, cirs.actions) << method;
+      EXPECT_EQ(r.buffers, 0) << method;
+      EXPECT_EQ(r.method, method);
+    }
+  }
+  EXPECT_GE(found, 2) << "too few candidate instances solved monotonically by CIRS";
+}
+
+TEST_F(Planner, CirsNeverPrunesASolvableInstance) {
+  const std::vector<std::pair<int, unsigned>> instances = {{3, 1}, {3, 2}, {3, 3}, {4, 1}, {4, 2},
+                                                           {4, 3}, {4, 4}, {5, 2}, {5, 3}, {5, 4}};
+  int solvable = 0, unsolvable = 0;
+  for (const auto& [n, seed] : instances) {
+    const Instance inst = generateInstance(s, n, seed);
+    const PlanResult m = run(inst, "mRS", true, 30);
+    if (!m.solved) {
+      EXPECT_NE(m.message, "time limit reached") << "mRS must be exhaustive here (n " << n << " seed " << seed << ")";
+      ++unsolvable;
+      continue;
+    }
+    ++solvable;
+    const PlanResult c = run(inst, "CIRS", true, 30);
+    EXPECT_TRUE(c.solved) << "CIRS pruned n " << n << " seed " << seed << ": " << c.message;
+    EXPECT_TRUE(c.validated);
+    EXPECT_EQ(c.actions, n);
+    EXPECT_LE(c.moves_tried, m.moves_tried) << "n " << n << " seed " << seed;
+  }
+  std::cout << "[prune] instances solvable by mRS " << solvable << ", not " << unsolvable << "\n";
+  EXPECT_GE(solvable, 6);
+}
+
+TEST_F(Planner, PertsSolvesASwapWithExactlyOneBuffer) {
+  const Instance inst = swapInstance(s);
+  const PlanResult local = run(inst, "CIRS", true, 20);
+  EXPECT_FALSE(local.solved) << "a swap is not monotone";
+  const PlanResult r = run(inst, "CIRS", false, 60);
+  std::cout << "[swap] " << summary(r) << "\n";
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(r.validated);
+  EXPECT_EQ(r.method, "PERTS(CIRS)");
+  EXPECT_EQ(r.actions, 3);
+  EXPECT_EQ(r.buffers, 1);
+  ASSERT_EQ(r.buffer_cells.size(), 1u);
+  EXPECT_NE(r.buffer_cells[0], inst.objects[0].goal_cell);
+  EXPECT_NE(r.buffer_cells[0], inst.objects[1].goal_cell);
+}
+
+TEST_F(Planner, UnsolvableInstanceEndsAtItsBudget) {
+  const int corner = s.grid.index(6, 0);  // x 1.25, y -0.605: no grasp reaches it
+  ASSERT_NEAR(s.grid.center(corner).x(), 1.25, 1e-9);
+  ASSERT_NEAR(s.grid.center(corner).y(), -0.605, 1e-9);
+  ASSERT_TRUE(test::smallRoadmap().cell_grasps[corner].grasps.empty());
+  const Eigen::Vector2d elsewhere = s.grid.center(s.grid.index(2, 10));
+  // (a) an object standing where no grasp exists; (b) a goal that no grasp reaches.
+  Instance a, b;
+  a.source = "object in the corner";
+  a.objects = {spec(s, 0, s.grid.center(corner), s.grid.index(0, 4)), spec(s, 1, elsewhere, s.grid.index(0, 10))};
+  b.source = "goal in the corner";
+  b.objects = {spec(s, 0, elsewhere, corner)};
+  for (const Instance* inst : {&a, &b}) {
+    validateInstance(*inst, s);
+    for (const char* method : {"CIRS", "mRS"}) {
+      const PlanResult r = run(*inst, method, false, 3.0);
+      std::cout << "[unsolvable] " << inst->source << ": " << summary(r) << "\n";
+      EXPECT_FALSE(r.solved) << inst->source << " " << method;
+      EXPECT_FALSE(r.validated);
+      EXPECT_LE(r.planning_seconds, 3.0 + 1.0) << inst->source << " " << method;
+    }
+  }
+}
+
+TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
+  // A real plan with at least two moves.
+  PlanResult plan;
+  Instance inst;
+  for (const auto& [n, seed] : kMonotoneCandidates) {
+    inst = generateInstance(s, n, seed);
+    plan = run(inst, "CIRS", true, 30);
+    if (plan.solved) break;
+  }
+  ASSERT_TRUE(plan.solved);
+  ASSERT_TRUE(validateSolution(s, test::robot(), inst, plan.solution).valid);
+  ASSERT_GE(plan.solution.motions.size(), 2u);
+
+  // Motion 1: the object moved first stands at its target. Find a grasp configuration (of any
+  // cell) that penetrates one of the objects standing during motion 1 by the validator's own
+  // check, while the straight pieces to and from it are clear of the shelf (so the first
+  // failure can only be the object).
+  const int m = 1;
+  Arrangement before = Arrangement::start(inst);
+  before.where[plan.solution.motions[0].object] = plan.solution.motions[0].to;
+  const int moved = plan.solution.motions[m].object;
+  IndependentCollisionCheck with_objects(s, test::robot(), inst.size()), shelf_only(s, test::robot(), inst.size());
+  for (int k = 0; k < inst.size(); ++k)
+    with_objects.setObject(k, positionOf(s, inst, before, k), k != moved);
+  const std::vector<JointVector>& transit_wps = plan.solution.motions[m].segments.front().waypoints;
+  ASSERT_GE(transit_wps.size(), 2u);
+  const JointVector w0 = transit_wps[0], w1 = transit_wps[1];
+  const auto shelf_clear = [&](const JointVector& a, const JointVector& b) {
+    const int n = interpolationSegments(a, b, s.validator_step);
+    for (int i = 0; i <= n; ++i)
+      if (!shelf_only.collision(a + (b - a) * (static_cast<double>(i) / n)).empty()) return false;
+    return true;
+  };
+  JointVector bad;
+  std::string contact;
+  const LabeledRoadmap& rm = test::smallRoadmap();
+  int candidates = 0;
+  for (int c = 0; c < s.grid.size() && contact.empty(); ++c)
+    for (const Grasp& g : rm.cell_grasps[c].grasps) {
+      const std::string hit = with_objects.collision(g.q_grasp);
+      if (hit.empty()) continue;
+      ++candidates;
+      if (!shelf_clear(w0, g.q_grasp) || !shelf_clear(g.q_grasp, w1)) continue;
+      contact = hit;
+      bad = g.q_grasp;
+      break;
+    }
+  ASSERT_FALSE(contact.empty()) << "no grasp configuration collides with an object reachable shelf-free ("
+                                << candidates << " colliding candidates)";
+
+  Solution broken = plan.solution;
+  TrajectorySegment& transit = broken.motions[m].segments.front();
+  ASSERT_EQ(transit.kind, TrajectorySegment::Kind::Transit);
+  ASSERT_FALSE(transit.holding);
+  // The planted configuration between the transit's first two waypoints.
+  transit.waypoints.insert(transit.waypoints.begin() + 1, bad);
+  const ValidationReport v = validateSolution(s, test::robot(), inst, broken);
+  std::cout << "[validator] contact at the planted waypoint: " << contact << "; report: " << v.message << "\n";
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.motion, m) << v.message;
+  EXPECT_EQ(v.segment, 0) << v.message;
+  EXPECT_GE(v.waypoint, 0);
+  EXPECT_LE(v.waypoint, 1);
+  EXPECT_NE(v.message.find("object"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("motion 1"), std::string::npos) << v.message;
+}
+
+TEST_F(Planner, SameSeedSamePlan) {
+  const Instance inst = swapInstance(s);
+  const PlanResult a = run(inst, "CIRS", false, 60, 17), b = run(inst, "CIRS", false, 60, 17);
+  ASSERT_TRUE(a.solved) << a.message;
+  ASSERT_TRUE(b.solved) << b.message;
+  EXPECT_EQ(a.order, b.order);
+  EXPECT_EQ(a.buffer_cells, b.buffer_cells);
+  expectSameMotions(a.solution, b.solution);
+  // And a monotone one.
+  const Instance mono = generateInstance(s, 5, 3);
+  const PlanResult c = run(mono, "CIRS", false, 30, 4), d = run(mono, "CIRS", false, 30, 4);
+  EXPECT_EQ(c.solved, d.solved);
+  if (c.solved && d.solved) expectSameMotions(c.solution, d.solution);
+}

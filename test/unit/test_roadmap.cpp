@@ -1,0 +1,485 @@
+// The labeled roadmap (issue 3) on a small roadmap (300 sampled nodes, built once per run):
+// sound labels, CSR consistency, queries that respect the occupied cells, blocked goals, and
+// the cache file (bit-identical round trip; truncated, altered and stale files rejected).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <random>
+#include <set>
+
+#include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/grasps/grasp_set.h"
+#include "shelf_rearrangement/roadmap/roadmap_planner.h"
+#include "small_roadmap.h"
+#include "test_support.h"
+
+using namespace shelf;
+
+namespace {
+
+std::vector<char> readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const std::string& path, const std::vector<char>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Grid neighbours (8-connected) of a cell.
+std::vector<int> neighbours(const CellGrid& g, int cell) {
+  std::vector<int> out;
+  const int r = g.rowOf(cell), c = g.colOf(cell);
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      if (!dr && !dc) continue;
+      const int rr = r + dr, cc = c + dc;
+      if (rr >= 0 && rr < g.rows() && cc >= 0 && cc < g.cols()) out.push_back(g.index(rr, cc));
+    }
+  return out;
+}
+
+// The edge joining nodes a and b, or -1.
+int edgeBetween(const LabeledRoadmap& rm, int a, int b) {
+  for (int h = rm.offsets[a]; h < rm.offsets[a + 1]; ++h)
+    if (rm.targets[h] == b) return rm.edge_of[h];
+  return -1;
+}
+
+void expectSameGrasps(const PositionGrasps& a, const PositionGrasps& b) {
+  EXPECT_EQ(a.xy, b.xy);
+  EXPECT_EQ(a.cell, b.cell);
+  EXPECT_EQ(a.footprint, b.footprint);
+  EXPECT_EQ(a.failure, b.failure);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (std::size_t i = 0; i < a.grasps.size(); ++i) {
+    const Grasp &g = a.grasps[i], &h = b.grasps[i];
+    EXPECT_EQ(g.yaw, h.yaw);
+    EXPECT_EQ(g.q_grasp, h.q_grasp);
+    EXPECT_EQ(g.q_pregrasp, h.q_pregrasp);
+    EXPECT_EQ(g.grasp_cells, h.grasp_cells);
+    EXPECT_EQ(g.pregrasp_cells, h.pregrasp_cells);
+    EXPECT_EQ(g.approach_cells, h.approach_cells);
+    EXPECT_EQ(g.holding_cells, h.holding_cells);
+  }
+}
+
+void expectSameRoadmap(const LabeledRoadmap& a, const LabeledRoadmap& b) {
+  EXPECT_EQ(a.dof, b.dof);
+  EXPECT_EQ(a.configs, b.configs);
+  EXPECT_EQ(a.offsets, b.offsets);
+  EXPECT_EQ(a.targets, b.targets);
+  EXPECT_EQ(a.edge_of, b.edge_of);
+  EXPECT_EQ(a.edge_length, b.edge_length);
+  EXPECT_EQ(a.holdable, b.holdable);
+  EXPECT_EQ(a.edges, b.edges);
+  EXPECT_TRUE(a.transit == b.transit);
+  EXPECT_TRUE(a.transfer == b.transfer);
+  EXPECT_EQ(a.home_node, b.home_node);
+  EXPECT_EQ(a.pregrasp_node, b.pregrasp_node);
+  ASSERT_EQ(a.cell_grasps.size(), b.cell_grasps.size());
+  for (std::size_t c = 0; c < a.cell_grasps.size(); ++c) expectSameGrasps(a.cell_grasps[c], b.cell_grasps[c]);
+}
+
+class Roadmap : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { test::smallRoadmap(); }
+  const Scene& s = test::smallScene();
+  const LabeledRoadmap& rm = test::smallRoadmap();
+};
+
+}  // namespace
+
+// Issue 3: an edge not labelled with a cell is collision-free, replayed at 0.5 deg, with an
+// object standing at that cell; the same for transfer labels with the standard held object.
+TEST_F(Roadmap, LabelsAreSound) {
+  CollisionWorld world(s, test::robot());
+  const HeldObject held = HeldObject::standard(s);
+  const double step = 0.5 * M_PI / 180.0;
+  const int cells = s.grid.size();
+  std::mt19937_64 rng(20261212);
+  std::uniform_int_distribution<int> pick_edge(0, rm.edgeCount() - 1), pick_cell(0, cells - 1);
+
+  long pairs = 0, positive[2] = {0, 0}, checked[2] = {0, 0}, false_negatives[2] = {0, 0}, configs = 0;
+  constexpr int kEdges = 400, kCellsPerEdge = 26;
+  for (int i = 0; i < kEdges; ++i) {
+    const int e = pick_edge(rng);
+    // Half the cells uniform, half next to the cells the label holds (the boundary, where a
+    // label too tight would show).
+    std::vector<int> sample;
+    std::vector<int> boundary;
+    for (int c = 0; c < cells; ++c)
+      if (rm.transfer[e].test(c))
+        for (int nb : neighbours(s.grid, c))
+          if (!rm.transit[e].test(nb) || !rm.transfer[e].test(nb)) boundary.push_back(nb);
+    for (int j = 0; j < kCellsPerEdge; ++j)
+      sample.push_back(j % 2 == 0 || boundary.empty() ? pick_cell(rng) : boundary[rng() % boundary.size()]);
+
+    const auto [a, b] = rm.edges[e];
+    const JointVector qa = rm.nodeConfig(a), qb = rm.nodeConfig(b);
+    const int n = interpolationSegments(qa, qb, step);
+    for (int mode = 0; mode < 2; ++mode) {
+      const bool transfer = mode == 1;
+      if (transfer && !rm.holdable[e]) continue;  // never used with an object in hand
+      const CellMask& label = transfer ? rm.transfer[e] : rm.transit[e];
+      std::vector<int> unlabelled;
+      for (int c : sample) {
+        ++pairs;
+        if (label.test(c)) {
+          ++positive[mode];
+        } else {
+          unlabelled.push_back(c);
+          ++checked[mode];
+        }
+      }
+      std::vector<uint8_t> hit(unlabelled.size(), 0);
+      for (int k = 0; k <= n; ++k) {
+        world.setConfiguration(qa + (qb - qa) * (static_cast<double>(k) / n), transfer ? &held : nullptr);
+        ++configs;
+        for (std::size_t u = 0; u < unlabelled.size(); ++u) {
+          const Eigen::Vector2d xy = s.grid.center(unlabelled[u]);
+          if (!hit[u] && !world.clearOfObjects(&xy, 1, s.safety_margin)) hit[u] = 1;
+        }
+      }
+      for (std::size_t u = 0; u < unlabelled.size(); ++u)
+        if (hit[u]) {
+          ++false_negatives[mode];
+          ADD_FAILURE() << (transfer ? "transfer" : "transit") << " label of edge " << e << " misses cell "
+                        << unlabelled[u];
+        }
+    }
+  }
+  std::cout << "[labels] pairs " << pairs << "; transit: checked (unlabelled) " << checked[0] << ", positive "
+            << positive[0] << ", false negatives " << false_negatives[0] << "; transfer: checked " << checked[1]
+            << ", positive " << positive[1] << ", false negatives " << false_negatives[1] << "; configurations "
+            << configs << "\n";
+  EXPECT_GE(pairs, 10000);
+  EXPECT_GE(checked[0] + checked[1], 10000);
+  EXPECT_GT(positive[0], 0);  // the labels are not all empty
+  EXPECT_EQ(false_negatives[0], 0);
+  EXPECT_EQ(false_negatives[1], 0);
+}
+
+TEST_F(Roadmap, CsrIsConsistent) {
+  const int n = rm.nodeCount(), m = rm.edgeCount();
+  ASSERT_EQ(rm.dof, test::robot()->dof());
+  ASSERT_EQ(rm.configs.size(), static_cast<std::size_t>(n) * rm.dof);
+  EXPECT_GT(n, test::kSmallRoadmapNodes / 2);
+  EXPECT_GT(m, n);
+  ASSERT_EQ(rm.offsets.size(), static_cast<std::size_t>(n) + 1);
+  EXPECT_EQ(rm.offsets.front(), 0);
+  EXPECT_EQ(rm.offsets.back(), 2 * m);
+  ASSERT_EQ(rm.targets.size(), static_cast<std::size_t>(2 * m));
+  ASSERT_EQ(rm.edge_of.size(), static_cast<std::size_t>(2 * m));
+  ASSERT_EQ(rm.edge_length.size(), static_cast<std::size_t>(m));
+  ASSERT_EQ(rm.transit.size(), static_cast<std::size_t>(m));
+  ASSERT_EQ(rm.transfer.size(), static_cast<std::size_t>(m));
+  ASSERT_EQ(rm.holdable.size(), static_cast<std::size_t>(m));
+  for (int v = 0; v < n; ++v) ASSERT_LE(rm.offsets[v], rm.offsets[v + 1]);
+
+  std::vector<int> seen(m, 0);
+  for (int v = 0; v < n; ++v)
+    for (int h = rm.offsets[v]; h < rm.offsets[v + 1]; ++h) {
+      const int u = rm.targets[h], e = rm.edge_of[h];
+      ASSERT_GE(e, 0);
+      ASSERT_LT(e, m);
+      const auto [a, b] = rm.edges[e];
+      EXPECT_TRUE((a == v && b == u) || (a == u && b == v)) << "half-edge " << h << " of node " << v;
+      ++seen[e];
+    }
+  std::set<std::pair<int, int>> unique;
+  CellMask outside;
+  for (int c = s.grid.size(); c < static_cast<int>(kMaxCells); ++c) outside.set(c);
+  long holdable = 0;
+  for (int e = 0; e < m; ++e) {
+    const auto [a, b] = rm.edges[e];
+    EXPECT_EQ(seen[e], 2) << "edge " << e;  // once in each endpoint's adjacency
+    EXPECT_NE(a, b);
+    EXPECT_TRUE(unique.insert({std::min(a, b), std::max(a, b)}).second) << "duplicate edge " << e;
+    EXPECT_NEAR(rm.edge_length[e], (rm.node(a) - rm.node(b)).norm(), 1e-5);
+    EXPECT_EQ((rm.transit[e] & ~rm.transfer[e]).count(), 0u) << "transit label not inside transfer, edge " << e;
+    EXPECT_FALSE(intersects(rm.transfer[e], outside));
+    EXPECT_LE(rm.holdable[e], 1);
+    holdable += rm.holdable[e];
+  }
+  EXPECT_GT(holdable, 0);
+  EXPECT_LT(holdable, m);  // some edges cannot carry the object (e.g. through the shelf's front)
+
+  // Nodes: home first, every pre-grasp a node with the grasp's configuration, all valid.
+  EXPECT_EQ(rm.nodeConfig(rm.home_node), test::robot()->home());
+  ASSERT_EQ(rm.cell_grasps.size(), static_cast<std::size_t>(s.grid.size()));
+  ASSERT_EQ(rm.pregrasp_node.size(), rm.cell_grasps.size());
+  for (int c = 0; c < s.grid.size(); ++c) {
+    EXPECT_EQ(rm.cell_grasps[c].cell, c);
+    ASSERT_EQ(rm.pregrasp_node[c].size(), rm.cell_grasps[c].grasps.size());
+    for (std::size_t g = 0; g < rm.pregrasp_node[c].size(); ++g) {
+      const int v = rm.pregrasp_node[c][g];
+      ASSERT_GE(v, 0);
+      ASSERT_LT(v, n);
+      EXPECT_EQ(rm.nodeConfig(v), rm.cell_grasps[c].grasps[g].q_pregrasp);
+    }
+  }
+  CollisionWorld world(s, test::robot());
+  for (int v = 0; v < n; ++v) {
+    world.setConfiguration(rm.nodeConfig(v));
+    EXPECT_TRUE(world.robotValid(s.safety_margin)) << "node " << v;
+  }
+}
+
+// Random queries in random arrangements: labelled paths never use an edge whose label meets an
+// occupied cell, pass the exact check piecewise, and the non-labelled mode on the same roadmap
+// succeeds wherever the labelled one does.
+TEST_F(Roadmap, QueriesRespectMasks) {
+  CollisionWorld world(s, test::robot());
+  RoadmapPlanner labeled(rm, world), plain(rm, world);
+  plain.setLabeled(false);
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> pick_node(0, rm.nodeCount() - 1), pick_cell(0, s.grid.size() - 1);
+  std::map<std::vector<double>, int> node_of;
+  for (int v = 0; v < rm.nodeCount(); ++v) node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
+  const int bound = s.motion.max_lazy_repairs + 1;
+
+  int solved[2][2] = {{0, 0}, {0, 0}}, tried[2] = {0, 0}, labeled_only_fail = 0, edges_checked = 0;
+  int pieces = 0, margin_violations = 0, plain_timeouts = 0;
+  constexpr int kQueries = 12;
+  constexpr double kPlainLimit = 8.0;  // the non-labelled mode checks every expanded edge exactly
+  for (int mode_i = 0; mode_i < 2; ++mode_i) {
+    const MotionMode mode = mode_i == 0 ? MotionMode::Transit : MotionMode::Transfer;
+    const bool holding = mode == MotionMode::Transfer;
+    for (int q = 0; q < kQueries; ++q) {
+      std::vector<Eigen::Vector2d> xy;
+      SceneObjects objects;
+      const int count = 4 + static_cast<int>(rng() % 6);
+      std::set<int> cells;
+      while (static_cast<int>(cells.size()) < count) cells.insert(pick_cell(rng));
+      for (int c : cells) {
+        xy.push_back(s.grid.center(c));
+        objects.occupied.set(c);
+      }
+      objects.xy = xy.data();
+      objects.count = static_cast<int>(xy.size());
+      const int a = pick_node(rng), b = pick_node(rng);
+      const JointVector from = rm.nodeConfig(a), to = rm.nodeConfig(b);
+      ++tried[mode_i];
+
+      std::vector<JointVector> path, plain_path;
+      const long before = labeled.counters().queries;
+      const bool ok = labeled.query(from, to, objects, mode, Deadline::in(30), path);
+      EXPECT_LE(labeled.counters().queries - before, bound);
+      const Deadline plain_deadline = Deadline::in(kPlainLimit);
+      const bool plain_ok = plain.query(from, to, objects, mode, plain_deadline, plain_path);
+      const bool plain_timed_out = !plain_ok && plain_deadline.expired();
+      plain_timeouts += plain_timed_out;
+      solved[mode_i][0] += ok;
+      solved[mode_i][1] += plain_ok;
+      if (ok && !plain_ok && !plain_timed_out)
+        ADD_FAILURE() << "labelled query " << q << " found a path the non-labelled mode did not";
+      if (!ok && plain_ok) ++labeled_only_fail;
+      for (const auto* p : {&path, &plain_path}) {
+        if (p->empty()) continue;
+        EXPECT_EQ(p->front(), from);
+        EXPECT_EQ(p->back(), to);
+        for (std::size_t i = 0; i + 1 < p->size(); ++i) {
+          // Objects (and the held object against shelf and arm) at the check step: what the
+          // query guarantees.
+          EXPECT_TRUE(labeled.segmentValid((*p)[i], (*p)[i + 1], objects, holding, false))
+              << "query " << q << " piece " << i << (p == &path ? " (labelled)" : " (non-labelled)");
+          // Robot against the shelf: roadmap edges are checked at the edge step (2 deg) only;
+          // count pieces closer than the margin at 0.5 deg, and require no real contact.
+          const JointVector &qa = (*p)[i], &qb = (*p)[i + 1];
+          const int n = interpolationSegments(qa, qb, s.motion.check_step);
+          bool margin_ok = true, contact_free = true;
+          for (int k = 0; k <= n; ++k) {
+            world.setConfiguration(qa + (qb - qa) * (static_cast<double>(k) / n));
+            margin_ok = margin_ok && world.robotValid(s.safety_margin);
+            contact_free = contact_free && world.robotValid(0.0);
+          }
+          pieces += 1;
+          margin_violations += !margin_ok;
+          EXPECT_TRUE(contact_free) << "query " << q << " piece " << i << " touches the shelf or itself";
+        }
+      }
+      if (!ok || path.size() == 2) continue;  // a direct motion uses no roadmap edge
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const auto u = node_of.find(std::vector<double>(path[i].data(), path[i].data() + rm.dof));
+        const auto w = node_of.find(std::vector<double>(path[i + 1].data(), path[i + 1].data() + rm.dof));
+        ASSERT_TRUE(u != node_of.end() && w != node_of.end()) << "waypoint not a roadmap node";
+        const int e = edgeBetween(rm, u->second, w->second);
+        ASSERT_GE(e, 0) << "consecutive nodes " << u->second << ", " << w->second << " are not joined by an edge";
+        ++edges_checked;
+        const CellMask& label = holding ? rm.transfer[e] : rm.transit[e];
+        EXPECT_FALSE(intersects(label, objects.occupied)) << "edge " << e << " carries an occupied cell";
+        if (holding) {
+          EXPECT_TRUE(rm.holdable[e]) << "transfer through non-holdable edge " << e;
+        }
+      }
+    }
+  }
+  std::cout << "[queries] transit: labelled " << solved[0][0] << "/" << tried[0] << ", non-labelled " << solved[0][1]
+            << "/" << tried[0] << "; transfer: labelled " << solved[1][0] << "/" << tried[1] << ", non-labelled "
+            << solved[1][1] << "/" << tried[1] << "; labelled stricter in " << labeled_only_fail
+            << "; roadmap edges on labelled paths checked " << edges_checked << "; non-labelled time-outs ("
+            << kPlainLimit << " s) " << plain_timeouts << "; path pieces " << pieces
+            << " of which closer than the safety margin to shelf/self at 0.5 deg: " << margin_violations << "\n";
+  EXPECT_GT(solved[0][0], kQueries / 3);  // the test exercises real paths
+  EXPECT_GT(edges_checked, 0);
+}
+
+// A goal inside a wall of objects: every cell but the goal's own is occupied, so the grasp
+// configuration is free of objects but cannot be reached. The query fails, after no more A*
+// searches than the lazy-repair bound allows.
+TEST_F(Roadmap, BlockedGoalFailsWithinTheRepairBound) {
+  CollisionWorld world(s, test::robot());
+  RoadmapPlanner planner(rm, world);
+  const int bound = s.motion.max_lazy_repairs + 1;
+  const JointVector home = rm.nodeConfig(rm.home_node);
+  int tested = 0;
+  for (int c : {s.grid.index(3, 10), s.grid.index(2, 5), s.grid.index(4, 15)}) {
+    ASSERT_FALSE(rm.cell_grasps[c].grasps.empty()) << "cell " << c;
+    const Grasp& g = rm.cell_grasps[c].grasps.front();
+    for (int variant = 0; variant < 2; ++variant) {
+      // 0: the wall (all cells except c and those the arm touches at the grasp);
+      // 1: the pre-grasp's own cells occupied (the goal configuration itself collides).
+      std::vector<Eigen::Vector2d> xy;
+      SceneObjects objects;
+      for (int k = 0; k < s.grid.size(); ++k) {
+        const bool put = variant == 0 ? (k != c && !g.grasp_cells.test(k)) : g.pregrasp_cells.test(k);
+        if (!put) continue;
+        xy.push_back(s.grid.center(k));
+        objects.occupied.set(k);
+      }
+      if (xy.empty()) continue;
+      objects.xy = xy.data();
+      objects.count = static_cast<int>(xy.size());
+      const JointVector goal = variant == 0 ? g.q_grasp : g.q_pregrasp;
+      if (variant == 0) {
+        world.setConfiguration(goal);
+        EXPECT_TRUE(world.clearOfObjects(objects.xy, objects.count, s.safety_margin)) << "goal itself collides";
+      }
+      std::vector<JointVector> path;
+      const long before = planner.counters().queries;
+      EXPECT_FALSE(planner.query(home, goal, objects, MotionMode::Transit, Deadline::never(), path))
+          << "cell " << c << " variant " << variant;
+      EXPECT_TRUE(path.empty());
+      EXPECT_LE(planner.counters().queries - before, bound);
+      ++tested;
+    }
+  }
+  EXPECT_GE(tested, 4);
+}
+
+TEST_F(Roadmap, CacheRoundTripIsBitIdentical) {
+  const uint64_t hash = sourceHash(s);
+  const std::string p1 = test::tempPath("rt1.bin"), p2 = test::tempPath("rt2.bin");
+  saveRoadmap(rm, hash, p1);
+  LabeledRoadmap loaded;
+  std::string why;
+  ASSERT_TRUE(loadRoadmap(p1, hash, rm.dof, loaded, why)) << why;
+  saveRoadmap(loaded, hash, p2);
+  const std::vector<char> b1 = readBytes(p1), b2 = readBytes(p2);
+  ASSERT_GT(b1.size(), 1000u);
+  EXPECT_TRUE(b1 == b2) << "re-saved cache differs";
+  expectSameRoadmap(rm, loaded);
+  // The fixture's own cache file is the same bytes.
+  EXPECT_TRUE(readBytes(test::smallRoadmapCachePath()) == b1);
+}
+
+TEST_F(Roadmap, TruncatedAlteredAndStaleCachesAreRejected) {
+  const uint64_t hash = sourceHash(s);
+  const std::string good = test::tempPath("good.bin");
+  saveRoadmap(rm, hash, good);
+  const std::vector<char> bytes = readBytes(good);
+  LabeledRoadmap out;
+  std::string why;
+
+  std::vector<char> cut(bytes.begin(), bytes.end() - 37);
+  writeBytes(test::tempPath("truncated.bin"), cut);
+  EXPECT_FALSE(loadRoadmap(test::tempPath("truncated.bin"), hash, rm.dof, out, why));
+  EXPECT_NE(why.find("truncated"), std::string::npos) << why;
+
+  std::vector<char> header_only(bytes.begin(), bytes.begin() + 20);
+  writeBytes(test::tempPath("header.bin"), header_only);
+  why.clear();
+  EXPECT_FALSE(loadRoadmap(test::tempPath("header.bin"), hash, rm.dof, out, why));
+  EXPECT_FALSE(why.empty());
+
+  // One byte in the payload (after the 36-byte header: magic, version, hash, size, checksum).
+  for (std::size_t at : {std::size_t(40), bytes.size() / 2, bytes.size() - 1}) {
+    std::vector<char> altered = bytes;
+    altered[at] ^= 0x10;
+    writeBytes(test::tempPath("altered.bin"), altered);
+    why.clear();
+    EXPECT_FALSE(loadRoadmap(test::tempPath("altered.bin"), hash, rm.dof, out, why)) << "byte " << at;
+    EXPECT_NE(why.find("damaged"), std::string::npos) << why;
+  }
+
+  saveRoadmap(rm, hash ^ 1u, test::tempPath("stale.bin"));
+  why.clear();
+  EXPECT_FALSE(loadRoadmap(test::tempPath("stale.bin"), hash, rm.dof, out, why));
+  EXPECT_NE(why.find("stale"), std::string::npos) << why;
+  // A scene that differs in a roadmap parameter has another hash.
+  EXPECT_NE(sourceHash(test::scene()), hash);
+  why.clear();
+  EXPECT_FALSE(loadRoadmap(good, sourceHash(test::scene()), rm.dof, out, why));
+  EXPECT_NE(why.find("stale"), std::string::npos) << why;
+
+  EXPECT_TRUE(loadRoadmap(good, hash, rm.dof, out, why)) << why;
+}
+
+// loadOrBuildRoadmap rebuilds when the cache is damaged: the rebuilt roadmap is the same
+// (deterministic build) and the cache is rewritten good. One rebuild of the small roadmap.
+TEST_F(Roadmap, DamagedCacheIsRebuilt) {
+  const uint64_t hash = sourceHash(s);
+  const std::string path = test::tempPath("rebuild.bin");
+  saveRoadmap(rm, hash, path);
+  std::vector<char> bytes = readBytes(path);
+  bytes[bytes.size() / 3] ^= 0x01;
+  writeBytes(path, bytes);
+
+  RoadmapBuildInfo info;
+  std::string log;
+  const LabeledRoadmap again =
+      loadOrBuildRoadmap(s, test::robot(), path, false, 0, [&](const std::string& m) { log += m; }, info);
+  EXPECT_FALSE(info.loaded_from_cache);
+  EXPECT_NE(info.cache_note.find("damaged"), std::string::npos) << info.cache_note;
+  EXPECT_NE(log.find("warning"), std::string::npos);
+  expectSameRoadmap(rm, again);
+
+  RoadmapBuildInfo info2;
+  loadOrBuildRoadmap(s, test::robot(), path, false, 0, {}, info2);
+  EXPECT_TRUE(info2.loaded_from_cache) << info2.cache_note;
+}
+
+// buildRoadmap promises the same roadmap for a scene whatever the thread count; its cells'
+// grasps are generated by per-thread generators in whatever order the threads take the cells,
+// so a cell's grasps must not depend on what the generator did before.
+TEST(RoadmapDeterminism, CellGraspsDoNotDependOnTheGeneratorsHistory) {
+  const Scene& s = test::smallScene();
+  const unsigned seed = s.roadmap.seed;
+  int differing = 0, compared = 0;
+  for (int c : {s.grid.index(0, 3), s.grid.index(2, 10), s.grid.index(3, 15), s.grid.index(1, 18)}) {
+    CollisionWorld fresh_world(s, test::robot()), used_world(s, test::robot());
+    GraspGenerator fresh(fresh_world), used(used_world);
+    for (int other = 0; other < 6; ++other) used.generate(s.grid.center(s.grid.index(4, 2 * other + 1)), 99 + other);
+    const PositionGrasps a = fresh.generate(s.grid.center(c), seed * 7919u + c);
+    const PositionGrasps b = used.generate(s.grid.center(c), seed * 7919u + c);
+    ++compared;
+    bool same = a.grasps.size() == b.grasps.size();
+    for (std::size_t i = 0; same && i < a.grasps.size(); ++i)
+      same = a.grasps[i].q_grasp == b.grasps[i].q_grasp && a.grasps[i].q_pregrasp == b.grasps[i].q_pregrasp &&
+             a.grasps[i].allCells() == b.grasps[i].allCells();
+    if (!same) {
+      ++differing;
+      ADD_FAILURE() << "cell " << c << ": grasps differ after the generator was used for other cells ("
+                    << a.grasps.size() << " vs " << b.grasps.size() << " grasps)";
+    }
+  }
+  std::cout << "[determinism] cells compared " << compared << ", differing " << differing << "\n";
+}
