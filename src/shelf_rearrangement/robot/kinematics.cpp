@@ -34,9 +34,10 @@ bool wrapIntoLimits(const RobotModel& robot, JointVector& q) {
 Kinematics::Kinematics(std::shared_ptr<const RobotModel> robot, const IkSettings& ik)
     : robot_(std::move(robot)),
       settings_(ik),
-      fk_(robot_->chain()),
-      jac_solver_(robot_->chain()),
-      ik_(robot_->chain(), 1e-6, ik.max_iterations, 1e-12),
+      chain_(std::make_unique<const KDL::Chain>(robot_->chain())),
+      fk_(*chain_),
+      jac_solver_(*chain_),
+      ik_(*chain_, 1e-6, ik.max_iterations, 1e-12),
       q_kdl_(robot_->dof()),
       q_out_kdl_(robot_->dof()),
       jac_(robot_->dof()),

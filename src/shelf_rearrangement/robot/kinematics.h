@@ -39,6 +39,11 @@ class Kinematics {
 
   std::shared_ptr<const RobotModel> robot_;
   IkSettings settings_;
+  // A private copy of the robot's chain for the solvers: KDL::Joint::pose caches its last
+  // rotation in mutable members, so solvers on one shared chain race between threads (and the
+  // parallel roadmap build came out different from run to run). Held by pointer so that the
+  // solvers' references survive a move.
+  std::unique_ptr<const KDL::Chain> chain_;
   KDL::ChainFkSolverPos_recursive fk_;
   KDL::ChainJntToJacSolver jac_solver_;
   KDL::ChainIkSolverPos_LMA ik_;
