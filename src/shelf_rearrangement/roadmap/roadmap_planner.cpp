@@ -30,6 +30,8 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
   sink_of_.assign(n + 1, 0);
   edge_checked_.assign(roadmap_.edgeCount(), 0);
   edge_ok_.assign(roadmap_.edgeCount(), 0);
+  robot_fine_.assign(roadmap_.edgeCount(), 0);
+  held_fine_.assign(roadmap_.edgeCount(), 0);
   heap_.reserve(4 * static_cast<std::size_t>(roadmap_.targets.size()) + 16);
 }
 
@@ -64,11 +66,23 @@ void RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, 
   }
 }
 
+bool RoadmapPlanner::fineValid(int e, bool holding) {
+  std::vector<uint8_t>& verdict = holding ? held_fine_ : robot_fine_;
+  if (verdict[e] == 0) {
+    const auto [a, b] = roadmap_.edges[e];
+    const SceneObjects none;
+    bool ok = holding ? roadmap_.holdable[e] && fineValid(e, false) : true;
+    ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), none, holding, !holding);
+    verdict[e] = ok ? 1 : 2;
+  }
+  return verdict[e] == 1;
+}
+
 bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, MotionMode mode) {
   if (edge_checked_[e] == query_id_) return edge_ok_[e];
   const auto [a, b] = roadmap_.edges[e];
   const bool holding = mode == MotionMode::Transfer;
-  const bool ok = (!holding || roadmap_.holdable[e]) &&
+  const bool ok = fineValid(e, holding) &&
                   segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, false);
   edge_checked_[e] = query_id_;
   edge_ok_[e] = ok;
@@ -78,6 +92,7 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
 bool RoadmapPlanner::edgeUsable(int e, const SceneObjects& objects, MotionMode mode) {
   if (!labeled_) return edgeExactlyValid(e, objects, mode);
   if (edge_checked_[e] == query_id_ && !edge_ok_[e]) return false;  // failed the exact check
+  if (robot_fine_[e] == 2 || (mode == MotionMode::Transfer && held_fine_[e] == 2)) return false;
   if (mode == MotionMode::Transit) return !intersects(roadmap_.transit[e], objects.occupied);
   return roadmap_.holdable[e] && !intersects(roadmap_.transfer[e], objects.occupied);
 }

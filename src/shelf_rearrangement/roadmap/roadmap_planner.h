@@ -34,7 +34,8 @@ struct QueryCounters {
 // exactly against the real objects, an edge that fails is excluded and A* runs again. The
 // non-labeled mode is the paper's baseline on the same roadmap: labels ignored, each edge A*
 // expands is checked exactly online (memoized for the query). In both, the start and goal join
-// the roadmap through exactly checked straight motions, and the final word is the exact check.
+// the roadmap through exactly checked straight motions, and the final word is the exact check
+// at the fine check step (objects, shelf and arm, held object).
 class RoadmapPlanner {
  public:
   RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world);
@@ -82,6 +83,11 @@ class RoadmapPlanner {
   std::vector<int> parent_, parent_edge_, seen_, closed_, sink_of_;
   std::vector<double> sink_cost_;
   std::vector<int> edge_checked_, edge_ok_;
+  // Edges are built checked at the edge step; at first use each is checked at the fine check
+  // step against robot and shelf, and with the object in hand, and the verdict kept for good
+  // (it does not depend on the objects): 0 unknown, 1 valid, 2 invalid.
+  std::vector<uint8_t> robot_fine_, held_fine_;
+  bool fineValid(int edge, bool holding);
   std::vector<std::pair<double, int>> heap_;
   std::vector<int> near_;
   std::vector<std::pair<int, double>> sources_, sinks_;
