@@ -95,6 +95,11 @@ class PlannerNode {
     pnh_.param<std::string>("scene_file", scene_file_, shelf::defaultScenePath());
     try {
       scene_ = shelf::loadScene(scene_file_);
+      // Optional overrides for a smaller roadmap (tests) and where it is cached.
+      int nodes = scene_.roadmap.nodes;
+      pnh_.param("roadmap_nodes", nodes, nodes);
+      if (nodes >= 10) scene_.roadmap.nodes = nodes;
+      pnh_.param<std::string>("roadmap_cache", roadmap_cache_, "");
       robot_ = shelf::RobotModel::load(scene_);
       kin_ = std::make_unique<shelf::Kinematics>(robot_, scene_.ik);
     } catch (const std::exception& e) {
@@ -207,7 +212,7 @@ class PlannerNode {
   void buildPlanner(std::chrono::steady_clock::time_point t0, bool plan_on_start) {
     try {
       auto p = std::make_shared<shelf::RearrangementPlanner>(
-          scene_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); });
+          scene_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); }, roadmap_cache_);
       std::lock_guard<std::mutex> lock(planner_mutex_);
       planner_ = p;
     } catch (const std::exception& e) {
@@ -547,6 +552,7 @@ class PlannerNode {
   // Planning: the planner is built (or its roadmap loaded) in the background at start-up.
   std::mutex planner_mutex_;
   std::shared_ptr<shelf::RearrangementPlanner> planner_;
+  std::string roadmap_cache_;  // empty: the scene's default cache file
   std::string planner_error_;
   std::thread planner_thread_;
   std::atomic<bool> planning_{false};

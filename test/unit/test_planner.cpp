@@ -207,40 +207,43 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
   ASSERT_TRUE(validateSolution(s, test::robot(), inst, plan.solution).valid);
   ASSERT_GE(plan.solution.motions.size(), 2u);
 
-  // Motion 1: the object moved first stands at its target. Find a grasp configuration (of any
-  // cell) that penetrates one of the objects standing during motion 1 by the validator's own
+  // Find a motion m >= 1, a piece (w_i, w_i+1) of its transit and a grasp configuration (of any
+  // cell) that penetrates one of the objects standing during motion m by the validator's own
   // check, while the straight pieces to and from it are clear of the shelf (so the first
   // failure can only be the object).
-  const int m = 1;
-  Arrangement before = Arrangement::start(inst);
-  before.where[plan.solution.motions[0].object] = plan.solution.motions[0].to;
-  const int moved = plan.solution.motions[m].object;
-  IndependentCollisionCheck with_objects(s, test::robot(), inst.size()), shelf_only(s, test::robot(), inst.size());
-  for (int k = 0; k < inst.size(); ++k)
-    with_objects.setObject(k, positionOf(s, inst, before, k), k != moved);
-  const std::vector<JointVector>& transit_wps = plan.solution.motions[m].segments.front().waypoints;
-  ASSERT_GE(transit_wps.size(), 2u);
-  const JointVector w0 = transit_wps[0], w1 = transit_wps[1];
+  IndependentCollisionCheck shelf_only(s, test::robot(), inst.size());
   const auto shelf_clear = [&](const JointVector& a, const JointVector& b) {
     const int n = interpolationSegments(a, b, s.validator_step);
     for (int i = 0; i <= n; ++i)
       if (!shelf_only.collision(a + (b - a) * (static_cast<double>(i) / n)).empty()) return false;
     return true;
   };
+  const LabeledRoadmap& rm = test::smallRoadmap();
   JointVector bad;
   std::string contact;
-  const LabeledRoadmap& rm = test::smallRoadmap();
-  int candidates = 0;
-  for (int c = 0; c < s.grid.size() && contact.empty(); ++c)
-    for (const Grasp& g : rm.cell_grasps[c].grasps) {
-      const std::string hit = with_objects.collision(g.q_grasp);
-      if (hit.empty()) continue;
-      ++candidates;
-      if (!shelf_clear(w0, g.q_grasp) || !shelf_clear(g.q_grasp, w1)) continue;
-      contact = hit;
-      bad = g.q_grasp;
-      break;
-    }
+  int m = -1, piece = -1, candidates = 0;
+  Arrangement before = Arrangement::start(inst);
+  for (int mi = 1; mi < static_cast<int>(plan.solution.motions.size()) && contact.empty(); ++mi) {
+    const Motion& prev = plan.solution.motions[mi - 1];
+    before.where[prev.object] = prev.to;
+    const int moved = plan.solution.motions[mi].object;
+    IndependentCollisionCheck with_objects(s, test::robot(), inst.size());
+    for (int k = 0; k < inst.size(); ++k) with_objects.setObject(k, positionOf(s, inst, before, k), k != moved);
+    const std::vector<JointVector>& wps = plan.solution.motions[mi].segments.front().waypoints;
+    for (int i = 0; i + 1 < static_cast<int>(wps.size()) && contact.empty(); ++i)
+      for (int c = 0; c < s.grid.size() && contact.empty(); ++c)
+        for (const Grasp& g : rm.cell_grasps[c].grasps) {
+          const std::string hit = with_objects.collision(g.q_grasp);
+          if (hit.empty()) continue;
+          ++candidates;
+          if (!shelf_clear(wps[i], g.q_grasp) || !shelf_clear(g.q_grasp, wps[i + 1])) continue;
+          contact = hit;
+          bad = g.q_grasp;
+          m = mi;
+          piece = i;
+          break;
+        }
+  }
   ASSERT_FALSE(contact.empty()) << "no grasp configuration collides with an object reachable shelf-free ("
                                 << candidates << " colliding candidates)";
 
@@ -248,17 +251,17 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
   TrajectorySegment& transit = broken.motions[m].segments.front();
   ASSERT_EQ(transit.kind, TrajectorySegment::Kind::Transit);
   ASSERT_FALSE(transit.holding);
-  // The planted configuration between the transit's first two waypoints.
-  transit.waypoints.insert(transit.waypoints.begin() + 1, bad);
+  // The planted configuration between the transit's waypoints `piece` and `piece + 1`.
+  transit.waypoints.insert(transit.waypoints.begin() + piece + 1, bad);
   const ValidationReport v = validateSolution(s, test::robot(), inst, broken);
   std::cout << "[validator] contact at the planted waypoint: " << contact << "; report: " << v.message << "\n";
   EXPECT_FALSE(v.valid);
   EXPECT_EQ(v.motion, m) << v.message;
   EXPECT_EQ(v.segment, 0) << v.message;
-  EXPECT_GE(v.waypoint, 0);
-  EXPECT_LE(v.waypoint, 1);
+  EXPECT_GE(v.waypoint, piece);
+  EXPECT_LE(v.waypoint, piece + 1);
   EXPECT_NE(v.message.find("object"), std::string::npos) << v.message;
-  EXPECT_NE(v.message.find("motion 1"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("motion " + std::to_string(m)), std::string::npos) << v.message;
 }
 
 TEST_F(Planner, SameSeedSamePlan) {

@@ -27,6 +27,51 @@ std::vector<int> Perts::bufferCells(const Arrangement& a, const Arrangement& goa
   return cells;
 }
 
+const std::vector<CellMask>& Perts::graspMasks(int object, int16_t where) {
+  auto it = grasp_masks_.find({object, where});
+  if (it == grasp_masks_.end()) it = grasp_masks_.emplace(std::make_pair(object, where), oracle_.graspCells(object, where)).first;
+  return it->second;
+}
+
+bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell) {
+  // Cells that grasps of the objects still to be moved pass through, counted per cell: where
+  // they stand now and at their goals. An object standing on such cells is in the way; a
+  // buffer on them would be in the way.
+  std::vector<int> interference(scene_.grid.size(), 0);
+  std::vector<CellMask> used(cur.count);  // per object: cells some grasp of it needs
+  for (int k = 0; k < cur.count; ++k) {
+    if (cur.where[k] == goal.where[k]) continue;
+    for (int16_t where : {cur.where[k], goal.where[k]})
+      for (const CellMask& m : graspMasks(k, where)) used[k] |= m;
+    for (int c = 0; c < scene_.grid.size(); ++c) interference[c] += used[k].test(c);
+  }
+  std::vector<int> movable;
+  std::vector<double> weight;
+  for (int k = 0; k < cur.count; ++k) {
+    if (cur.where[k] == goal.where[k]) continue;
+    const CellMask here = cur.where[k] >= 0 ? CellMask().set(cur.where[k])
+                                            : scene_.grid.overlapping(instance_.objects[k].start, scene_.object_radius);
+    int blocks = 0;
+    for (int j = 0; j < cur.count; ++j) blocks += j != k && intersects(used[j], here);
+    movable.push_back(k);
+    weight.push_back(1.0 + 3.0 * blocks);
+  }
+  if (movable.empty()) return false;
+  object = movable[std::discrete_distribution<std::size_t>(weight.begin(), weight.end())(rng_)];
+  const std::vector<int> cells = bufferCells(cur, goal, object);
+  if (cells.empty()) return false;
+  // Mostly a cell no other remaining object's grasps need; sometimes any free cell, so that
+  // every buffer stays reachable by the search.
+  int least = 1 << 30;
+  for (int c : cells) least = std::min(least, interference[c] - used[object].test(c));
+  std::vector<int> best;
+  for (int c : cells)
+    if (interference[c] - used[object].test(c) == least) best.push_back(c);
+  const std::vector<int>& pool = std::uniform_real_distribution<double>(0, 1)(rng_) < 0.8 ? best : cells;
+  cell = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng_)];
+  return true;
+}
+
 int Perts::selectNode(const Arrangement& goal) {
   // Nodes grouped by perturbation level (std::map: deterministic order), updated incrementally
   // with the nodes added since the last call.
@@ -65,6 +110,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   PertsResult res;
   tree_.clear();
   by_level_.clear();
+  grasp_masks_.clear();
   attempts_.clear();
   scanned_ = 0;
   rng_.seed(options_.seed);
@@ -85,15 +131,10 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
     const int sel = selectNode(goal);
     if (sel < 0) break;
     const Arrangement cur = tree_.node(sel).arrangement;
-    // PerturbNode: a random object not at its goal to a random free buffer cell.
-    std::vector<int> movable;
-    for (int k = 0; k < cur.count; ++k)
-      if (cur.where[k] != goal.where[k]) movable.push_back(k);
-    if (movable.empty()) continue;
-    const int obj = movable[std::uniform_int_distribution<std::size_t>(0, movable.size() - 1)(rng_)];
-    const std::vector<int> cells = bufferCells(cur, goal, obj);
-    if (cells.empty()) continue;
-    const int cell = cells[std::uniform_int_distribution<std::size_t>(0, cells.size() - 1)(rng_)];
+    // PerturbNode: an object not at its goal to a free buffer cell, both drawn at random but
+    // informed by the grasps (see informedPerturbation).
+    int obj = -1, cell = -1;
+    if (!informedPerturbation(cur, goal, obj, cell)) continue;
     Arrangement pert = cur;
     pert.where[obj] = static_cast<int16_t>(cell);
     if (tree_.contains(pert)) continue;  // explored already

@@ -56,6 +56,9 @@ class Perts {
 
  private:
   int selectNode(const Arrangement& goal);
+  bool informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell);
+  const std::vector<CellMask>& graspMasks(int object, int16_t where);
+  std::map<std::pair<int, int16_t>, std::vector<CellMask>> grasp_masks_;
   const Scene& scene_;
   const Instance& instance_;
   MoveOracle& oracle_;
