@@ -10,6 +10,8 @@ namespace shelf {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// A query without a path makes the non-labeled search check every edge it can reach; bound it.
+constexpr double kQuerySeconds = 5.0;
 
 double micros(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
 
@@ -52,10 +54,11 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
     // The same query with and without labels.
     planner.setLabeled(true);
     auto t0 = Clock::now();
-    const bool found_labeled = planner.query(from, to, objects, MotionMode::Transit, Deadline::never(), path);
+    const bool found_labeled = planner.query(from, to, objects, MotionMode::Transit, Deadline::in(kQuerySeconds), path);
     auto t1 = Clock::now();
     planner.setLabeled(false);
-    const bool found_nonlabeled = planner.query(from, to, objects, MotionMode::Transit, Deadline::never(), path);
+    const bool found_nonlabeled =
+        planner.query(from, to, objects, MotionMode::Transit, Deadline::in(kQuerySeconds), path);
     auto t2 = Clock::now();
     labeled.push_back(micros(t0, t1));
     nonlabeled.push_back(micros(t1, t2));

@@ -182,15 +182,19 @@ void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* he
   }
 }
 
-const std::vector<Eigen::Vector2d>& CollisionWorld::shadowOf(const Shape& s, double margin) const {
-  if (s.shadow_stamp == config_stamp_ && s.shadow_margin == margin) return s.shadow;
-  BoxCorners corners;
+void CollisionWorld::cornersOf(const Shape& s, BoxCorners& out) {
   for (int k = 0; k < 8; ++k) {
     const btVector3 local((k & 1 ? 1 : -1) * s.half_extents.x(), (k & 2 ? 1 : -1) * s.half_extents.y(),
                           (k & 4 ? 1 : -1) * s.half_extents.z());
     const btVector3 w = s.world * local;
-    corners[k] = Eigen::Vector3d(w.x(), w.y(), w.z());
+    out[k] = Eigen::Vector3d(w.x(), w.y(), w.z());
   }
+}
+
+const std::vector<Eigen::Vector2d>& CollisionWorld::shadowOf(const Shape& s, double margin) const {
+  if (s.shadow_stamp == config_stamp_ && s.shadow_margin == margin) return s.shadow;
+  BoxCorners corners;
+  cornersOf(s, corners);
   slabShadow(corners.data(), 8, scene_.surface_z - margin, scene_.surface_z + scene_.object_height + margin,
              shadow_scratch_, s.shadow);
   s.shadow_stamp = config_stamp_;
@@ -276,17 +280,9 @@ CellMask CollisionWorld::cellsTouchedBy(const Shape& s, double margin) const {
 }
 
 void CollisionWorld::boxCorners(std::vector<BoxCorners>& robot, BoxCorners& held) const {
-  auto corners = [](const Shape& s, BoxCorners& out) {
-    for (int k = 0; k < 8; ++k) {
-      const btVector3 local((k & 1 ? 1 : -1) * s.half_extents.x(), (k & 2 ? 1 : -1) * s.half_extents.y(),
-                            (k & 4 ? 1 : -1) * s.half_extents.z());
-      const btVector3 w = s.world * local;
-      out[k] = Eigen::Vector3d(w.x(), w.y(), w.z());
-    }
-  };
   robot.resize(robot_shapes_.size());
-  for (std::size_t i = 0; i < robot_shapes_.size(); ++i) corners(robot_shapes_[i], robot[i]);
-  if (has_held_) corners(held_, held);
+  for (std::size_t i = 0; i < robot_shapes_.size(); ++i) cornersOf(robot_shapes_[i], robot[i]);
+  if (has_held_) cornersOf(held_, held);
 }
 
 CellMask CollisionWorld::armCells(double margin) const {

@@ -91,6 +91,7 @@ class CollisionWorld {
     mutable double shadow_margin = -1.0;
   };
   const std::vector<Eigen::Vector2d>& shadowOf(const Shape& s, double margin) const;
+  static void cornersOf(const Shape& s, BoxCorners& out);
   bool touches(const Shape& a, const Shape& b, double margin) const;
   bool touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const;
   bool aabbOverlap(const Shape& s, const btVector3& lo, const btVector3& hi, double margin) const;
