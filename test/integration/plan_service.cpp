@@ -116,7 +116,9 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
       EXPECT_GE(p.positions[j], robot->lower()[j] - 1e-9) << "point " << i << " joint " << t.joint_names[j];
       EXPECT_LE(p.positions[j], robot->upper()[j] + 1e-9) << "point " << i << " joint " << t.joint_names[j];
     }
-    if (i > 0) EXPECT_GT(p.time_from_start, t.points[i - 1].time_from_start) << "point " << i;
+    if (i > 0) {
+      EXPECT_GT(p.time_from_start, t.points[i - 1].time_from_start) << "point " << i;
+    }
   }
   EXPECT_GE(t.points.front().time_from_start.toSec(), 0.0);
 
