@@ -126,10 +126,4 @@ Context loadContext(const Args& args) {
   return c;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace shelf::cli

@@ -78,6 +78,5 @@ struct Context {
 };
 Context loadContext(const Args& args);
 
-double median(std::vector<double> v);
 
 }  // namespace shelf::cli

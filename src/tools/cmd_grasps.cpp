@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli.h"
+#include "shelf_rearrangement/bench/statistics.h"
 #include "shelf_rearrangement/grasps/grasp_set.h"
 
 namespace shelf::cli {

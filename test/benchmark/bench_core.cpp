@@ -48,12 +48,18 @@ std::vector<JointVector> toolInShelfConfigurations(CollisionWorld& world, int n,
   return out;
 }
 
+// The 12 objects standing at their goal cells.
+std::vector<Eigen::Vector2d> goalObjects() {
+  std::vector<Eigen::Vector2d> objects;
+  for (int c : scene().goal_cells) objects.push_back(scene().grid.center(c));
+  return objects;
+}
+
 void BM_CollisionCheck(benchmark::State& state) {
   const Scene& s = scene();
   CollisionWorld world(s, robot());
   const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
-  std::vector<Eigen::Vector2d> objects;
-  for (int c : s.goal_cells) objects.push_back(s.grid.center(c));
+  const std::vector<Eigen::Vector2d> objects = goalObjects();
   std::size_t i = 0;
   long valid = 0;
   for (auto _ : state) {
@@ -74,8 +80,7 @@ void BM_CollisionCheckFull(benchmark::State& state) {
   const Scene& s = scene();
   CollisionWorld world(s, robot());
   const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
-  std::vector<Eigen::Vector2d> objects;
-  for (int c : s.goal_cells) objects.push_back(s.grid.center(c));
+  const std::vector<Eigen::Vector2d> objects = goalObjects();
   std::size_t i = 0;
   for (auto _ : state) {
     world.setConfiguration(qs[i]);

@@ -289,7 +289,9 @@ TEST_F(Roadmap, QueriesRespectMasks) {
         for (std::size_t i = 0; i + 1 < p->size(); ++i) {
           // Objects (and the held object against shelf and arm) at the check step: what the
           // query guarantees.
-          EXPECT_TRUE(labeled.segmentValid((*p)[i], (*p)[i + 1], objects, holding, false))
+          EXPECT_TRUE(labeled.segmentValid((*p)[i], (*p)[i + 1], objects, holding,
+                                               holding ? RoadmapPlanner::Statics::HeldOnly
+                                                       : RoadmapPlanner::Statics::None))
               << "query " << q << " piece " << i << (p == &path ? " (labelled)" : " (non-labelled)");
           // Robot against the shelf: roadmap edges are checked at the edge step (2 deg) only;
           // count pieces closer than the margin at 0.5 deg, and require no real contact.

@@ -1,4 +1,5 @@
 #include "shelf_rearrangement/bench/experiment.h"
+#include "shelf_rearrangement/bench/statistics.h"
 
 #include <algorithm>
 #include <fstream>
@@ -17,19 +18,6 @@ struct Job {
   std::string method;
   bool labeled = true;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0.0 : s / v.size();
-}
 
 std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                                             const LabeledRoadmap& roadmap, int jobs) {

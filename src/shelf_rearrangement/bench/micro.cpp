@@ -1,4 +1,5 @@
 #include "shelf_rearrangement/bench/micro.h"
+#include "shelf_rearrangement/bench/statistics.h"
 
 #include <algorithm>
 #include <chrono>
@@ -14,13 +15,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kQuerySeconds = 5.0;
 
 double micros(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 Arrangement randomArrangement(const Instance& inst, std::mt19937_64& rng) {
   Arrangement a = Arrangement::start(inst);

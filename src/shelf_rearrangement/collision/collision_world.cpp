@@ -122,9 +122,6 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
     s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
     static_shapes_.push_back(std::move(s));
   }
-  object_shape_ = std::make_unique<btCylinderShapeZ>(
-      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2));
-  object_shape_->setMargin(kShapeMargin);
   // The held cylinder is carried just clear of the surface it stands on: its collision shape
   // starts kHeldClearance above its true bottom (see HeldObject::standard).
   held_.shape = std::make_unique<btCylinderShapeZ>(

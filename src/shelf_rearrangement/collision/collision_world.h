@@ -106,7 +106,6 @@ class CollisionWorld {
   bool has_held_ = false;
   std::vector<std::pair<int, int>> self_pairs_;  // indices into robot_shapes_
   std::vector<int> held_check_shapes_;           // robot shapes the held object may hit
-  std::unique_ptr<btCylinderShapeZ> object_shape_;
   std::vector<Eigen::Isometry3d> link_poses_;
   double reach_bound_ = 0.0;
   long config_stamp_ = 0;

@@ -31,7 +31,6 @@ bool GraspGenerator::solveIk(const Eigen::Isometry3d& target, const JointVector&
   const bool ok = world_.kinematics().solve(target, seed, rng, out, restarts);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++ik_calls_;
-  ik_seconds_ += ms / 1000.0;
   ik_millis_.push_back(ms);
   return ok;
 }

@@ -43,9 +43,8 @@ class GraspGenerator {
   // The tool pose of a grasp (pre-grasp when `back` is the pre-grasp distance).
   Eigen::Isometry3d toolTarget(const Eigen::Vector2d& xy, double yaw, double back) const;
 
-  // Number of IK solves and their total time, for the coverage report.
+  // Number of IK solves and the time of each, for the coverage report.
   long ikCalls() const { return ik_calls_; }
-  double ikSeconds() const { return ik_seconds_; }
   const std::vector<double>& ikMillis() const { return ik_millis_; }
 
  private:
@@ -58,7 +57,6 @@ class GraspGenerator {
 
   CollisionWorld& world_;
   long ik_calls_ = 0;
-  double ik_seconds_ = 0.0;
   std::vector<double> ik_millis_;
 };
 

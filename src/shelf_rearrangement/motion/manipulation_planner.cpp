@@ -50,7 +50,9 @@ std::vector<CellMask> ManipulationPlanner::graspCells(int object, int16_t where)
 }
 
 bool ManipulationPlanner::exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding) {
-  return roadmap_planner_.segmentValid(a, b, objects, holding, false);
+  // Grasp approaches were checked against shelf and arm, with and without the object in hand,
+  // when the grasps were made: only the objects remain.
+  return roadmap_planner_.segmentValid(a, b, objects, holding, RoadmapPlanner::Statics::None);
 }
 
 bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,

@@ -1,6 +1,6 @@
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 
-#include "shelf_rearrangement/roadmap/roadmap_planner.h"  // OMPL GNAT, with its missing include
+#include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 
 #include <algorithm>
 #include <atomic>

@@ -36,14 +36,15 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
 }
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
-                                  bool holding, bool check_robot) {
+                                  bool holding, Statics statics) {
   const Scene& s = world_.scene();
+  const bool robot = statics == Statics::All, held = holding && statics != Statics::None;
   const int n = interpolationSegments(a, b, s.motion.check_step);
   for (int i = 0; i <= n; ++i) {
     world_.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), holding ? &held_ : nullptr);
     ++counters_.collision_checks;
-    if (check_robot && !world_.robotValid(s.safety_margin)) return false;
-    if (holding && !world_.heldValid(s.safety_margin)) return false;
+    if (robot && !world_.robotValid(s.safety_margin)) return false;
+    if (held && !world_.heldValid(s.safety_margin)) return false;
     if (!world_.clearOfObjects(objects.xy, objects.count, s.safety_margin)) return false;
   }
   return true;
@@ -61,7 +62,7 @@ void RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, 
       out.assign(1, {u, 0.0});
       return;
     }
-    if (static_cast<int>(out.size()) < kMaxConnections && segmentValid(q, qu, objects, holding, true))
+    if (static_cast<int>(out.size()) < kMaxConnections && segmentValid(q, qu, objects, holding, Statics::All))
       out.emplace_back(u, d);
   }
 }
@@ -72,7 +73,8 @@ bool RoadmapPlanner::fineValid(int e, bool holding) {
     const auto [a, b] = roadmap_.edges[e];
     const SceneObjects none;
     bool ok = holding ? roadmap_.holdable[e] && fineValid(e, false) : true;
-    ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), none, holding, !holding);
+    ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), none, holding,
+                            holding ? Statics::HeldOnly : Statics::All);
     verdict[e] = ok ? 1 : 2;
   }
   return verdict[e] == 1;
@@ -83,7 +85,7 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
   const auto [a, b] = roadmap_.edges[e];
   const bool holding = mode == MotionMode::Transfer;
   const bool ok = fineValid(e, holding) &&
-                  segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, false);
+                  segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
   edge_checked_[e] = query_id_;
   edge_ok_[e] = ok;
   return ok;
@@ -166,7 +168,7 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
   ++query_id_;
   const bool holding = mode == MotionMode::Transfer;
   path.clear();
-  if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance && segmentValid(from, to, objects, holding, true)) {
+  if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance && segmentValid(from, to, objects, holding, Statics::All)) {
     path = {from, to};
     return true;
   }
@@ -204,7 +206,7 @@ void RoadmapPlanner::shortcut(std::vector<JointVector>& path, const SceneObjects
     int i = static_cast<int>(rng() % n), j = static_cast<int>(rng() % n);
     if (i > j) std::swap(i, j);
     if (j - i < 2) continue;
-    if (segmentValid(path[i], path[j], objects, holding, true)) path.erase(path.begin() + i + 1, path.begin() + j);
+    if (segmentValid(path[i], path[j], objects, holding, Statics::All)) path.erase(path.begin() + i + 1, path.begin() + j);
   }
 }
 

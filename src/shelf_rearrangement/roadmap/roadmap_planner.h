@@ -1,7 +1,5 @@
 #pragma once
-// OMPL 1.5's GNAT header uses std::cout without including <iostream>.
-#include <iostream>
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 
 #include <random>
 #include <vector>
@@ -48,9 +46,12 @@ class RoadmapPlanner {
   bool query(const JointVector& from, const JointVector& to, const SceneObjects& objects, MotionMode mode,
              const Deadline& deadline, std::vector<JointVector>& path);
 
-  // Exact check of the straight joint motion a -> b at the label step.
+  // Exact check of the straight joint motion a -> b at the check step against the objects and,
+  // per `statics`, against what does not move: nothing (a motion already verified), robot vs
+  // shelf and itself plus the held object vs shelf and arm, or the held object alone.
+  enum class Statics { None, All, HeldOnly };
   bool segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding,
-                    bool check_robot);
+                    Statics statics);
 
   // Shortcut smoothing: replaces sub-paths by straight motions that pass the exact check.
   void shortcut(std::vector<JointVector>& path, const SceneObjects& objects, bool holding, int iterations,

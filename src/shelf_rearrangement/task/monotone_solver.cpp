@@ -27,15 +27,18 @@ int MonotoneSolver::tryMove(SearchTree& tree, int from, int object, const Arrang
   return tree.add(from, after, std::move(m), level);
 }
 
+bool MonotoneSolver::rootIsGoal(const SearchTree& tree, int root_node, const Arrangement& goal, SolveResult& r) {
+  if (tree.node(root_node).arrangement != goal) return false;
+  r.solved = true;
+  r.goal_node = root_node;
+  return true;
+}
+
 // ---- mRS ----
 
 SolveResult MrsSolver::solve(SearchTree& tree, int root_node, const Arrangement& goal, const Deadline& deadline) {
   SolveResult r;
-  if (tree.node(root_node).arrangement == goal) {
-    r.solved = true;
-    r.goal_node = root_node;
-    return r;
-  }
+  if (rootIsGoal(tree, root_node, goal, r)) return r;
   r.solved = recurse(tree, root_node, goal, deadline, r);
   r.timed_out = !r.solved && deadline.expired();
   return r;
@@ -63,11 +66,7 @@ bool MrsSolver::recurse(SearchTree& tree, int node, const Arrangement& goal, con
 
 SolveResult DfsDpSolver::solve(SearchTree& tree, int root_node, const Arrangement& goal, const Deadline& deadline) {
   SolveResult r;
-  if (tree.node(root_node).arrangement == goal) {
-    r.solved = true;
-    r.goal_node = root_node;
-    return r;
-  }
+  if (rootIsGoal(tree, root_node, goal, r)) return r;
   r.solved = recurse(tree, root_node, goal, nullptr, deadline, r);
   r.timed_out = !r.solved && deadline.expired();
   return r;
@@ -106,12 +105,8 @@ bool DfsDpSolver::recurse(SearchTree& tree, int node, const Arrangement& goal, c
 
 SolveResult CirsSolver::solve(SearchTree& tree, int root_node, const Arrangement& goal, const Deadline& deadline) {
   SolveResult r;
+  if (rootIsGoal(tree, root_node, goal, r)) return r;
   const Arrangement root = tree.node(root_node).arrangement;
-  if (root == goal) {
-    r.solved = true;
-    r.goal_node = root_node;
-    return r;
-  }
   detector_.build(oracle_, root, goal);  // Alg. 1 line 1: DetectInvalidity
   if (detector_.doomed(atGoalMask(root, goal))) {
     // Some object is blocked at the root already by goal-placed objects: nothing to search.

@@ -39,6 +39,8 @@ class MonotoneSolver {
   // else -1. Counts into r.
   int tryMove(SearchTree& tree, int from, int object, const Arrangement& goal, const Deadline& deadline,
               SolveResult& r);
+  // True (with r marked solved at the root) when the root already is the goal.
+  static bool rootIsGoal(const SearchTree& tree, int root_node, const Arrangement& goal, SolveResult& r);
   MoveOracle& oracle_;
 };
 
