@@ -16,6 +16,7 @@
 #include "shelf_rearrangement/collision/collision_world.h"
 #include "shelf_rearrangement/grasps/grasp_set.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
+#include "shelf_rearrangement/scene/arrangement.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 
@@ -244,7 +245,7 @@ TEST_F(Roadmap, QueriesRespectMasks) {
   std::uniform_int_distribution<int> pick_node(0, rm.nodeCount() - 1), pick_cell(0, s.grid.size() - 1);
   std::map<std::vector<double>, int> node_of;
   for (int v = 0; v < rm.nodeCount(); ++v) node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
-  const int bound = s.motion.max_lazy_repairs + 1;
+  const int bound = 2 * (s.motion.max_lazy_repairs + 1);  // two passes: node alone, widened
 
   int solved[2][2] = {{0, 0}, {0, 0}}, tried[2] = {0, 0}, labeled_only_fail = 0, edges_checked = 0;
   int pieces = 0, margin_violations = 0, plain_timeouts = 0;
@@ -270,9 +271,9 @@ TEST_F(Roadmap, QueriesRespectMasks) {
       ++tried[mode_i];
 
       std::vector<JointVector> path, plain_path;
-      const long before = labeled.counters().queries;
+      const long before = labeled.counters().searches;
       const bool ok = labeled.query(from, to, objects, mode, Deadline::in(30), path);
-      EXPECT_LE(labeled.counters().queries - before, bound);
+      EXPECT_LE(labeled.counters().searches - before, bound);
       const Deadline plain_deadline = Deadline::in(kPlainLimit);
       const bool plain_ok = plain.query(from, to, objects, mode, plain_deadline, plain_path);
       const bool plain_timed_out = !plain_ok && plain_deadline.expired();
@@ -316,6 +317,10 @@ TEST_F(Roadmap, QueriesRespectMasks) {
         const int e = edgeBetween(rm, u->second, w->second);
         ASSERT_GE(e, 0) << "consecutive nodes " << u->second << ", " << w->second << " are not joined by an edge";
         ++edges_checked;
+        // The first and last pieces join start and goal to the roadmap: when these are nodes
+        // whose own edges are blocked, the join may be a straight motion to a neighbour, judged
+        // by the exact check above rather than by the label of the edge between them.
+        if (i == 0 || i + 2 == path.size()) continue;
         const CellMask& label = holding ? rm.transfer[e] : rm.transit[e];
         EXPECT_FALSE(intersects(label, objects.occupied)) << "edge " << e << " carries an occupied cell";
         if (holding) {
@@ -334,13 +339,65 @@ TEST_F(Roadmap, QueriesRespectMasks) {
   EXPECT_GT(edges_checked, 0);
 }
 
+// Objects off the grid (instance starts): the kept per-(edge, mode, object) verdicts agree with
+// a fresh exact check of that object alone, and paths planned among off-grid objects pass the
+// exact check against all of them. Also reports how many more queries succeed than when every
+// off-grid object blocks all the cells it overlaps (the conservative reading of the labels).
+TEST_F(Roadmap, OffGridObjectsAreJudgedExactly) {
+  CollisionWorld world(s, test::robot());
+  RoadmapPlanner planner(rm, world), conservative(rm, world);
+  const Instance inst = generateInstance(s, 8, 3);
+  std::vector<Eigen::Vector2d> starts;
+  for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);
+  planner.setOffGridObjects(starts);
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> pick_edge(0, rm.edgeCount() - 1), pick_node(0, rm.nodeCount() - 1);
+
+  int touching = 0;
+  for (int i = 0; i < 150; ++i) {
+    const int e = pick_edge(rng);
+    const auto [a, b] = rm.edges[e];
+    for (const MotionMode mode : {MotionMode::Transit, MotionMode::Transfer})
+      for (int k = 0; k < inst.size(); ++k) {
+        const SceneObjects one{&starts[k], 1, CellMask()};
+        const bool fresh = planner.segmentValid(rm.nodeConfig(a), rm.nodeConfig(b), one, mode == MotionMode::Transfer,
+                                                RoadmapPlanner::Statics::None);
+        EXPECT_EQ(planner.offGridClear(e, mode, k), fresh) << "edge " << e << " object " << k;
+        EXPECT_EQ(planner.offGridClear(e, mode, k), fresh) << "kept verdict, edge " << e << " object " << k;
+        touching += !fresh;
+      }
+  }
+  EXPECT_GT(touching, 0) << "no sampled edge touches any object: the comparison above shows nothing";
+
+  SceneObjects exact{starts.data(), static_cast<int>(starts.size()), CellMask()};
+  exact.off_grid = (1u << inst.size()) - 1;
+  SceneObjects cells{starts.data(), static_cast<int>(starts.size()), occupiedCells(s, inst, Arrangement::start(inst))};
+  int solved = 0, solved_conservative = 0, queries = 0;
+  for (const MotionMode mode : {MotionMode::Transit, MotionMode::Transfer})
+    for (int q = 0; q < 15; ++q) {
+      const JointVector from = rm.nodeConfig(pick_node(rng)), to = rm.nodeConfig(pick_node(rng));
+      std::vector<JointVector> path, other;
+      const bool ok = planner.query(from, to, exact, mode, Deadline::in(30), path);
+      solved_conservative += conservative.query(from, to, cells, mode, Deadline::in(30), other);
+      ++queries;
+      solved += ok;
+      for (std::size_t i = 0; ok && i + 1 < path.size(); ++i)
+        EXPECT_TRUE(planner.segmentValid(path[i], path[i + 1], exact, mode == MotionMode::Transfer,
+                                         RoadmapPlanner::Statics::None))
+            << "query " << q << " piece " << i << " touches an off-grid object";
+    }
+  EXPECT_GT(solved, 0);
+  std::cout << "[off-grid] edge/object pairs touching " << touching << "; queries solved " << solved << "/" << queries
+            << " (conservative cells: " << solved_conservative << ")\n";
+}
+
 // A goal inside a wall of objects: every cell but the goal's own is occupied, so the grasp
 // configuration is free of objects but cannot be reached. The query fails, after no more A*
 // searches than the lazy-repair bound allows.
 TEST_F(Roadmap, BlockedGoalFailsWithinTheRepairBound) {
   CollisionWorld world(s, test::robot());
   RoadmapPlanner planner(rm, world);
-  const int bound = s.motion.max_lazy_repairs + 1;
+  const int bound = 2 * (s.motion.max_lazy_repairs + 1);  // two passes: node alone, widened
   const JointVector home = rm.nodeConfig(rm.home_node);
   int tested = 0;
   for (int c : {s.grid.index(3, 10), s.grid.index(2, 5), s.grid.index(4, 15)}) {
@@ -366,11 +423,11 @@ TEST_F(Roadmap, BlockedGoalFailsWithinTheRepairBound) {
         EXPECT_TRUE(world.clearOfObjects(objects.xy, objects.count, s.safety_margin)) << "goal itself collides";
       }
       std::vector<JointVector> path;
-      const long before = planner.counters().queries;
+      const long before = planner.counters().searches;
       EXPECT_FALSE(planner.query(home, goal, objects, MotionMode::Transit, Deadline::never(), path))
           << "cell " << c << " variant " << variant;
       EXPECT_TRUE(path.empty());
-      EXPECT_LE(planner.counters().queries - before, bound);
+      EXPECT_LE(planner.counters().searches - before, bound);
       ++tested;
     }
   }

@@ -10,8 +10,12 @@ constexpr double kDirectTryDistance = 0.6;  // rad: try the straight motion firs
 constexpr int kDeadlinePollMask = 255;
 }  // namespace
 
-RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world)
-    : roadmap_(roadmap), world_(world), held_(HeldObject::standard(world.scene())) {
+RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
+                               std::shared_ptr<StaticEdgeVerdicts> statics)
+    : roadmap_(roadmap),
+      world_(world),
+      held_(HeldObject::standard(world.scene())),
+      statics_(statics ? std::move(statics) : std::make_shared<StaticEdgeVerdicts>(roadmap.edgeCount())) {
   const int n = roadmap_.nodeCount();
   nn_.setDistanceFunction([this](const int& a, const int& b) {
     const auto qa = a < 0 ? Eigen::Map<const Eigen::VectorXd>(probe_.data(), probe_.size()) : roadmap_.node(a);
@@ -30,9 +34,31 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
   sink_of_.assign(n + 1, 0);
   edge_checked_.assign(roadmap_.edgeCount(), 0);
   edge_ok_.assign(roadmap_.edgeCount(), 0);
-  robot_fine_.assign(roadmap_.edgeCount(), 0);
-  held_fine_.assign(roadmap_.edgeCount(), 0);
   heap_.reserve(4 * static_cast<std::size_t>(roadmap_.targets.size()) + 16);
+}
+
+void RoadmapPlanner::setOffGridObjects(const std::vector<Eigen::Vector2d>& positions) {
+  const CellGrid& grid = world_.scene().grid;
+  off_grid_xy_ = positions;
+  off_grid_cell_.clear();
+  for (const Eigen::Vector2d& p : positions) {
+    int nearest = 0;
+    for (int c = 1; c < grid.size(); ++c)
+      if ((grid.center(c) - p).squaredNorm() < (grid.center(nearest) - p).squaredNorm()) nearest = c;
+    off_grid_cell_.push_back(nearest);
+  }
+  off_grid_verdict_.assign(2 * static_cast<std::size_t>(roadmap_.edgeCount()) * positions.size(), 0);
+}
+
+bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
+  const std::size_t m = mode == MotionMode::Transfer ? 1 : 0;
+  uint8_t& verdict = off_grid_verdict_[(m * roadmap_.edgeCount() + e) * off_grid_xy_.size() + k];  // as in edgeUsable
+  if (verdict == 0) {
+    const auto [a, b] = roadmap_.edges[e];
+    const SceneObjects one{&off_grid_xy_[k], 1, CellMask()};
+    verdict = segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), one, m == 1, Statics::None) ? 1 : 2;
+  }
+  return verdict == 1;
 }
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
@@ -50,25 +76,32 @@ bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, co
   return true;
 }
 
-void RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, bool holding,
+bool RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, bool holding, bool widen,
                              std::vector<std::pair<int, double>>& out) {
   out.clear();
   probe_ = q;
   nn_.nearestK(-1, world_.scene().motion.connect_neighbours, near_);
+  bool is_node = false;
+  int joined = 0;
   for (int u : near_) {
     const JointVector qu = roadmap_.nodeConfig(u);
     const double d = (qu - q).norm();
-    if (d < 1e-9) {  // q is this node
-      out.assign(1, {u, 0.0});
-      return;
+    if (d < 1e-9) {  // q is this node (the nearest, so the first)
+      out.emplace_back(u, 0.0);
+      is_node = true;
+      if (!widen) return true;
+      continue;
     }
-    if (static_cast<int>(out.size()) < kMaxConnections && segmentValid(q, qu, objects, holding, Statics::All))
+    if (joined < kMaxConnections && segmentValid(q, qu, objects, holding, Statics::All)) {
       out.emplace_back(u, d);
+      ++joined;
+    }
   }
+  return is_node;
 }
 
 bool RoadmapPlanner::fineValid(int e, bool holding) {
-  std::vector<uint8_t>& verdict = holding ? held_fine_ : robot_fine_;
+  std::vector<uint8_t>& verdict = holding ? statics_->held : statics_->robot;
   if (verdict[e] == 0) {
     const auto [a, b] = roadmap_.edges[e];
     const SceneObjects none;
@@ -94,16 +127,23 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
 bool RoadmapPlanner::edgeUsable(int e, const SceneObjects& objects, MotionMode mode) {
   if (!labeled_) return edgeExactlyValid(e, objects, mode);
   if (edge_checked_[e] == query_id_ && !edge_ok_[e]) return false;  // failed the exact check
-  if (robot_fine_[e] == 2 || (mode == MotionMode::Transfer && held_fine_[e] == 2)) return false;
-  if (mode == MotionMode::Transit) return !intersects(roadmap_.transit[e], objects.occupied);
-  return roadmap_.holdable[e] && !intersects(roadmap_.transfer[e], objects.occupied);
+  if (statics_->robot[e] == 2 || (mode == MotionMode::Transfer && statics_->held[e] == 2)) return false;
+  if (mode == MotionMode::Transfer && !roadmap_.holdable[e]) return false;
+  const CellMask& label = mode == MotionMode::Transit ? roadmap_.transit[e] : roadmap_.transfer[e];
+  if (intersects(label, objects.occupied)) return false;
+  const std::size_t row = ((mode == MotionMode::Transfer ? roadmap_.edgeCount() : 0) + e) * off_grid_xy_.size();
+  for (uint32_t bits = objects.off_grid; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(bits);
+    if (label.test(static_cast<std::size_t>(off_grid_cell_[k])) || off_grid_verdict_[row + k] == 2) return false;
+  }
+  return true;
 }
 
 bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
                            const std::vector<std::pair<int, double>>& sinks, const JointVector& goal,
                            const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
                            std::vector<int>& nodes, std::vector<int>& edges) {
-  ++counters_.queries;
+  ++counters_.searches;
   ++search_id_;
   const int n = roadmap_.nodeCount();  // index n is the goal configuration itself
   const auto heuristic = [&](int v) {
@@ -165,6 +205,7 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
 
 bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const SceneObjects& objects,
                            MotionMode mode, const Deadline& deadline, std::vector<JointVector>& path) {
+  ++counters_.queries;
   ++query_id_;
   const bool holding = mode == MotionMode::Transfer;
   path.clear();
@@ -172,21 +213,35 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
     path = {from, to};
     return true;
   }
-  connect(from, objects, holding, sources_);
-  if (sources_.empty()) return false;
-  connect(to, objects, holding, sinks_);
-  if (sinks_.empty()) return false;
+  const bool from_node = connect(from, objects, holding, false, sources_);
+  const bool to_node = connect(to, objects, holding, false, sinks_);
+  if (!sources_.empty() && !sinks_.empty() && searchLazily(from, to, objects, mode, deadline, path)) return true;
+  // A node whose own edges are all blocked -- say the pre-grasp the robot stands at, right in
+  // front of the object it has just placed -- may still leave by a straight motion to a node
+  // nearby.
+  if (!(from_node || to_node) || deadline.expired()) return false;
+  if (from_node) connect(from, objects, holding, true, sources_);
+  if (to_node) connect(to, objects, holding, true, sinks_);
+  return !sources_.empty() && !sinks_.empty() && searchLazily(from, to, objects, mode, deadline, path);
+}
+
+bool RoadmapPlanner::searchLazily(const JointVector& from, const JointVector& to, const SceneObjects& objects,
+                                  MotionMode mode, const Deadline& deadline, std::vector<JointVector>& path) {
   const int repairs = world_.scene().motion.max_lazy_repairs;
   for (int attempt = 0; attempt <= repairs; ++attempt) {
     if (deadline.expired()) return false;
     if (!astar(sources_, sinks_, to, objects, mode, deadline, path_nodes_, path_edges_)) return false;
     bool clean = true;
     if (labeled_)
-      for (int e : path_edges_)
-        if (e >= 0 && !edgeExactlyValid(e, objects, mode)) {
-          clean = false;
-          ++counters_.lazy_repairs;
-        }
+      for (int e : path_edges_) {
+        if (e < 0 || edgeExactlyValid(e, objects, mode)) continue;
+        clean = false;
+        ++counters_.lazy_repairs;
+        // Which off-grid objects the edge touches, kept for later queries (unless it failed
+        // against the shelf, which says nothing about them).
+        if (statics_->robot[e] != 2 && (mode == MotionMode::Transit || statics_->held[e] != 2))
+          for (uint32_t bits = objects.off_grid; bits; bits &= bits - 1) offGridClear(e, mode, __builtin_ctz(bits));
+      }
     if (!clean) continue;
     path.push_back(from);
     for (int v : path_nodes_) {

@@ -1,6 +1,7 @@
 #pragma once
 #include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -9,18 +10,31 @@
 
 namespace shelf {
 
-// The objects standing in the scene during one motion query: exact positions for the exact
-// checks, occupied cells for the labels.
+// The objects standing in the scene during one motion query: exact positions (all of them) for
+// the exact checks, and for the labels the occupied cells plus, as bits into the planner's
+// setOffGridObjects list, the off-grid objects present. An off-grid object left out of
+// `off_grid` must have its cells in `occupied` (the conservative way: every cell it overlaps).
 struct SceneObjects {
   const Eigen::Vector2d* xy = nullptr;
   int count = 0;
   CellMask occupied;
+  uint32_t off_grid = 0;
 };
 
 enum class MotionMode { Transit, Transfer };
 
+// Verdicts of the fine check of each roadmap edge against what never moves -- robot vs shelf and
+// itself, and the held object vs shelf and arm (0 unknown, 1 valid, 2 invalid). Edges are built
+// checked at the coarser edge step; the fine check is made at first use. The verdicts hold for
+// every instance, so one set serves all the plans made on a roadmap, one planner at a time.
+struct StaticEdgeVerdicts {
+  explicit StaticEdgeVerdicts(int edges) : robot(static_cast<std::size_t>(edges), 0), held(static_cast<std::size_t>(edges), 0) {}
+  std::vector<uint8_t> robot, held;
+};
+
 struct QueryCounters {
-  long queries = 0;           // A* searches
+  long queries = 0;           // query() calls
+  long searches = 0;          // A* runs: up to 2 x (motion.max_lazy_repairs + 1) per query
   long collision_checks = 0;  // configurations checked exactly
   long lazy_repairs = 0;      // edges found invalid by the exact check after a labeled search
 };
@@ -28,7 +42,8 @@ struct QueryCounters {
 // Motion queries on a LabeledRoadmap with one CollisionWorld (one per thread).
 //
 // Labeled mode (the paper's): A* skips every edge whose label meets the occupied cells (and in
-// transfer mode every edge the held object cannot pass); the path found is then checked
+// transfer mode every edge the held object cannot pass; off-grid objects: see
+// setOffGridObjects); the path found is then checked
 // exactly against the real objects, an edge that fails is excluded and A* runs again. The
 // non-labeled mode is the paper's baseline on the same roadmap: labels ignored, each edge A*
 // expands is checked exactly online (memoized for the query). In both, the start and goal join
@@ -36,9 +51,22 @@ struct QueryCounters {
 // at the fine check step (objects, shelf and arm, held object).
 class RoadmapPlanner {
  public:
-  RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world);
+  // `statics`: verdicts shared with earlier planners on the same roadmap (null: a fresh set).
+  RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
+                 std::shared_ptr<StaticEdgeVerdicts> statics = nullptr);
 
   void setLabeled(bool labeled) { labeled_ = labeled; }
+
+  // Objects standing off the grid (the starts of an instance), which the labels cannot name. As
+  // in the paper, each stands for its nearest cell: A* avoids the edges whose label holds that
+  // cell. An edge that touches the object all the same
+  // fails the exact check of the path; the planner then finds out which off-grid objects it
+  // touches and keeps these verdicts for its lifetime, so later queries avoid it at once.
+  void setOffGridObjects(const std::vector<Eigen::Vector2d>& positions);
+  // That verdict for edge `edge` and off-grid object k (computed on first use): true when the
+  // edge's motion, at the check step, keeps clear of the object (with the held object in
+  // transfer mode).
+  bool offGridClear(int edge, MotionMode mode, int k);
   bool labeled() const { return labeled_; }
 
   // A collision-free path from `from` to `to` (both included), or false. Holding: the standard
@@ -62,8 +90,15 @@ class RoadmapPlanner {
   CollisionWorld& world() { return world_; }
 
  private:
-  // Nodes the configuration joins the roadmap through (straight motions checked exactly).
-  void connect(const JointVector& q, const SceneObjects& objects, bool holding, std::vector<std::pair<int, double>>& out);
+  // Nodes the configuration joins the roadmap through (straight motions checked exactly). A
+  // configuration that is a roadmap node joins through itself alone unless `widen`, which adds
+  // straight motions to nearby nodes. Returns whether q is a node.
+  bool connect(const JointVector& q, const SceneObjects& objects, bool holding, bool widen,
+               std::vector<std::pair<int, double>>& out);
+  // A* between sources_ and sinks_, each path found checked exactly; an edge that fails is
+  // excluded and A* runs again, up to motion.max_lazy_repairs times.
+  bool searchLazily(const JointVector& from, const JointVector& to, const SceneObjects& objects, MotionMode mode,
+                    const Deadline& deadline, std::vector<JointVector>& path);
   bool astar(const std::vector<std::pair<int, double>>& sources, const std::vector<std::pair<int, double>>& sinks,
              const JointVector& goal, const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
              std::vector<int>& nodes, std::vector<int>& edges);
@@ -84,10 +119,12 @@ class RoadmapPlanner {
   std::vector<int> parent_, parent_edge_, seen_, closed_, sink_of_;
   std::vector<double> sink_cost_;
   std::vector<int> edge_checked_, edge_ok_;
-  // Edges are built checked at the edge step; at first use each is checked at the fine check
-  // step against robot and shelf, and with the object in hand, and the verdict kept for good
-  // (it does not depend on the objects): 0 unknown, 1 valid, 2 invalid.
-  std::vector<uint8_t> robot_fine_, held_fine_;
+  std::shared_ptr<StaticEdgeVerdicts> statics_;
+  // Off-grid objects: positions, nearest cells, and per (mode, edge, object) verdicts
+  // (0 unknown, 1 clear, 2 touches), index (mode * edges + edge) * objects + k.
+  std::vector<Eigen::Vector2d> off_grid_xy_;
+  std::vector<int> off_grid_cell_;
+  std::vector<uint8_t> off_grid_verdict_;
   bool fineValid(int edge, bool holding);
   std::vector<std::pair<double, int>> heap_;
   std::vector<int> near_;
