@@ -17,16 +17,21 @@ TrajectorySegment segment(TrajectorySegment::Kind kind, bool holding, std::vecto
 }  // namespace
 
 ManipulationPlanner::ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
-                                         const Instance& instance, unsigned seed)
+                                         const Instance& instance, unsigned seed,
+                                         std::shared_ptr<StaticEdgeVerdicts> statics)
     : roadmap_(roadmap),
       world_(world),
       instance_(instance),
       seed_(seed),
-      roadmap_planner_(roadmap, world),
+      roadmap_planner_(roadmap, world, std::move(statics)),
       grasp_generator_(world),
       start_grasps_(instance.size()),
       start_grasps_ready_(instance.size(), 0),
-      rng_(seed) {}
+      rng_(seed) {
+  std::vector<Eigen::Vector2d> starts;
+  for (const ObjectSpec& o : instance.objects) starts.push_back(o.start);
+  roadmap_planner_.setOffGridObjects(starts);
+}
 
 const MotionStats& ManipulationPlanner::stats() const {
   stats_.motion_queries = roadmap_planner_.counters().queries;
@@ -55,6 +60,19 @@ bool ManipulationPlanner::exact(const JointVector& a, const JointVector& b, cons
   return roadmap_planner_.segmentValid(a, b, objects, holding, RoadmapPlanner::Statics::None);
 }
 
+bool ManipulationPlanner::transit(const Arrangement& before, const JointVector& q, const JointVector& to,
+                                  const SceneObjects& objects, const Deadline& deadline, std::vector<JointVector>& path) {
+  if (roadmap_planner_.query(q, to, objects, MotionMode::Transit, deadline, path)) return true;
+  if (!(home_way_.before == before && home_way_.q == q)) {
+    home_way_.before = before;
+    home_way_.q = q;
+    home_way_.found = roadmap_planner_.query(q, home(), objects, MotionMode::Transit, deadline, home_way_.path);
+  }
+  if (!home_way_.found || !roadmap_planner_.query(home(), to, objects, MotionMode::Transit, deadline, path)) return false;
+  path.insert(path.begin(), home_way_.path.begin(), home_way_.path.end() - 1);
+  return true;
+}
+
 bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
                                const Deadline& deadline, Motion& out, std::string* why) {
   const Scene& scene = world_.scene();
@@ -64,28 +82,37 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
     if (why) *why = stage;
     return false;
   };
-  // The scene around the move: the others, the object itself where it stands, and where it lands.
+  // The scene around the move: the others, the object itself where it stands, and where it
+  // lands. Objects on cells are seen by the labels through their cells; objects still at their
+  // (off-grid) starts through the roadmap planner's exact per-object verdicts.
   std::array<Eigen::Vector2d, kMaxObjects + 1> xy;
   std::array<Eigen::Vector2d, kMaxObjects> others;
   const int n = positionsExcept(scene, instance_, before, object, others);
   std::copy(others.begin(), others.begin() + n, xy.begin());
-  const CellMask occupied = occupiedCells(scene, instance_, before, object);
+  CellMask occupied;
+  uint32_t off_grid = 0;
+  for (int k = 0; k < before.count; ++k) {
+    if (k == object) continue;
+    if (before.where[k] == Arrangement::kAtStart) off_grid |= 1u << k;
+    else occupied.set(static_cast<std::size_t>(before.where[k]));
+  }
   const int16_t where = before.where[object];
-  const CellMask own = where >= 0 ? CellMask().set(where)
-                                  : scene.grid.overlapping(instance_.objects[object].start, scene.object_radius);
+  const CellMask own = where >= 0 ? CellMask().set(where) : CellMask();
+  const uint32_t own_off_grid = where >= 0 ? 0u : 1u << object;
   xy[n] = positionOf(scene, instance_, before, object);
-  const SceneObjects with_self{xy.data(), n + 1, occupied | own};
-  const SceneObjects without_self{xy.data(), n, occupied};
+  const SceneObjects with_self{xy.data(), n + 1, occupied | own, off_grid | own_off_grid};
+  const SceneObjects without_self{xy.data(), n, occupied, off_grid};
   std::array<Eigen::Vector2d, kMaxObjects + 1> xy_after = xy;
   xy_after[n] = scene.grid.center(target);
-  const SceneObjects after{xy_after.data(), n + 1, occupied | CellMask().set(target)};
+  const SceneObjects after{xy_after.data(), n + 1, occupied | CellMask().set(target), off_grid};
 
   const PositionGrasps& picks = graspsAt(object, where);
   const PositionGrasps& places = roadmap_.cell_grasps[target];
   if (picks.grasps.empty()) return fail("no grasp where the object stands");
   if (places.grasps.empty()) return fail("no grasp at the target");
 
-  // Place grasps whose labels are clear and whose straight motions pass the exact check.
+  // Place grasps whose labels are clear of the objects on cells and whose straight motions pass
+  // the exact check (which sees the off-grid objects too).
   std::vector<int> place_ok;
   for (int h = 0; h < static_cast<int>(places.grasps.size()); ++h) {
     const Grasp& g = places.grasps[h];
@@ -107,7 +134,7 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
     const Grasp& g = picks.grasps[k];
     if (intersects(g.allCells() | g.holding_cells, occupied)) continue;
     if (!exact(g.q_pregrasp, g.q_grasp, with_self, false) || !exact(g.q_grasp, g.q_pregrasp, without_self, true)) continue;
-    if (!roadmap_planner_.query(q_start, g.q_pregrasp, with_self, MotionMode::Transit, deadline, transit_path_)) {
+    if (!transit(before, q_start, g.q_pregrasp, with_self, deadline, transit_path_)) {
       stage = "no transit path to a pre-grasp";
       continue;
     }
@@ -135,7 +162,24 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
       out.segments.push_back(segment(TrajectorySegment::Kind::Approach, false, {g.q_pregrasp, g.q_grasp}));
       out.segments.push_back(segment(TrajectorySegment::Kind::Transfer, true, transfer));
       out.segments.push_back(segment(TrajectorySegment::Kind::Place, true, {p.q_pregrasp, p.q_grasp}));
-      out.segments.push_back(segment(TrajectorySegment::Kind::Retreat, false, {p.q_grasp, p.q_pregrasp}));
+      // The robot must not be left where it cannot get home from -- right in front of the object
+      // just placed, the roadmap's edges may all be blocked -- or later moves would depend on the
+      // order of the ones before them. If it would be, it backs out along the transfer path
+      // (now empty-handed) until it can.
+      std::vector<JointVector> retreat{p.q_grasp, p.q_pregrasp};
+      if (!roadmap_planner_.query(p.q_pregrasp, home(), after, MotionMode::Transit, deadline, escape_path_)) {
+        bool free = false;
+        for (int i = static_cast<int>(transfer_path_.size()) - 2; i >= 0 && !free && !deadline.expired(); --i) {
+          if (!exact(retreat.back(), transfer_path_[i], after, false)) break;
+          retreat.push_back(transfer_path_[i]);
+          free = roadmap_planner_.query(retreat.back(), home(), after, MotionMode::Transit, deadline, escape_path_);
+        }
+        if (!free) {
+          stage = "no way out after placing";
+          continue;
+        }
+      }
+      out.segments.push_back(segment(TrajectorySegment::Kind::Retreat, false, retreat));
       return true;
     }
   }

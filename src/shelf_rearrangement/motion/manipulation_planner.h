@@ -14,7 +14,9 @@ namespace shelf {
 // against the objects at their true positions; roadmap paths are shortcut afterwards.
 class ManipulationPlanner : public MoveOracle {
  public:
-  ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world, const Instance& instance, unsigned seed);
+  // `statics`: fine-check verdicts of the roadmap's edges kept from earlier plans (null: none).
+  ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world, const Instance& instance, unsigned seed,
+                      std::shared_ptr<StaticEdgeVerdicts> statics = nullptr);
 
   void setLabeled(bool labeled) { roadmap_planner_.setLabeled(labeled); }
 
@@ -30,6 +32,10 @@ class ManipulationPlanner : public MoveOracle {
 
  private:
   bool exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding);
+  // A transit path q -> to; when there is none, one through home (the path q -> home is kept
+  // for the next call from the same q and arrangement: the solvers try several moves from a node).
+  bool transit(const Arrangement& before, const JointVector& q, const JointVector& to, const SceneObjects& objects,
+               const Deadline& deadline, std::vector<JointVector>& path);
 
   const LabeledRoadmap& roadmap_;
   CollisionWorld& world_;
@@ -42,6 +48,13 @@ class ManipulationPlanner : public MoveOracle {
   std::mt19937_64 rng_;
   mutable MotionStats stats_;
   std::vector<JointVector> transit_path_, transfer_path_;
+  std::vector<JointVector> escape_path_, home_path_;
+  struct HomeWay {  // the last q -> home transit planned
+    Arrangement before;
+    JointVector q;
+    bool found = false;
+    std::vector<JointVector> path;
+  } home_way_;
 };
 
 }  // namespace shelf

@@ -16,12 +16,14 @@ RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<c
   roadmap_ = loadOrBuildRoadmap(scene_, robot_, cache_path.empty() ? defaultCachePath(scene_) : cache_path, false, 0,
                                 log, roadmap_info_);
   world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+  statics_ = std::make_shared<StaticEdgeVerdicts>(roadmap_.edgeCount());
 }
 
 RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                            LabeledRoadmap roadmap)
     : scene_(scene), robot_(std::move(robot)), roadmap_(std::move(roadmap)) {
   world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+  statics_ = std::make_shared<StaticEdgeVerdicts>(roadmap_.edgeCount());
 }
 
 RearrangementPlanner::~RearrangementPlanner() = default;
@@ -29,7 +31,7 @@ RearrangementPlanner::~RearrangementPlanner() = default;
 PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
   const Deadline deadline = Deadline::in(request.time_limit);
-  ManipulationPlanner oracle(roadmap_, *world_, instance, request.seed);
+  ManipulationPlanner oracle(roadmap_, *world_, instance, request.seed, statics_);
   oracle.setLabeled(request.labeled);
   std::unique_ptr<MonotoneSolver> solver = makeMonotoneSolver(request.method, oracle);
   if (!solver) throw InputError("request", "method", "unknown method '" + request.method + "' (CIRS, DFSDP or mRS)");
@@ -38,6 +40,21 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   r.objects = instance.size();
   r.method = request.local_only ? std::string(solver->name()) : "PERTS(" + std::string(solver->name()) + ")";
   const Arrangement start = Arrangement::start(instance), goal = Arrangement::goal(instance);
+  // An object that no grasp reaches where it stands or at its goal can never be moved: say so
+  // at once rather than search until the time limit.
+  for (int k = 0; k < instance.size(); ++k) {
+    if (start.where[k] == goal.where[k]) continue;
+    const ObjectSpec& o = instance.objects[k];
+    const bool at_start = oracle.graspsAt(k, start.where[k]).grasps.empty();
+    if (at_start || oracle.graspsAt(k, goal.where[k]).grasps.empty()) {
+      const Eigen::Vector2d p = at_start ? o.start : o.goal;
+      r.unsolvable = true;
+      r.message = "object " + std::to_string(o.id) + " has no grasp " + (at_start ? "where it stands" : "at its goal") +
+                  " (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + "): no plan exists";
+      r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    }
+  }
   bool found = false;
   if (request.local_only) {
     SearchTree tree;

@@ -6,6 +6,7 @@
 
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
+#include "shelf_rearrangement/roadmap/roadmap_planner.h"
 
 namespace shelf {
 
@@ -20,6 +21,7 @@ struct PlanRequest {
 struct PlanResult {
   bool solved = false;     // a plan was found AND it passed the independent validator
   bool validated = false;
+  bool unsolvable = false;  // proved before any search: an object no grasp reaches (message says which)
   std::string message;
   std::string method;      // e.g. "PERTS(CIRS)" or "CIRS"
   int objects = 0;
@@ -69,6 +71,7 @@ class RearrangementPlanner {
   LabeledRoadmap roadmap_;
   RoadmapBuildInfo roadmap_info_;
   std::unique_ptr<CollisionWorld> world_;
+  std::shared_ptr<StaticEdgeVerdicts> statics_;  // kept across plans: they hold for every instance
 };
 
 }  // namespace shelf
