@@ -112,6 +112,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   by_level_.clear();
   grasp_masks_.clear();
   attempts_.clear();
+  failed_.clear();
   scanned_ = 0;
   rng_.seed(options_.seed);
   const int root = tree_.addRoot(start, q_start, 0);
@@ -138,11 +139,16 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
     Arrangement pert = cur;
     pert.where[obj] = static_cast<int16_t>(cell);
     if (tree_.contains(pert)) continue;  // explored already
+    const uint64_t key = (static_cast<uint64_t>(cur.hash()) * 31u + static_cast<uint64_t>(obj)) * 1021u + static_cast<uint64_t>(cell);
+    if (failed_.count(key)) continue;
     Motion m;
     ++res.perturbation_attempts;
     ++res.moves_tried;
     const JointVector q = tree_.node(sel).q;
-    if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, deadline, m)) continue;
+    if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, deadline, m)) {
+      failed_.insert(key);
+      continue;
+    }
     m.object = obj;
     m.from = cur.where[obj];
     m.to = static_cast<int16_t>(cell);

@@ -1,5 +1,6 @@
 #pragma once
 #include <map>
+#include <unordered_set>
 #include <random>
 #include <vector>
 
@@ -68,6 +69,11 @@ class Perts {
   std::mt19937 rng_;
   std::map<int, std::vector<int>> by_level_;  // selectable nodes per perturbation level
   std::map<int, long> attempts_;              // perturbation attempts per level
+  // Perturbations whose move failed, as hashed (arrangement, object, cell) keys: drawn again
+  // they are skipped, not planned again. The move would be the same (an arrangement has one
+  // node under CIRS and DFS_DP; under mRS another node of it differs only in where the robot
+  // starts).
+  std::unordered_set<uint64_t> failed_;
   int scanned_ = 0;                          // tree nodes already sorted into by_level_
 };
 
