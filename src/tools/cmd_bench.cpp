@@ -16,11 +16,12 @@ const char* kUsage =
     "rearrange bench --micro [--samples N] [--json]\n"
     "rearrange bench --experiment ablation|monotone|nonmonotone [--objects 6-12] [--instances N]\n"
     "                [--time-limit S] [--methods CIRS,DFSDP,mRS] [--jobs J] [--out DIR]\n"
-    "                [--classify-time-limit S] [--json]\n"
+    "                [--classify-time-limit S] [--max-seeds K] [--json]\n"
     "  --micro: medians of labeled and non-labeled A*, one collision check, one IK solve and one\n"
     "  pick-and-place on random queries in 12-object arrangements.\n"
     "  --experiment: the paper's protocol; writes DIR/results.csv, DIR/summary.md and PNG plots\n"
-    "  (success and time per object count, with Debian's python3-matplotlib).\n"
+    "  (success and time per object count, with Debian's python3-matplotlib). Seeds 1..K (default\n"
+    "  400) per object count are classified until N instances of the wanted kind are found.\n"
     "  Common: [--scene FILE] [--cache FILE].";
 
 std::string plotScript() { return packageDirectory() + "/src/tools/plot_results.py"; }
@@ -28,7 +29,7 @@ std::string plotScript() { return packageDirectory() + "/src/tools/plot_results.
 int run(int argc, char** argv) {
   const Args args(argc, argv,
                   {"experiment", "objects", "instances", "time-limit", "methods", "jobs", "out", "samples", "scene",
-                   "cache", "classify-time-limit", "seed"},
+                   "cache", "classify-time-limit", "seed", "max-seeds"},
                   {"micro", "json"});
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
@@ -61,16 +62,19 @@ int run(int argc, char** argv) {
   cfg.classify_time_limit = args.number("classify-time-limit", 60);
   cfg.methods = args.list("methods", "CIRS,DFSDP,mRS");
   cfg.jobs = args.integer("jobs", 2);
+  cfg.max_seeds = args.integer("max-seeds", cfg.max_seeds);
+  if (cfg.max_seeds <= 0) throw UsageError("--max-seeds must be positive");
   if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0) throw UsageError("--instances, --jobs and --time-limit must be positive");
   for (const auto& m : cfg.methods)
     if (m != "CIRS" && m != "DFSDP" && m != "mRS") throw UsageError("unknown method '" + m + "'");
   const std::string out = args.text("out", "bench_out/" + cfg.kind);
   std::system(("mkdir -p '" + out + "'").c_str());
 
-  const auto instances = selectInstances(ctx.scene, ctx.robot, roadmap, cfg, Progress::stderrSink());
+  std::map<int, SelectionCounts> counts;
+  const auto instances = selectInstances(ctx.scene, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
   const auto records = runExperiment(ctx.scene, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
   writeCsv(records, out + "/results.csv");
-  const std::string summary = summaryMarkdown(records, cfg);
+  const std::string summary = summaryMarkdown(records, cfg, counts);
   std::ofstream(out + "/summary.md") << summary;
   const std::string plot = "/usr/bin/python3 '" + plotScript() + "' '" + out + "/results.csv' '" + out + "' >&2";
   const bool plotted = std::system(plot.c_str()) == 0;

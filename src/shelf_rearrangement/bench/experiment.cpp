@@ -30,7 +30,7 @@ std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Scene& scene, 
 
 std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                                 const LabeledRoadmap& roadmap, const ExperimentConfig& config,
-                                                const Progress::Sink& progress) {
+                                                const Progress::Sink& progress, std::map<int, SelectionCounts>* counts) {
   const bool want_monotone = config.kind != "nonmonotone";
   const int jobs = std::max(1, config.jobs);
   auto pool = planners(scene, robot, roadmap, jobs);
@@ -41,7 +41,7 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
     // Seeds are classified in batches of `jobs`; the first `instances` hits in seed order win,
     // so the selection does not depend on the thread count.
     for (int base = 1; base <= config.max_seeds && static_cast<int>(found.size()) < config.instances; base += jobs) {
-      std::vector<int> verdict(jobs, -1);  // 1 monotone, 0 not, -1 undecided (time limit)
+      std::vector<int> verdict(jobs, -2);  // 1 monotone, 0 not, -1 undecided (time limit), 2 ungraspable
       parallelFor(jobs, jobs, [&](int t, int i) {
         const unsigned seed = static_cast<unsigned>(base + i);
         if (static_cast<int>(seed) > config.max_seeds) return;
@@ -50,13 +50,20 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
         req.local_only = true;
         req.time_limit = config.classify_time_limit;
         const PlanResult r = pool[t]->plan(generateInstance(scene, n, seed), req);
-        verdict[i] = r.solved ? 1 : (r.message == "no monotone solution" ? 0 : -1);
+        verdict[i] = r.unsolvable ? 2 : r.solved ? 1 : (r.message == "no monotone solution" ? 0 : -1);
       });
-      for (int i = 0; i < jobs && static_cast<int>(found.size()) < config.instances; ++i)
+      for (int i = 0; i < jobs && static_cast<int>(found.size()) < config.instances; ++i) {
+        if (verdict[i] == -2) continue;  // beyond max_seeds
+        if (counts) {
+          SelectionCounts& c = (*counts)[n];
+          ++c.seeds;
+          (verdict[i] == 1 ? c.monotone : verdict[i] == 0 ? c.nonmonotone : verdict[i] == 2 ? c.ungraspable : c.undecided)++;
+        }
         if (verdict[i] == (want_monotone ? 1 : 0)) {
           found.push_back({n, static_cast<unsigned>(base + i)});
           bar.tick();
         }
+      }
     }
     chosen.insert(chosen.end(), found.begin(), found.end());
   }
@@ -105,7 +112,8 @@ void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
         << r.motion_queries << ',' << r.moves_tried << '\n';
 }
 
-std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config) {
+std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
+                            const std::map<int, SelectionCounts>& counts) {
   // Group: (objects, method, labeled) -> runs.
   std::map<std::tuple<int, std::string, bool>, std::vector<const RunRecord*>> groups;
   std::vector<std::string> methods;
@@ -120,6 +128,14 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
      << " instances per object count (seeds in order, classified by a complete monotone CIRS solve), "
      << config.jobs << " runs in parallel. Cells: mean seconds of the solved runs (median in brackets) / "
         "success rate; every solved run passed the independent validator.\n\n";
+  if (!counts.empty()) {
+    md << "Seeds classified per object count: monotone / non-monotone / an object ungraspable where it stands "
+          "(unsolvable, skipped) / undecided within " << config.classify_time_limit << " s:";
+    for (const auto& [n, c] : counts)
+      md << ' ' << n << ": " << c.seeds << " seeds, " << c.monotone << " / " << c.nonmonotone << " / " << c.ungraspable
+         << " / " << c.undecided << ';';
+    md << "\n\n";
+  }
   const std::vector<bool> label_modes = config.kind == "ablation" ? std::vector<bool>{false, true} : std::vector<bool>{true};
   md << "| objects | instances |";
   for (const auto& m : methods)
@@ -176,8 +192,20 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
               ++pairs;
             }
       }
+      // Runs the non-labeled mode did not finish count at the time limit: a lower bound.
+      double with_all = 0, without_bound = 0;
+      int labeled_runs = 0;
+      for (int n : config.objects)
+        for (const RunRecord* r : groups[{n, m, true}])
+          for (const RunRecord* s : groups[{n, m, false}])
+            if (r->seed == s->seed && r->solved) {
+              with_all += r->seconds;
+              without_bound += s->solved ? s->seconds : config.time_limit;
+              ++labeled_runs;
+            }
       md << "- " << m << ": " << (pairs && without > 0 ? 100.0 * (1.0 - with / without) : 0.0) << "% over " << pairs
-         << " runs\n";
+         << " runs solved both ways; at least " << (without_bound > 0 ? 100.0 * (1.0 - with_all / without_bound) : 0.0)
+         << "% over the " << labeled_runs << " runs solved with labels (unfinished runs without counted at the limit)\n";
     }
   }
   if (config.kind == "nonmonotone") {

@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct ExperimentConfig {
   int max_seeds = 400;                // seeds tried per object count before giving up
 };
 
+// What the classification found per object count: seeds drawn, and how they fell. Instances in
+// which an object has no grasp where it stands are unsolvable for any planner and are skipped.
+struct SelectionCounts {
+  int seeds = 0, monotone = 0, nonmonotone = 0, ungraspable = 0, undecided = 0;
+};
+
 struct RunRecord {
   std::string experiment;
   int objects = 0;
@@ -42,10 +49,12 @@ struct ClassifiedInstance {
   unsigned seed = 0;
 };
 
-// Classifies seeds until `instances` of the wanted class are found for each object count.
+// Classifies seeds until `instances` of the wanted class are found for each object count (or
+// config.max_seeds are used up); `counts` (optional) receives the tallies per object count.
 std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                                 const LabeledRoadmap& roadmap, const ExperimentConfig& config,
-                                                const Progress::Sink& progress);
+                                                const Progress::Sink& progress,
+                                                std::map<int, SelectionCounts>* counts = nullptr);
 
 // Runs every (instance, method[, labels on/off]) of the experiment on config.jobs threads.
 std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const RobotModel> robot,
@@ -55,6 +64,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path);
 // Tables in the paper's format: mean seconds of solved runs and success rate per N and method;
 // buffers for non-monotone; speed-up of labels for the ablation.
-std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config);
+std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
+                            const std::map<int, SelectionCounts>& counts = {});
 
 }  // namespace shelf
