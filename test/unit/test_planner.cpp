@@ -6,9 +6,12 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/roadmap/roadmap_planner.h"
 #include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/task/planning.h"
 #include "shelf_rearrangement/task/solution_validator.h"
@@ -170,28 +173,51 @@ TEST_F(Planner, PertsSolvesASwapWithExactlyOneBuffer) {
   EXPECT_NE(r.buffer_cells[0], inst.objects[1].goal_cell);
 }
 
-TEST_F(Planner, UnsolvableInstanceEndsAtItsBudget) {
+// An object that no grasp reaches where it stands, or a goal no grasp reaches: proved
+// unsolvable before any search, and the message names the object.
+TEST_F(Planner, UngraspableObjectIsReportedAtOnce) {
   const int corner = s.grid.index(6, 0);  // x 1.25, y -0.605: no grasp reaches it
   ASSERT_NEAR(s.grid.center(corner).x(), 1.25, 1e-9);
   ASSERT_NEAR(s.grid.center(corner).y(), -0.605, 1e-9);
   ASSERT_TRUE(test::smallRoadmap().cell_grasps[corner].grasps.empty());
   const Eigen::Vector2d elsewhere = s.grid.center(s.grid.index(2, 10));
-  // (a) an object standing where no grasp exists; (b) a goal that no grasp reaches.
   Instance a, b;
   a.source = "object in the corner";
-  a.objects = {spec(s, 0, s.grid.center(corner), s.grid.index(0, 4)), spec(s, 1, elsewhere, s.grid.index(0, 10))};
+  a.objects = {spec(s, 0, s.grid.center(s.grid.index(0, 0)), s.grid.index(0, 4)),
+               spec(s, 7, s.grid.center(corner), s.grid.index(0, 10))};
   b.source = "goal in the corner";
-  b.objects = {spec(s, 0, elsewhere, corner)};
-  for (const Instance* inst : {&a, &b}) {
+  b.objects = {spec(s, 3, elsewhere, corner)};
+  for (const auto& [inst, id, where] : {std::tuple{&a, 7, "where it stands"}, std::tuple{&b, 3, "at its goal"}}) {
     validateInstance(*inst, s);
     for (const char* method : {"CIRS", "mRS"}) {
-      const PlanResult r = run(*inst, method, false, 3.0);
+      const PlanResult r = run(*inst, method, false, 30.0);
       std::cout << "[unsolvable] " << inst->source << ": " << summary(r) << "\n";
       EXPECT_FALSE(r.solved) << inst->source << " " << method;
-      EXPECT_FALSE(r.validated);
-      EXPECT_LE(r.planning_seconds, 3.0 + 1.0) << inst->source << " " << method;
+      EXPECT_TRUE(r.unsolvable) << inst->source << " " << method;
+      EXPECT_NE(r.message.find("object " + std::to_string(id) + " has no grasp " + where), std::string::npos) << r.message;
+      EXPECT_EQ(r.stats.motion_queries, 0) << "searched although no plan can exist";
     }
   }
+}
+
+// Searches that cannot finish in their budget (generated 10-object instances, 1 s) end within
+// 1 s of it, unsolved, saying why.
+TEST_F(Planner, SearchEndsAtItsBudget) {
+  constexpr double kBudget = 1.0;
+  int cut = 0;
+  for (unsigned seed = 1; seed <= 12 && cut < 3; ++seed) {
+    const Instance inst = generateInstance(s, 10, seed);
+    for (const char* method : {"CIRS", "mRS"}) {
+      const PlanResult r = run(inst, method, false, kBudget);
+      if (r.unsolvable || r.solved) continue;
+      std::cout << "[budget] seed " << seed << ": " << summary(r) << "\n";
+      EXPECT_LE(r.planning_seconds, kBudget + 1.0) << "seed " << seed << " " << method;
+      EXPECT_FALSE(r.validated);
+      EXPECT_FALSE(r.message.empty());
+      cut += r.message == "time limit reached";
+    }
+  }
+  EXPECT_GT(cut, 0) << "no search ran into its budget: the instances are too easy to test it";
 }
 
 TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
@@ -277,4 +303,38 @@ TEST_F(Planner, SameSeedSamePlan) {
   const PlanResult c = run(mono, "CIRS", false, 30, 4), d = run(mono, "CIRS", false, 30, 4);
   EXPECT_EQ(c.solved, d.solved);
   if (c.solved && d.solved) expectSameMotions(c.solution, d.solution);
+}
+
+// After every move of a plan the robot can get home among the objects as they then stand: it is
+// never left trapped, which is what keeps a move's outcome independent of the moves before it.
+TEST_F(Planner, RobotCanGetHomeAfterEveryMove) {
+  CollisionWorld world(s, test::robot());
+  int moves = 0;
+  std::vector<Instance> instances{swapInstance(s)};
+  for (const auto& [n, seed] : kMonotoneCandidates) instances.push_back(generateInstance(s, n, seed));
+  for (const Instance& inst : instances) {
+    const PlanResult r = run(inst, "CIRS", false, 30);
+    if (!r.solved) continue;
+    RoadmapPlanner planner(test::smallRoadmap(), world);
+    std::vector<Eigen::Vector2d> starts;
+    for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);
+    planner.setOffGridObjects(starts);
+    Arrangement a = Arrangement::start(inst);
+    for (const Motion& m : r.solution.motions) {
+      a.where[m.object] = m.to;
+      std::array<Eigen::Vector2d, kMaxObjects> xy;
+      const int count = positionsExcept(s, inst, a, -1, xy);
+      SceneObjects objects{xy.data(), count, CellMask()};
+      for (int k = 0; k < a.count; ++k) {
+        if (a.where[k] >= 0) objects.occupied.set(a.where[k]);
+        else objects.off_grid |= 1u << k;
+      }
+      std::vector<JointVector> path;
+      EXPECT_TRUE(planner.query(m.end(), r.solution.motions.front().start(), objects, MotionMode::Transit,
+                                Deadline::in(30), path))
+          << inst.source << ": trapped after moving object " << m.object << " to cell " << m.to;
+      ++moves;
+    }
+  }
+  EXPECT_GE(moves, 10);
 }
