@@ -67,6 +67,7 @@ int plan(int argc, char** argv) {
     std::cout << Json()
                      .add("solved", r.solved)
                      .add("validated", r.validated)
+                     .add("unsolvable", r.unsolvable)
                      .add("message", r.message)
                      .add("method", r.method)
                      .add("labeled", req.labeled)
@@ -124,7 +125,7 @@ const char* kDemoUsage =
 int demo(int argc, char** argv) {
   const Args args(argc, argv, {"objects", "seed", "time-limit", "scene"}, {});
   const Context ctx = loadContext(args);
-  const Instance inst = generateInstance(ctx.scene, args.integer("objects", 10), args.integer("seed", 2));
+  const Instance inst = generateInstance(ctx.scene, args.integer("objects", 10), args.integer("seed", 4));
   RearrangementPlanner planner(ctx.scene, ctx.robot, Progress::stderrSink());
   PlanRequest req;
   req.time_limit = args.number("time-limit", 120);
