@@ -11,7 +11,9 @@ namespace shelf {
 // for each grasp of the object where it stands, transit to its pre-grasp, the straight
 // approach, the retreat with the object in hand, the transfer to a pre-grasp at the target,
 // the straight placing motion and the retreat without it. Every segment is checked exactly
-// against the objects at their true positions; roadmap paths are shortcut afterwards.
+// against the objects at their true positions; roadmap paths are shortcut afterwards. A move
+// never leaves the robot where the roadmap does not lead home (see move()), so whether a move
+// succeeds does not depend on the moves before it.
 class ManipulationPlanner : public MoveOracle {
  public:
   // `statics`: fine-check verdicts of the roadmap's edges kept from earlier plans (null: none).
@@ -48,7 +50,7 @@ class ManipulationPlanner : public MoveOracle {
   std::mt19937_64 rng_;
   mutable MotionStats stats_;
   std::vector<JointVector> transit_path_, transfer_path_;
-  std::vector<JointVector> escape_path_, home_path_;
+  std::vector<JointVector> escape_path_;  // scratch: the way home checked after placing
   struct HomeWay {  // the last q -> home transit planned
     Arrangement before;
     JointVector q;
