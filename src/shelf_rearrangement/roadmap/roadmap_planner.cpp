@@ -51,12 +51,14 @@ void RoadmapPlanner::setOffGridObjects(const std::vector<Eigen::Vector2d>& posit
 }
 
 bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
-  const std::size_t m = mode == MotionMode::Transfer ? 1 : 0;
-  uint8_t& verdict = off_grid_verdict_[(m * roadmap_.edgeCount() + e) * off_grid_xy_.size() + k];  // as in edgeUsable
+  uint8_t& verdict = off_grid_verdict_[offGridRow(e, mode) + static_cast<std::size_t>(k)];
   if (verdict == 0) {
     const auto [a, b] = roadmap_.edges[e];
     const SceneObjects one{&off_grid_xy_[k], 1, CellMask()};
-    verdict = segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), one, m == 1, Statics::None) ? 1 : 2;
+    verdict = segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), one, mode == MotionMode::Transfer,
+                           Statics::None)
+                  ? 1
+                  : 2;
   }
   return verdict == 1;
 }
@@ -127,11 +129,11 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
 bool RoadmapPlanner::edgeUsable(int e, const SceneObjects& objects, MotionMode mode) {
   if (!labeled_) return edgeExactlyValid(e, objects, mode);
   if (edge_checked_[e] == query_id_ && !edge_ok_[e]) return false;  // failed the exact check
-  if (statics_->robot[e] == 2 || (mode == MotionMode::Transfer && statics_->held[e] == 2)) return false;
+  if (staticallyInvalid(e, mode)) return false;
   if (mode == MotionMode::Transfer && !roadmap_.holdable[e]) return false;
   const CellMask& label = mode == MotionMode::Transit ? roadmap_.transit[e] : roadmap_.transfer[e];
   if (intersects(label, objects.occupied)) return false;
-  const std::size_t row = ((mode == MotionMode::Transfer ? roadmap_.edgeCount() : 0) + e) * off_grid_xy_.size();
+  const std::size_t row = offGridRow(e, mode);
   for (uint32_t bits = objects.off_grid; bits; bits &= bits - 1) {
     const int k = __builtin_ctz(bits);
     if (label.test(static_cast<std::size_t>(off_grid_cell_[k])) || off_grid_verdict_[row + k] == 2) return false;
@@ -239,7 +241,7 @@ bool RoadmapPlanner::searchLazily(const JointVector& from, const JointVector& to
         ++counters_.lazy_repairs;
         // Which off-grid objects the edge touches, kept for later queries (unless it failed
         // against the shelf, which says nothing about them).
-        if (statics_->robot[e] != 2 && (mode == MotionMode::Transit || statics_->held[e] != 2))
+        if (!staticallyInvalid(e, mode))
           for (uint32_t bits = objects.off_grid; bits; bits &= bits - 1) offGridClear(e, mode, __builtin_ctz(bits));
       }
     if (!clean) continue;

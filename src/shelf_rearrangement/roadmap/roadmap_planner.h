@@ -104,6 +104,15 @@ class RoadmapPlanner {
              std::vector<int>& nodes, std::vector<int>& edges);
   bool edgeUsable(int edge, const SceneObjects& objects, MotionMode mode);
   bool edgeExactlyValid(int edge, const SceneObjects& objects, MotionMode mode);
+  // The edge is known to fail against the shelf or the arm (with the object in hand in transfer).
+  bool staticallyInvalid(int edge, MotionMode mode) const {
+    return statics_->robot[edge] == 2 || (mode == MotionMode::Transfer && statics_->held[edge] == 2);
+  }
+  // Index of the verdict of (edge, mode, off-grid object 0); object k follows at + k.
+  std::size_t offGridRow(int edge, MotionMode mode) const {
+    return ((mode == MotionMode::Transfer ? roadmap_.edgeCount() : 0) + static_cast<std::size_t>(edge)) *
+           off_grid_xy_.size();
+  }
 
   const LabeledRoadmap& roadmap_;
   CollisionWorld& world_;
