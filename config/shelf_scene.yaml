@@ -105,7 +105,7 @@ motion:
 planner:
   method: CIRS
   time_limit: 180
-  perts_max_perturbations: 2000
+  perts_max_perturbations: 0  # successful PERTS perturbations allowed; 0: no cap, the time limit ends the search
   seed: 1
 
 validator:

@@ -74,6 +74,7 @@ int plan(int argc, char** argv) {
                      .add("objects", r.objects)
                      .add("actions", r.actions)
                      .add("buffers", r.buffers)
+                     .add("buffers_dropped", r.buffers_dropped)
                      .add("planning_seconds", r.planning_seconds)
                      .add("motion_queries", r.stats.motion_queries)
                      .add("motion_queries_per_action", r.actions ? double(r.stats.motion_queries) / r.actions : 0.0)

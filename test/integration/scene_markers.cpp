@@ -90,7 +90,9 @@ TEST_F(SceneMarkers, GenerateInstancePublishesMarkers) {
   EXPECT_EQ(n["grid"], 1);
   EXPECT_EQ(n["status"], 1);
   for (const auto& m : got.markers) {
-    if (m.ns == "grid") EXPECT_EQ(int(m.points.size()), scene.grid.size());
+    if (m.ns == "grid") {
+      EXPECT_EQ(int(m.points.size()), scene.grid.size());
+    }
   }
   for (const auto& m : got.markers) EXPECT_EQ(m.header.frame_id, "base_link");
 }

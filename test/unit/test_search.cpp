@@ -250,6 +250,54 @@ TEST(PertsTest, OneBufferInstanceSolvedWithOneBuffer) {
     }
 }
 
+// A plan made of the given (object, target) moves, planned one after the other by the oracle.
+Solution planOf(SyntheticOracle& oracle, Arrangement a, std::initializer_list<std::pair<int, int16_t>> moves) {
+  Solution s;
+  JointVector q = oracle.home();
+  for (const auto& [object, to] : moves) {
+    Motion m;
+    EXPECT_TRUE(oracle.move(a, object, to, q, Deadline::never(), m));
+    a.where[object] = to;
+    q = m.end();
+    s.motions.push_back(std::move(m));
+  }
+  return s;
+}
+
+TEST(PertsTest, DropBuffersRemovesVisitsThePlanDoesNotNeed) {
+  // Free objects: both buffer visits can go.
+  Scene scene = test::syntheticScene();
+  Instance inst = test::syntheticInstance(scene, 3);
+  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
+  CirsSolver cirs(oracle);
+  Perts perts(scene, inst, oracle, cirs);
+  const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+  Solution s = planOf(oracle, start, {{0, 5}, {1, 6}, {1, 1}, {2, 2}, {0, 0}});
+  long moves = 0;
+  EXPECT_EQ(perts.dropBuffers(s, start, goal, oracle.home(), Deadline::in(5.0), moves), 2);
+  EXPECT_EQ(s.buffers(inst.size()), 0);
+  EXPECT_GT(moves, 0);
+  EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), s));
+}
+
+TEST(PertsTest, DropBuffersKeepsTheVisitTheInstanceNeeds) {
+  // The one-buffer instance with a second, needless visit (object 2's): only that one goes.
+  OneBuffer hb;
+  CirsSolver cirs(hb.oracle);
+  Perts perts(hb.scene, hb.inst, hb.oracle, cirs);
+  const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+  Solution s = planOf(hb.oracle, start, {{2, 4}, {1, 5}, {0, 0}, {1, 1}, {2, 2}});
+  ASSERT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), s));
+  long moves = 0;
+  EXPECT_EQ(perts.dropBuffers(s, start, goal, hb.oracle.home(), Deadline::in(5.0), moves), 1);
+  EXPECT_EQ(s.buffers(hb.inst.size()), 1);
+  EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), s));
+  for (const Motion& m : s.motions)
+    if (m.to != goal.where[m.object]) {
+      EXPECT_EQ(m.object, 1);
+    }
+}
+
 TEST(PertsTest, UnsolvableEndsAtDeadline) {
   Scene scene = test::syntheticScene();
   Instance inst = test::syntheticInstance(scene, 4);
@@ -292,7 +340,9 @@ TEST(PertsTest, SameSeedSamePlan) {
       const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(10.0));
       solved[rep] = r.solved;
       for (const Motion& m : r.solution.motions) plans[rep].push_back({m.object, m.to});
-      if (r.solved) EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution));
+      if (r.solved) {
+        EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution));
+      }
     }
     if (!solved[0] && !solved[1]) continue;
     EXPECT_EQ(solved[0], solved[1]);

@@ -94,7 +94,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
     RunRecord& rec = records[i];
     rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
-           r.planning_seconds, r.actions, r.buffers, r.stats.motion_queries, r.moves_tried};
+           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.stats.motion_queries, r.moves_tried};
     bar.tick();
   });
   bar.finish();
@@ -104,12 +104,12 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,motion_queries,moves_tried\n";
+  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,motion_queries,moves_tried\n";
   out << std::setprecision(6);
   for (const RunRecord& r : records)
     out << r.experiment << ',' << r.objects << ',' << r.seed << ',' << r.method << ',' << r.labeled << ','
         << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.actions << ',' << r.buffers << ','
-        << r.motion_queries << ',' << r.moves_tried << '\n';
+        << r.buffers_dropped << ',' << r.motion_queries << ',' << r.moves_tried << '\n';
 }
 
 std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
@@ -215,6 +215,13 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
       for (const RunRecord& r : records)
         if (r.method == m && r.solved) b.push_back(r.buffers);
       md << ' ' << m << ' ' << mean(b) << ';';
+    }
+    md << "\nMean buffer visits removed from PERTS's first plan (solved runs):";
+    for (const auto& m : methods) {
+      std::vector<double> d;
+      for (const RunRecord& r : records)
+        if (r.method == m && r.solved) d.push_back(r.buffers_dropped);
+      md << ' ' << m << ' ' << mean(d) << ';';
     }
     md << "\n";
   }

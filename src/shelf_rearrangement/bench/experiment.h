@@ -40,6 +40,7 @@ struct RunRecord {
   double seconds = 0.0;
   int actions = 0;
   int buffers = 0;
+  int buffers_dropped = 0;
   long motion_queries = 0;
   long moves_tried = 0;
 };

@@ -34,7 +34,7 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
   for (const auto& cell : roadmap.pregrasp_node)
     for (int v : cell)
       if (v >= 0) pregrasps.push_back(v);
-  std::vector<double> labeled, nonlabeled, checks, ik, moves;
+  std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves;
   int labeled_found = 0, nonlabeled_found = 0, agree = 0, moved = 0;
   std::vector<JointVector> path;
   for (int i = 0; i < samples; ++i) {
@@ -43,13 +43,23 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
     std::array<Eigen::Vector2d, kMaxObjects> xy;
     const int n = positionsExcept(scene, inst, a, -1, xy);
     const SceneObjects objects{xy.data(), n, occupiedCells(scene, inst, a)};
-    const JointVector from = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()]);
-    const JointVector to = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()]);
+    // Ends clear of the objects (drawn again, a bounded number of times): a query from inside
+    // an object fails before any search.
+    const auto clearPregrasp = [&] {
+      JointVector q = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()]);
+      for (int tries = 0; tries < 1000 && !planner.configurationValid(q, objects, false, RoadmapPlanner::Statics::All);
+           ++tries)
+        q = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()]);
+      return q;
+    };
+    const JointVector from = clearPregrasp(), to = clearPregrasp();
     // The same query with and without labels.
     planner.setLabeled(true);
+    const double searched = planner.counters().search_seconds;
     auto t0 = Clock::now();
     const bool found_labeled = planner.query(from, to, objects, MotionMode::Transit, Deadline::in(kQuerySeconds), path);
     auto t1 = Clock::now();
+    labeled_search.push_back(1e6 * (planner.counters().search_seconds - searched));
     planner.setLabeled(false);
     const bool found_nonlabeled =
         planner.query(from, to, objects, MotionMode::Transit, Deadline::in(kQuerySeconds), path);
@@ -94,6 +104,7 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
   const double ln = median(labeled), nl = median(nonlabeled);
   return {{"samples", static_cast<double>(samples)},
           {"astar_labeled_us_median", ln},
+          {"astar_labeled_search_us_median", median(labeled_search)},
           {"astar_nonlabeled_us_median", nl},
           {"astar_nonlabeled_over_labeled", ln > 0 ? nl / ln : 0.0},
           {"astar_labeled_found_fraction", static_cast<double>(labeled_found) / samples},

@@ -1,6 +1,7 @@
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace shelf {
@@ -65,17 +66,20 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
                                   bool holding, Statics statics) {
-  const Scene& s = world_.scene();
-  const bool robot = statics == Statics::All, held = holding && statics != Statics::None;
-  const int n = interpolationSegments(a, b, s.motion.check_step);
-  for (int i = 0; i <= n; ++i) {
-    world_.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), holding ? &held_ : nullptr);
-    ++counters_.collision_checks;
-    if (robot && !world_.robotValid(s.safety_margin)) return false;
-    if (held && !world_.heldValid(s.safety_margin)) return false;
-    if (!world_.clearOfObjects(objects.xy, objects.count, s.safety_margin)) return false;
-  }
+  const int n = interpolationSegments(a, b, world_.scene().motion.check_step);
+  for (int i = 0; i <= n; ++i)
+    if (!configurationValid(a + (b - a) * (static_cast<double>(i) / n), objects, holding, statics)) return false;
   return true;
+}
+
+bool RoadmapPlanner::configurationValid(const JointVector& q, const SceneObjects& objects, bool holding,
+                                        Statics statics) {
+  const Scene& s = world_.scene();
+  world_.setConfiguration(q, holding ? &held_ : nullptr);
+  ++counters_.collision_checks;
+  if (statics == Statics::All && !world_.robotValid(s.safety_margin)) return false;
+  if (holding && statics != Statics::None && !world_.heldValid(s.safety_margin)) return false;
+  return world_.clearOfObjects(objects.xy, objects.count, s.safety_margin);
 }
 
 bool RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, bool holding, bool widen,
@@ -139,6 +143,12 @@ bool RoadmapPlanner::edgeUsable(int e, const SceneObjects& objects, MotionMode m
     if (label.test(static_cast<std::size_t>(off_grid_cell_[k])) || off_grid_verdict_[row + k] == 2) return false;
   }
   return true;
+}
+
+bool RoadmapPlanner::anyEdgeUsable(int v, const SceneObjects& objects, MotionMode mode) {
+  for (int h = roadmap_.offsets[v]; h < roadmap_.offsets[v + 1]; ++h)
+    if (edgeUsable(roadmap_.edge_of[h], objects, mode)) return true;
+  return false;
 }
 
 bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
@@ -211,6 +221,9 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
   ++query_id_;
   const bool holding = mode == MotionMode::Transfer;
   path.clear();
+  // An end in collision has no path: say so before trying to join it to the roadmap.
+  if (!configurationValid(from, objects, holding, Statics::All) || !configurationValid(to, objects, holding, Statics::All))
+    return false;
   if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance && segmentValid(from, to, objects, holding, Statics::All)) {
     path = {from, to};
     return true;
@@ -220,10 +233,12 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
   if (!sources_.empty() && !sinks_.empty() && searchLazily(from, to, objects, mode, deadline, path)) return true;
   // A node whose own edges are all blocked -- say the pre-grasp the robot stands at, right in
   // front of the object it has just placed -- may still leave by a straight motion to a node
-  // nearby.
-  if (!(from_node || to_node) || deadline.expired()) return false;
-  if (from_node) connect(from, objects, holding, true, sources_);
-  if (to_node) connect(to, objects, holding, true, sinks_);
+  // nearby. Only such a node: widening any node would double the cost of every failing query.
+  const bool widen_from = from_node && !anyEdgeUsable(sources_.front().first, objects, mode);
+  const bool widen_to = to_node && !anyEdgeUsable(sinks_.front().first, objects, mode);
+  if (!(widen_from || widen_to) || deadline.expired()) return false;
+  if (widen_from) connect(from, objects, holding, true, sources_);
+  if (widen_to) connect(to, objects, holding, true, sinks_);
   return !sources_.empty() && !sinks_.empty() && searchLazily(from, to, objects, mode, deadline, path);
 }
 
@@ -232,7 +247,10 @@ bool RoadmapPlanner::searchLazily(const JointVector& from, const JointVector& to
   const int repairs = world_.scene().motion.max_lazy_repairs;
   for (int attempt = 0; attempt <= repairs; ++attempt) {
     if (deadline.expired()) return false;
-    if (!astar(sources_, sinks_, to, objects, mode, deadline, path_nodes_, path_edges_)) return false;
+    const auto t0 = std::chrono::steady_clock::now();
+    const bool found = astar(sources_, sinks_, to, objects, mode, deadline, path_nodes_, path_edges_);
+    counters_.search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!found) return false;
     bool clean = true;
     if (labeled_)
       for (int e : path_edges_) {

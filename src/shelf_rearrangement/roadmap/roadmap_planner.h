@@ -37,6 +37,7 @@ struct QueryCounters {
   long searches = 0;          // A* runs: up to 2 x (motion.max_lazy_repairs + 1) per query
   long collision_checks = 0;  // configurations checked exactly
   long lazy_repairs = 0;      // edges found invalid by the exact check after a labeled search
+  double search_seconds = 0;  // spent in the graph searches themselves (exact checks of paths excluded)
 };
 
 // Motion queries on a LabeledRoadmap with one CollisionWorld (one per thread).
@@ -80,6 +81,8 @@ class RoadmapPlanner {
   enum class Statics { None, All, HeldOnly };
   bool segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding,
                     Statics statics);
+  // The same check of one configuration.
+  bool configurationValid(const JointVector& q, const SceneObjects& objects, bool holding, Statics statics);
 
   // Shortcut smoothing: replaces sub-paths by straight motions that pass the exact check.
   void shortcut(std::vector<JointVector>& path, const SceneObjects& objects, bool holding, int iterations,
@@ -103,6 +106,7 @@ class RoadmapPlanner {
              const JointVector& goal, const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
              std::vector<int>& nodes, std::vector<int>& edges);
   bool edgeUsable(int edge, const SceneObjects& objects, MotionMode mode);
+  bool anyEdgeUsable(int node, const SceneObjects& objects, MotionMode mode);
   bool edgeExactlyValid(int edge, const SceneObjects& objects, MotionMode mode);
   // The edge is known to fail against the shelf or the arm (with the object in hand in transfer).
   bool staticallyInvalid(int edge, MotionMode mode) const {

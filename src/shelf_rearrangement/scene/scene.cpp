@@ -181,6 +181,7 @@ void readPlanning(const YamlReader& root, Scene& s) {
   s.planner.time_limit = p.number("time_limit");
   requirePositive(p, "time_limit", s.planner.time_limit);
   s.planner.perts_max_perturbations = p.integer("perts_max_perturbations");
+  if (s.planner.perts_max_perturbations < 0) p.fail("perts_max_perturbations", "must be 0 (no cap) or positive");
   s.planner.seed = static_cast<unsigned>(p.integer("seed"));
 
   const YamlReader v = root.child("validator");

@@ -60,7 +60,7 @@ struct MotionSettings {
 struct PlannerSettings {
   std::string method = "CIRS";
   double time_limit = 180.0;
-  int perts_max_perturbations = 2000;
+  int perts_max_perturbations = 0;  // 0: no cap
   unsigned seed = 1;
 };
 

@@ -163,6 +163,8 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   if (goal_node >= 0) {
     res.solved = true;
     res.solution = tree_.traceBack(goal_node);
+    if (options_.drop_buffers)
+      res.buffers_dropped = dropBuffers(res.solution, start, goal, q_start, deadline, res.moves_tried);
     int to_move = 0;
     for (int k = 0; k < start.count; ++k)
       if (start.where[k] != goal.where[k]) ++to_move;
@@ -172,6 +174,62 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
+}
+
+bool Perts::replan(const std::vector<Action>& actions, Solution& s, const Arrangement& start,
+                   const JointVector& q_start, const Deadline& deadline, long& moves_tried) {
+  Arrangement a = start;
+  JointVector q = q_start;
+  for (const Motion& m : s.motions) {
+    a.where[m.object] = m.to;
+    if (!m.segments.empty()) q = m.end();
+  }
+  for (std::size_t i = s.motions.size(); i < actions.size(); ++i) {
+    const auto [object, to] = actions[i];
+    if (a.where[object] == to) continue;
+    Motion m;
+    ++moves_tried;
+    if (!oracle_.move(a, object, to, q, deadline, m)) return false;
+    m.object = object;
+    m.from = a.where[object];
+    m.to = to;
+    a.where[object] = to;
+    if (!m.segments.empty()) q = m.end();
+    s.motions.push_back(std::move(m));
+  }
+  return true;
+}
+
+int Perts::dropBuffers(Solution& s, const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
+                       const Deadline& deadline, long& moves_tried) {
+  int dropped = 0;
+  for (bool improved = true; improved && !deadline.expired();) {
+    improved = false;
+    for (std::size_t i = 0; i < s.motions.size() && !improved && !deadline.expired(); ++i) {
+      const int object = s.motions[i].object;
+      if (s.motions[i].to == goal.where[object]) continue;  // not a buffer visit
+      for (const bool straight : {false, true}) {
+        std::vector<Action> actions;
+        for (std::size_t j = 0; j < s.motions.size(); ++j) {
+          const Motion& m = s.motions[j];
+          if (j == i) {
+            if (straight) actions.push_back({object, goal.where[object]});
+          } else if (!(straight && j > i && m.object == object)) {
+            actions.push_back({m.object, m.to});
+          }
+        }
+        Solution trial;
+        trial.motions.assign(s.motions.begin(), s.motions.begin() + static_cast<std::ptrdiff_t>(i));
+        if (replan(actions, trial, start, q_start, deadline, moves_tried)) {
+          dropped += static_cast<int>(s.motions.size() - trial.motions.size());
+          s = std::move(trial);
+          improved = true;
+          break;
+        }
+      }
+    }
+  }
+  return dropped;
 }
 
 }  // namespace shelf

@@ -22,6 +22,8 @@ struct PertsOptions {
   // A node is then drawn uniformly within the level.
   int attempts_per_node = 8;
   double level_decay = 0.25;
+  // Once a plan is found, drop the buffer visits it can do without (see dropBuffers).
+  bool drop_buffers = true;
 };
 
 struct PertsResult {
@@ -36,6 +38,7 @@ struct PertsResult {
   long nodes = 0;                  // tree size at the end
   long nodes_expanded = 0;         // summed over the local solves
   long pruned_moves = 0;
+  int buffers_dropped = 0;         // buffer visits removed from the plan found (dropBuffers)
   double seconds = 0.0;
 };
 
@@ -55,7 +58,26 @@ class Perts {
   // footprint on it or within 2r of its centre, and not the goal cell of any object.
   std::vector<int> bufferCells(const Arrangement& a, const Arrangement& goal, int object) const;
 
+  // The search stops at the first plan, whose buffer visits reflect the order in which it
+  // happened to explore. For each visit of an object to a buffer, two edits are tried: leave the
+  // object where it stood until its next move, or take it straight to its goal (dropping its
+  // later moves); the moves from the edit on are planned again and the edited plan is kept when
+  // they all succeed. Repeated until no edit succeeds or time runs out. Returns the number of
+  // moves removed; every move planned is added to moves_tried.
+  int dropBuffers(Solution& s, const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
+                  const Deadline& deadline, long& moves_tried);
+
  private:
+  struct Action {
+    int object;
+    int16_t to;
+  };
+  // Plans the actions after the ones s holds motions for (its motions are the plan's first
+  // moves, kept); an action moving an object to where it stands is dropped. False at the first
+  // move that fails.
+  bool replan(const std::vector<Action>& actions, Solution& s, const Arrangement& start, const JointVector& q_start,
+              const Deadline& deadline, long& moves_tried);
+
   int selectNode(const Arrangement& goal);
   bool informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell);
   const std::vector<CellMask>& graspMasks(int object, int16_t where);

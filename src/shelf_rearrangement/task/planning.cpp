@@ -75,6 +75,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     if (found) r.solution = p.solution;
     r.moves_tried = p.moves_tried;
     r.pruned_moves = p.pruned_moves;
+    r.buffers_dropped = p.buffers_dropped;
     r.message = found ? "solved" : (p.timed_out ? "time limit reached" : "search exhausted without a solution");
   }
   r.stats = oracle.stats();

@@ -27,6 +27,7 @@ struct PlanResult {
   int objects = 0;
   int actions = 0;
   int buffers = 0;
+  int buffers_dropped = 0;  // buffer visits PERTS removed from its first plan
   double planning_seconds = 0.0;
   std::vector<int> order;  // object ids, one per action
   std::vector<int> buffer_cells;  // cells used as buffers

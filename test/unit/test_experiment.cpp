@@ -1,0 +1,86 @@
+// Tests of the experiment report: the tables and figures `rearrange bench` writes from its runs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "shelf_rearrangement/bench/experiment.h"
+
+using namespace shelf;
+
+namespace {
+
+RunRecord run(const std::string& kind, int objects, unsigned seed, const std::string& method, bool labeled,
+              bool solved, double seconds, int buffers = 0, int dropped = 0) {
+  RunRecord r;
+  r.experiment = kind;
+  r.objects = objects;
+  r.seed = seed;
+  r.method = method;
+  r.labeled = labeled;
+  r.solved = r.validated = solved;
+  r.seconds = seconds;
+  r.actions = solved ? objects + buffers : 0;
+  r.buffers = buffers;
+  r.buffers_dropped = dropped;
+  return r;
+}
+
+}  // namespace
+
+TEST(Experiment, SummaryGivesMeanMedianAndSuccessOfSolvedRuns) {
+  ExperimentConfig config;
+  config.kind = "monotone";
+  config.objects = {6, 7};
+  const std::vector<RunRecord> runs{run("monotone", 6, 1, "CIRS", true, true, 1.0),
+                                    run("monotone", 6, 2, "CIRS", true, true, 3.0),
+                                    run("monotone", 6, 3, "CIRS", true, false, 60.0),
+                                    run("monotone", 6, 1, "mRS", true, true, 2.0)};
+  const std::string md = summaryMarkdown(runs, config);
+  // A failed run counts against the success rate, not in the time.
+  EXPECT_NE(md.find("| 6 | 3 | 2.00 (2.00) / 66.67% | 2.00 (2.00) / 100.00% |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| 7 |"), std::string::npos) << "a row for an object count without runs";
+}
+
+TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
+  ExperimentConfig config;
+  config.kind = "ablation";
+  config.objects = {7};
+  config.time_limit = 40.0;
+  const std::vector<RunRecord> runs{run("ablation", 7, 1, "CIRS", true, true, 1.0),
+                                    run("ablation", 7, 1, "CIRS", false, true, 4.0),
+                                    run("ablation", 7, 2, "CIRS", true, true, 1.0),
+                                    run("ablation", 7, 2, "CIRS", false, false, 40.0)};
+  const std::string md = summaryMarkdown(runs, config);
+  // Solved both ways: 1 - 1/4. Counting the unfinished run at the limit: 1 - 2/44.
+  EXPECT_NE(md.find("CIRS: 75.00% over 1 runs solved both ways; at least 95.45% over the 2 runs"), std::string::npos)
+      << md;
+}
+
+TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
+  ExperimentConfig config;
+  config.kind = "nonmonotone";
+  config.objects = {9};
+  const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1),
+                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0),
+                                    run("nonmonotone", 9, 3, "PERTS(CIRS)", true, false, 360.0)};
+  const std::string md = summaryMarkdown(runs, config);
+  EXPECT_NE(md.find("| 9 | 3 | 3.00 (3.00) / 66.67% | 1.50 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("removed from PERTS's first plan (solved runs): PERTS(CIRS) 0.50;"), std::string::npos) << md;
+}
+
+TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
+  const std::string path = testing::TempDir() + "experiment_results.csv";
+  writeCsv({run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2)}, path);
+  std::ifstream in(path);
+  std::string header, row, extra;
+  ASSERT_TRUE(std::getline(in, header));
+  ASSERT_TRUE(std::getline(in, row));
+  EXPECT_FALSE(std::getline(in, extra));
+  EXPECT_EQ(header,
+            "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,"
+            "motion_queries,moves_tried");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,0,0");
+  std::remove(path.c_str());
+}
