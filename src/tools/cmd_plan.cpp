@@ -29,7 +29,9 @@ void printSummary(const PlanResult& r, const Instance& inst) {
   std::cout << std::fixed << std::setprecision(3) << r.method << " on " << inst.source << " (" << r.objects
             << " objects): " << (r.solved ? "solved" : "NOT solved") << " - " << r.message << "\n";
   if (!r.solved) return;
-  std::cout << "  actions " << r.actions << ", buffers " << r.buffers << ", planning " << r.planning_seconds
+  std::cout << "  actions " << r.actions << ", buffers " << r.buffers;
+  if (r.buffers_dropped > 0) std::cout << " (" << r.buffers_dropped << " fewer than in the first plan found)";
+  std::cout << ", planning " << r.planning_seconds
             << " s, motion queries " << r.stats.motion_queries << " ("
             << static_cast<double>(r.stats.motion_queries) / r.actions << " per action)\n  order:";
   for (std::size_t i = 0; i < r.solution.motions.size(); ++i) {

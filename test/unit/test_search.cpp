@@ -298,6 +298,40 @@ TEST(PertsTest, DropBuffersKeepsTheVisitTheInstanceNeeds) {
     }
 }
 
+TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
+  Scene scene = test::syntheticScene();
+  int tried = 0, improved = 0, first_total = 0, final_total = 0;
+  for (unsigned seed = 1000; seed < 1400 && tried < 30; ++seed) {
+    const int n = 5 + static_cast<int>(seed % 4);
+    Instance inst = test::syntheticInstance(scene, n);
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    {
+      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+      DfsDpSolver dfs(o);
+      if (runSolver(dfs, o, start, goal).r.solved) continue;
+    }
+    ++tried;
+    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+    CirsSolver cirs(o);
+    PertsOptions opt;
+    opt.seed = seed;
+    opt.drop_buffers = false;  // the search alone
+    opt.improve_time_fraction = 20.0;
+    Perts perts(scene, inst, o, cirs, opt);
+    const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
+    if (!r.solved) continue;
+    EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
+    EXPECT_LE(r.buffers, r.first_plan_buffers) << "seed " << seed;
+    EXPECT_GE(r.buffers, 1);
+    improved += r.buffers < r.first_plan_buffers;
+    first_total += r.first_plan_buffers;
+    final_total += r.buffers;
+  }
+  std::printf("[ synthetic ] PERTS(CIRS) searching on after its first plan: %d of %d instances improved, buffers %d -> %d\n",
+              improved, tried, first_total, final_total);
+  EXPECT_GT(improved, 0);
+}
+
 TEST(PertsTest, UnsolvableEndsAtDeadline) {
   Scene scene = test::syntheticScene();
   Instance inst = test::syntheticInstance(scene, 4);

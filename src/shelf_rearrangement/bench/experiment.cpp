@@ -209,20 +209,17 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
     }
   }
   if (config.kind == "nonmonotone") {
-    md << "\nMean buffers over all solved runs:";
-    for (const auto& m : methods) {
-      std::vector<double> b;
-      for (const RunRecord& r : records)
-        if (r.method == m && r.solved) b.push_back(r.buffers);
-      md << ' ' << m << ' ' << mean(b) << ';';
-    }
-    md << "\nMean buffer visits removed from PERTS's first plan (solved runs):";
-    for (const auto& m : methods) {
-      std::vector<double> d;
-      for (const RunRecord& r : records)
-        if (r.method == m && r.solved) d.push_back(r.buffers_dropped);
-      md << ' ' << m << ' ' << mean(d) << ';';
-    }
+    const auto meansOverSolved = [&](const char* title, int RunRecord::*field) {
+      md << '\n' << title << ':';
+      for (const auto& m : methods) {
+        std::vector<double> v;
+        for (const RunRecord& r : records)
+          if (r.method == m && r.solved) v.push_back(r.*field);
+        md << ' ' << m << ' ' << mean(v) << ';';
+      }
+    };
+    meansOverSolved("Mean buffers over all solved runs", &RunRecord::buffers);
+    meansOverSolved("Mean buffer visits removed from PERTS's first plan (solved runs)", &RunRecord::buffers_dropped);
     md << "\n";
   }
   md << "\nMotion queries per object moved (solved runs):";

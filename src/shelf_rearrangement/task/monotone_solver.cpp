@@ -86,7 +86,7 @@ bool DfsDpSolver::recurse(SearchTree& tree, int node, const Arrangement& goal, c
     }
     Arrangement next = cur;
     next.where[o] = goal.where[o];
-    if (tree.contains(next)) {  // explored already (by this or an earlier subtree)
+    if (tree.explored(next, tree.node(node).level)) {  // explored already (this or an earlier subtree)
       ++r.memo_hits;
       continue;
     }

@@ -1,7 +1,9 @@
 #include "shelf_rearrangement/task/perts.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace shelf {
@@ -72,27 +74,27 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
   return true;
 }
 
-int Perts::selectNode(const Arrangement& goal) {
+int Perts::selectNode(const Arrangement& goal, int max_level) {
   // Nodes grouped by perturbation level (std::map: deterministic order), updated incrementally
   // with the nodes added since the last call.
   for (; scanned_ < tree_.size(); ++scanned_)
     if (tree_.node(scanned_).arrangement != goal) by_level_[tree_.node(scanned_).level].push_back(scanned_);
-  if (by_level_.empty()) return -1;
+  const auto end = by_level_.upper_bound(max_level);
+  if (by_level_.begin() == end) return -1;
   const std::vector<int>* g = nullptr;
   int chosen = -1;
-  for (const auto& [level, nodes] : by_level_)
-    if (attempts_[level] < static_cast<long>(options_.attempts_per_node) * static_cast<long>(nodes.size())) {
-      g = &nodes;
-      chosen = level;
-      break;
+  for (auto it = by_level_.begin(); it != end && !g; ++it)
+    if (attempts_[it->first] < static_cast<long>(options_.attempts_per_node) * static_cast<long>(it->second.size())) {
+      g = &it->second;
+      chosen = it->first;
     }
   if (!g) {
     const int lowest = by_level_.begin()->first;
     std::vector<double> weights;
     std::vector<std::pair<int, const std::vector<int>*>> groups;
-    for (const auto& [level, nodes] : by_level_) {
-      weights.push_back(std::pow(options_.level_decay, level - lowest));
-      groups.push_back({level, &nodes});
+    for (auto it = by_level_.begin(); it != end; ++it) {
+      weights.push_back(std::pow(options_.level_decay, it->first - lowest));
+      groups.push_back({it->first, &it->second});
     }
     std::discrete_distribution<int> pick_level(weights.begin(), weights.end());
     const auto& pick = groups[static_cast<std::size_t>(pick_level(rng_))];
@@ -127,9 +129,24 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   absorb(r);
   int goal_node = r.solved ? r.goal_node : -1;
 
-  while (goal_node < 0 && !deadline.expired()) {
+  // Until a plan is found, the deadline alone bounds the search. Then, for a share of the time
+  // the first plan took, the search goes on among nodes from which a plan with fewer buffers
+  // can come (a perturbation adds a level; a plan's level is its buffer count).
+  Deadline until = deadline;
+  bool improving = false;
+  while (!until.expired()) {
+    if (goal_node >= 0 && !improving) {
+      improving = true;
+      res.first_plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      res.first_plan_buffers = tree_.node(goal_node).level;
+      const double extra = options_.improve_time_fraction * res.first_plan_seconds;
+      if (extra < deadline.remaining()) until = Deadline::in(extra);
+      tree_.allowRevisitsAtLowerLevels(true);
+      continue;
+    }
     if (options_.max_perturbations > 0 && res.perturbations >= options_.max_perturbations) break;
-    const int sel = selectNode(goal);
+    const int max_level = goal_node >= 0 ? tree_.node(goal_node).level - 2 : std::numeric_limits<int>::max();
+    const int sel = selectNode(goal, max_level);
     if (sel < 0) break;
     const Arrangement cur = tree_.node(sel).arrangement;
     // PerturbNode: an object not at its goal to a free buffer cell, both drawn at random but
@@ -138,25 +155,27 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
     if (!informedPerturbation(cur, goal, obj, cell)) continue;
     Arrangement pert = cur;
     pert.where[obj] = static_cast<int16_t>(cell);
-    if (tree_.contains(pert)) continue;  // explored already
+    const int level = tree_.node(sel).level + 1;
+    if (tree_.explored(pert, level)) continue;  // explored already
     const uint64_t key = (static_cast<uint64_t>(cur.hash()) * 31u + static_cast<uint64_t>(obj)) * 1021u + static_cast<uint64_t>(cell);
     if (failed_.count(key)) continue;
     Motion m;
     ++res.perturbation_attempts;
     ++res.moves_tried;
     const JointVector q = tree_.node(sel).q;
-    if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, deadline, m)) {
-      failed_.insert(key);
+    if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, until, m)) {
+      if (!until.expired()) failed_.insert(key);
       continue;
     }
     m.object = obj;
     m.from = cur.where[obj];
     m.to = static_cast<int16_t>(cell);
-    const int pnode = tree_.add(sel, pert, std::move(m), tree_.node(sel).level + 1);
+    const int pnode = tree_.add(sel, pert, std::move(m), level);
     ++res.perturbations;
-    r = local_.solve(tree_, pnode, goal, deadline);
+    r = local_.solve(tree_, pnode, goal, until);
     absorb(r);
-    if (r.solved) goal_node = r.goal_node;
+    if (r.solved && (goal_node < 0 || tree_.node(r.goal_node).level < tree_.node(goal_node).level))
+      goal_node = r.goal_node;
   }
 
   res.nodes = tree_.size();

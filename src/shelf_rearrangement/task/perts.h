@@ -22,7 +22,10 @@ struct PertsOptions {
   // A node is then drawn uniformly within the level.
   int attempts_per_node = 8;
   double level_decay = 0.25;
-  // Once a plan is found, drop the buffer visits it can do without (see dropBuffers).
+  // Once a plan is found, the search may go on for this fraction of the time it took, among the
+  // nodes from which a plan with fewer buffers can come (0: return the first plan).
+  double improve_time_fraction = 0.0;
+  // Then the buffer visits the best plan can do without are dropped (see dropBuffers).
   bool drop_buffers = true;
 };
 
@@ -38,7 +41,9 @@ struct PertsResult {
   long nodes = 0;                  // tree size at the end
   long nodes_expanded = 0;         // summed over the local solves
   long pruned_moves = 0;
-  int buffers_dropped = 0;         // buffer visits removed from the plan found (dropBuffers)
+  double first_plan_seconds = 0;   // when the first plan was found
+  int first_plan_buffers = 0;      // and its buffers
+  int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
   double seconds = 0.0;
 };
 
@@ -78,7 +83,8 @@ class Perts {
   bool replan(const std::vector<Action>& actions, Solution& s, const Arrangement& start, const JointVector& q_start,
               const Deadline& deadline, long& moves_tried);
 
-  int selectNode(const Arrangement& goal);
+  // A node of level max_level or lower to perturb (-1: none).
+  int selectNode(const Arrangement& goal, int max_level);
   bool informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell);
   const std::vector<CellMask>& graspMasks(int object, int16_t where);
   std::map<std::pair<int, int16_t>, std::vector<CellMask>> grasp_masks_;

@@ -8,6 +8,7 @@ namespace shelf {
 void SearchTree::clear() {
   nodes_.clear();
   index_.clear();
+  revisit_at_lower_levels_ = false;
 }
 
 int SearchTree::addRoot(const Arrangement& a, const JointVector& q, int level) {
@@ -33,7 +34,9 @@ int SearchTree::add(int parent, const Arrangement& a, Motion motion, int level) 
   n.motion = std::move(motion);
   nodes_.push_back(std::move(n));
   const int id = size() - 1;
-  index_.emplace(a, id);  // keeps an existing entry: the first node for a is the memo
+  // The memo keeps the node of lowest level (the first among equals).
+  const auto [it, added] = index_.emplace(a, id);
+  if (!added && level < node(it->second).level) it->second = id;
   return id;
 }
 

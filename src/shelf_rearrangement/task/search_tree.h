@@ -21,8 +21,9 @@ struct SearchNode {
 
 // The search tree over arrangements shared by all solvers (mRS, DFS_DP, CIRS, PERTS). Nodes are
 // never removed; a solver that fails leaves its partial subtree in place, so a global planner can
-// perturb its nodes. The hash map keeps the FIRST node added for each arrangement (the DP memo of
-// DFS_DP / CIRS); mRS, which may revisit arrangements, adds duplicates freely.
+// perturb its nodes. The hash map keeps, for each arrangement, the node of lowest perturbation
+// level, the first among equals: the DP memo of DFS_DP / CIRS (mRS, which may revisit
+// arrangements, adds duplicates freely).
 class SearchTree {
  public:
   void clear();
@@ -31,9 +32,18 @@ class SearchTree {
   // Adds a child of `parent` reached by `motion`; q = motion.end() (or the parent's q when the
   // motion has no waypoints). Returns the new node's index.
   int add(int parent, const Arrangement& a, Motion motion, int level);
-  // The first node holding arrangement a, or -1.
+  // The node of lowest level holding arrangement a (the first among equals), or -1.
   int find(const Arrangement& a) const;
   bool contains(const Arrangement& a) const { return find(a) >= 0; }
+  // Whether a search at `level` should leave arrangement a alone: a node holds it already, or,
+  // once revisits are allowed, holds it at `level` or lower (a subtree of a lower level may then
+  // pass through an arrangement a higher one reached first, as PERTS needs to find a plan with
+  // fewer buffers than one it has).
+  bool explored(const Arrangement& a, int level) const {
+    const int i = find(a);
+    return i >= 0 && (!revisit_at_lower_levels_ || node(i).level <= level);
+  }
+  void allowRevisitsAtLowerLevels(bool allow) { revisit_at_lower_levels_ = allow; }
 
   const SearchNode& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
   int size() const { return static_cast<int>(nodes_.size()); }
@@ -47,6 +57,7 @@ class SearchTree {
  private:
   std::vector<SearchNode> nodes_;
   std::unordered_map<Arrangement, int, ArrangementHash> index_;
+  bool revisit_at_lower_levels_ = false;
 };
 
 // Bit k set when object k stands on its goal cell (goal.where[k]) in a.
