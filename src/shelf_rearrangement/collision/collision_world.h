@@ -79,9 +79,9 @@ class CollisionWorld {
   struct Shape {
     std::unique_ptr<btConvexShape> shape;
     int link = -1;  // -1 for static shelf boxes and the held object
-    btTransform local;  // link frame -> shape
-    btTransform world;
-    btVector3 aabb_min, aabb_max;
+    btTransform local = btTransform::getIdentity();  // link frame -> shape
+    btTransform world = btTransform::getIdentity();
+    btVector3 aabb_min{0, 0, 0}, aabb_max{0, 0, 0};
     bool is_box = false;
     btVector3 half_extents;  // the box, or the bounding box of a cylinder or sphere
     // Planar shadow of the shape within the objects' height slab (see objectTouches), cached
