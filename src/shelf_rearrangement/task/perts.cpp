@@ -137,9 +137,9 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   while (!until.expired()) {
     if (goal_node >= 0 && !improving) {
       improving = true;
-      res.first_plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       res.first_plan_buffers = tree_.node(goal_node).level;
-      const double extra = options_.improve_time_fraction * res.first_plan_seconds;
+      const double extra = options_.improve_time_fraction *
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (extra < deadline.remaining()) until = Deadline::in(extra);
       tree_.allowRevisitsAtLowerLevels(true);
       continue;

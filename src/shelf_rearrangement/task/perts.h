@@ -41,8 +41,7 @@ struct PertsResult {
   long nodes = 0;                  // tree size at the end
   long nodes_expanded = 0;         // summed over the local solves
   long pruned_moves = 0;
-  double first_plan_seconds = 0;   // when the first plan was found
-  int first_plan_buffers = 0;      // and its buffers
+  int first_plan_buffers = 0;      // buffers of the first plan found
   int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
   double seconds = 0.0;
 };
