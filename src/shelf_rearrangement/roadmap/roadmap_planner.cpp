@@ -65,9 +65,9 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
 }
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
-                                  bool holding, Statics statics) {
+                                  bool holding, Statics statics, bool a_checked) {
   const int n = interpolationSegments(a, b, world_.scene().motion.check_step);
-  for (int i = 0; i <= n; ++i)
+  for (int i = a_checked ? 1 : 0; i <= n; ++i)
     if (!configurationValid(a + (b - a) * (static_cast<double>(i) / n), objects, holding, statics)) return false;
   return true;
 }
@@ -98,7 +98,7 @@ bool RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, 
       if (!widen) return true;
       continue;
     }
-    if (joined < kMaxConnections && segmentValid(q, qu, objects, holding, Statics::All)) {
+    if (joined < kMaxConnections && segmentValid(q, qu, objects, holding, Statics::All, true)) {
       out.emplace_back(u, d);
       ++joined;
     }
@@ -221,10 +221,12 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
   ++query_id_;
   const bool holding = mode == MotionMode::Transfer;
   path.clear();
-  // An end in collision has no path: say so before trying to join it to the roadmap.
+  // An end in collision has no path: say so before trying to join it to the roadmap. Both ends
+  // are checked from here on, so the straight motions from them skip their first configuration.
   if (!configurationValid(from, objects, holding, Statics::All) || !configurationValid(to, objects, holding, Statics::All))
     return false;
-  if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance && segmentValid(from, to, objects, holding, Statics::All)) {
+  if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance &&
+      segmentValid(from, to, objects, holding, Statics::All, true)) {
     path = {from, to};
     return true;
   }

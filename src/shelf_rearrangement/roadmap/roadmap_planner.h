@@ -78,9 +78,10 @@ class RoadmapPlanner {
   // Exact check of the straight joint motion a -> b at the check step against the objects and,
   // per `statics`, against what does not move: nothing (a motion already verified), robot vs
   // shelf and itself plus the held object vs shelf and arm, or the held object alone.
+  // `a_checked`: a itself has passed this check already and is not checked again.
   enum class Statics { None, All, HeldOnly };
   bool segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding,
-                    Statics statics);
+                    Statics statics, bool a_checked = false);
   // The same check of one configuration.
   bool configurationValid(const JointVector& q, const SceneObjects& objects, bool holding, Statics statics);
 
