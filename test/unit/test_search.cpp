@@ -1,7 +1,6 @@
 // Tests of the rearrangement search (mRS, DFS_DP, CIRS, PERTS) on a synthetic motion oracle.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -297,40 +296,6 @@ TEST(PertsTest, DropBuffersKeepsTheVisitTheInstanceNeeds) {
     if (m.to != goal.where[m.object]) {
       EXPECT_EQ(m.object, 1);
     }
-}
-
-TEST(PertsTest, PreferredBuffersAreOutOfTheWayAndLeavable) {
-  Scene scene = test::syntheticScene();  // 24 cells; goals 0, 1, 2; starts off the grid
-  Instance inst = test::syntheticInstance(scene, 3);
-  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
-  oracle.setGrasps(1, 5, {{cells({0}), 0}});                // parked on 5, 1 is trapped once 0 is placed
-  oracle.setGrasps(1, 6, {{cells({0}), 0}, {CellMask{}, 0}});  // on 6 a second grasp gets it out
-  oracle.setGrasps(1, 8, {{cells({2}), 0}});                // trapped by 2's goal
-  oracle.setGrasps(1, 9, {{cells({1}), 0}});                // its own goal cell does not trap it
-  oracle.setGrasps(2, 2, {{cells({7}), 0}});                // placing 2 needs cell 7 free
-  CirsSolver cirs(oracle);
-  Perts perts(scene, inst, oracle, cirs);
-  const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-  const std::vector<int> free_cells = perts.bufferCells(start, goal, 1);
-  ASSERT_EQ(free_cells.size(), 21u);  // every non-goal cell
-  const std::vector<int> preferred = perts.preferredBuffers(start, goal, 1);
-  auto has = [&](int c) { return std::find(preferred.begin(), preferred.end(), c) != preferred.end(); };
-  EXPECT_FALSE(has(5));
-  EXPECT_FALSE(has(8));
-  EXPECT_FALSE(has(7));  // leavable, but in 2's way
-  EXPECT_TRUE(has(6));
-  EXPECT_TRUE(has(9));
-  EXPECT_EQ(preferred.size(), 18u);
-  // Once 2 is at its goal it needs nothing any more: cell 7 is as good as any.
-  Arrangement placed = start;
-  placed.where[2] = 2;
-  const std::vector<int> later = perts.preferredBuffers(placed, goal, 1);
-  EXPECT_NE(std::find(later.begin(), later.end(), 7), later.end());
-  EXPECT_EQ(later.size(), 19u);
-  // When every free cell traps the object, all of them are equally preferred.
-  for (int c = 3; c < scene.grid.size(); ++c) oracle.setGrasps(0, static_cast<int16_t>(c), {{cells({1}), 0}});
-  Perts fresh(scene, inst, oracle, cirs);
-  EXPECT_EQ(fresh.preferredBuffers(placed, goal, 0).size(), fresh.bufferCells(placed, goal, 0).size());
 }
 
 TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {

@@ -35,50 +35,18 @@ const std::vector<CellMask>& Perts::graspMasks(int object, int16_t where) {
   return it->second;
 }
 
-std::vector<CellMask> Perts::graspNeeds(const Arrangement& cur, const Arrangement& goal) {
-  std::vector<CellMask> needs(static_cast<std::size_t>(cur.count));
+bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell) {
+  // Cells that grasps of the objects still to be moved pass through, counted per cell: where
+  // they stand now and at their goals. An object standing on such cells is in the way; a
+  // buffer on them would be in the way.
+  std::vector<int> interference(scene_.grid.size(), 0);
+  std::vector<CellMask> used(cur.count);  // per object: cells some grasp of it needs
   for (int k = 0; k < cur.count; ++k) {
     if (cur.where[k] == goal.where[k]) continue;
     for (int16_t where : {cur.where[k], goal.where[k]})
-      for (const CellMask& m : graspMasks(k, where)) needs[static_cast<std::size_t>(k)] |= m;
+      for (const CellMask& m : graspMasks(k, where)) used[k] |= m;
+    for (int c = 0; c < scene_.grid.size(); ++c) interference[c] += used[k].test(c);
   }
-  return needs;
-}
-
-std::vector<int> Perts::preferredBuffers(const Arrangement& cur, const Arrangement& goal, int object) {
-  return preferredBuffers(cur, goal, object, graspNeeds(cur, goal), bufferCells(cur, goal, object));
-}
-
-std::vector<int> Perts::preferredBuffers(const Arrangement& cur, const Arrangement& goal, int object,
-                                         const std::vector<CellMask>& needs, const std::vector<int>& cells) {
-  // First, how many other remaining objects' grasps need the cell: a buffer there is in their
-  // way. Then whether the object can leave it again whatever is placed meanwhile: one of its
-  // grasps there touches neither a goal cell of another object nor a cell occupied now (it is
-  // placed there now). A buffer without one traps the object once the goals around it fill up,
-  // and costs another buffer.
-  CellMask forbidden = occupiedCells(scene_, instance_, cur, object);
-  for (int k = 0; k < goal.count; ++k)
-    if (k != object && goal.where[k] >= 0) forbidden.set(static_cast<std::size_t>(goal.where[k]));
-  auto score = [&](int c) {
-    int in_the_way = 0;
-    for (int k = 0; k < cur.count; ++k) in_the_way += k != object && needs[static_cast<std::size_t>(k)].test(c);
-    bool leavable = false;
-    for (const CellMask& m : graspMasks(object, static_cast<int16_t>(c))) leavable |= !intersects(m, forbidden);
-    return 2 * in_the_way + (leavable ? 0 : 1);
-  };
-  std::vector<int> scores(cells.size());
-  int least = std::numeric_limits<int>::max();
-  for (std::size_t i = 0; i < cells.size(); ++i) least = std::min(least, scores[i] = score(cells[i]));
-  std::vector<int> best;
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    if (scores[i] == least) best.push_back(cells[i]);
-  return best;
-}
-
-bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell) {
-  // The object: one not at its goal, more likely the more other remaining objects have a grasp
-  // (where they stand or at their goal) through the cells it stands on.
-  const std::vector<CellMask> needs = graspNeeds(cur, goal);
   std::vector<int> movable;
   std::vector<double> weight;
   for (int k = 0; k < cur.count; ++k) {
@@ -86,7 +54,7 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
     const CellMask here = cur.where[k] >= 0 ? CellMask().set(cur.where[k])
                                             : scene_.grid.overlapping(instance_.objects[k].start, scene_.object_radius);
     int blocks = 0;
-    for (int j = 0; j < cur.count; ++j) blocks += j != k && intersects(needs[static_cast<std::size_t>(j)], here);
+    for (int j = 0; j < cur.count; ++j) blocks += j != k && intersects(used[j], here);
     movable.push_back(k);
     weight.push_back(1.0 + 3.0 * blocks);
   }
@@ -94,11 +62,14 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
   object = movable[std::discrete_distribution<std::size_t>(weight.begin(), weight.end())(rng_)];
   const std::vector<int> cells = bufferCells(cur, goal, object);
   if (cells.empty()) return false;
-  // Mostly one of the preferred cells; sometimes any free cell, so that every buffer stays
-  // reachable by the search.
-  const std::vector<int> pool = std::uniform_real_distribution<double>(0, 1)(rng_) < 0.8
-                                    ? preferredBuffers(cur, goal, object, needs, cells)
-                                    : cells;
+  // Mostly a cell no other remaining object's grasps need; sometimes any free cell, so that
+  // every buffer stays reachable by the search.
+  int least = 1 << 30;
+  for (int c : cells) least = std::min(least, interference[c] - used[object].test(c));
+  std::vector<int> best;
+  for (int c : cells)
+    if (interference[c] - used[object].test(c) == least) best.push_back(c);
+  const std::vector<int>& pool = std::uniform_real_distribution<double>(0, 1)(rng_) < 0.8 ? best : cells;
   cell = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng_)];
   return true;
 }

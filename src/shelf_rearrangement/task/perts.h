@@ -62,13 +62,6 @@ class Perts {
   // footprint on it or within 2r of its centre, and not the goal cell of any object.
   std::vector<int> bufferCells(const Arrangement& a, const Arrangement& goal, int object) const;
 
-  // The cells a perturbation of `object` in cur mostly draws its buffer from: among the
-  // bufferCells, those fewest grasps of the other objects still to move need (where they stand
-  // and at their goals), and among these the ones where some grasp of the object touches no
-  // other object's goal cell and no occupied cell, so that it can be picked up again however
-  // the goals fill up meanwhile.
-  std::vector<int> preferredBuffers(const Arrangement& cur, const Arrangement& goal, int object);
-
   // The search stops at the first plan, whose buffer visits reflect the order in which it
   // happened to explore. For each visit of an object to a buffer, two edits are tried: leave the
   // object where it stood until its next move, or take it straight to its goal (dropping its
@@ -92,11 +85,6 @@ class Perts {
   // A node of level max_level or lower to perturb (-1: none).
   int selectNode(const Arrangement& goal, int max_level);
   bool informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell);
-  // Per object not at its goal in cur: the cells some grasp of it needs, where it stands and at
-  // its goal (empty for the others).
-  std::vector<CellMask> graspNeeds(const Arrangement& cur, const Arrangement& goal);
-  std::vector<int> preferredBuffers(const Arrangement& cur, const Arrangement& goal, int object,
-                                    const std::vector<CellMask>& needs, const std::vector<int>& cells);
   const std::vector<CellMask>& graspMasks(int object, int16_t where);
   std::map<std::pair<int, int16_t>, std::vector<CellMask>> grasp_masks_;
   const Scene& scene_;
