@@ -51,11 +51,16 @@ TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
   const std::vector<RunRecord> runs{run("ablation", 7, 1, "CIRS", true, true, 1.0),
                                     run("ablation", 7, 1, "CIRS", false, true, 4.0),
                                     run("ablation", 7, 2, "CIRS", true, true, 1.0),
-                                    run("ablation", 7, 2, "CIRS", false, false, 40.0)};
+                                    run("ablation", 7, 2, "CIRS", false, false, 40.0),
+                                    run("ablation", 7, 1, "mRS", true, true, 2.0),
+                                    run("ablation", 7, 1, "mRS", false, false, 40.0)};
   const std::string md = summaryMarkdown(runs, config);
   // Solved both ways: 1 - 1/4. Counting the unfinished run at the limit: 1 - 2/44.
-  EXPECT_NE(md.find("CIRS: 75.00% over 1 runs solved both ways; at least 95.45% over the 2 runs"), std::string::npos)
+  EXPECT_NE(md.find("CIRS: 75.00% over 1 run solved both ways; at least 95.45% over the 2 runs"), std::string::npos)
       << md;
+  // A cell without a solved run shows no time; without a pair only the bound is given (1 - 2/40).
+  EXPECT_NE(md.find("| 1.00 (1.00) / 100.00% | – / 0.00% | 2.00 (2.00) / 100.00% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("mRS: no run solved both ways; at least 95.00% over the 1 run solved"), std::string::npos) << md;
 }
 
 TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
@@ -64,9 +69,10 @@ TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
   config.objects = {9};
   const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1),
                                     run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0),
-                                    run("nonmonotone", 9, 3, "PERTS(CIRS)", true, false, 360.0)};
+                                    run("nonmonotone", 9, 3, "PERTS(CIRS)", true, false, 360.0),
+                                    run("nonmonotone", 9, 1, "PERTS(mRS)", true, false, 360.0)};
   const std::string md = summaryMarkdown(runs, config);
-  EXPECT_NE(md.find("| 9 | 3 | 3.00 (3.00) / 66.67% | 1.50 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 9 | 3 | 3.00 (3.00) / 66.67% | – / 0.00% | 1.50 | – |"), std::string::npos) << md;
   EXPECT_NE(md.find("removed from PERTS's first plan (solved runs): PERTS(CIRS) 0.50;"), std::string::npos) << md;
 }
 

@@ -164,15 +164,22 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
             t.push_back(r->seconds);
           }
         all_times[{m, l}].insert(all_times[{m, l}].end(), t.begin(), t.end());
-        md << ' ' << (ok ? mean(t) : 0.0) << " (" << median(t) << ") / " << (runs.empty() ? 0.0 : 100.0 * ok / runs.size())
-           << "% |";
+        md << ' ';
+        if (ok)
+          md << mean(t) << " (" << median(t) << ")";
+        else
+          md << "–";  // no solved run: no time to show
+        md << " / " << (runs.empty() ? 0.0 : 100.0 * ok / runs.size()) << "% |";
       }
     if (config.kind == "nonmonotone")
       for (const auto& m : methods) {
         std::vector<double> b;
         for (const RunRecord* r : groups[{n, m, true}])
           if (r->solved) b.push_back(r->buffers);
-        md << ' ' << mean(b) << " |";
+        if (b.empty())
+          md << " – |";
+        else
+          md << ' ' << mean(b) << " |";
       }
     md << "\n";
   }
@@ -203,9 +210,14 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
               without_bound += s->solved ? s->seconds : config.time_limit;
               ++labeled_runs;
             }
-      md << "- " << m << ": " << (pairs && without > 0 ? 100.0 * (1.0 - with / without) : 0.0) << "% over " << pairs
-         << " runs solved both ways; at least " << (without_bound > 0 ? 100.0 * (1.0 - with_all / without_bound) : 0.0)
-         << "% over the " << labeled_runs << " runs solved with labels (unfinished runs without counted at the limit)\n";
+      md << "- " << m << ": ";
+      if (pairs && without > 0)
+        md << 100.0 * (1.0 - with / without) << "% over " << pairs << (pairs == 1 ? " run" : " runs") << " solved both ways";
+      else
+        md << "no run solved both ways";
+      md << "; at least " << (without_bound > 0 ? 100.0 * (1.0 - with_all / without_bound) : 0.0) << "% over the "
+         << labeled_runs << (labeled_runs == 1 ? " run" : " runs")
+         << " solved with labels (unfinished runs without counted at the limit)\n";
     }
   }
   if (config.kind == "nonmonotone") {
