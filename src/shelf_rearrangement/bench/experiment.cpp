@@ -210,14 +210,14 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
               without_bound += s->solved ? s->seconds : config.time_limit;
               ++labeled_runs;
             }
+      const auto runs = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
       md << "- " << m << ": ";
       if (pairs && without > 0)
-        md << 100.0 * (1.0 - with / without) << "% over " << pairs << (pairs == 1 ? " run" : " runs") << " solved both ways";
+        md << 100.0 * (1.0 - with / without) << "% over " << runs(pairs) << " solved both ways";
       else
         md << "no run solved both ways";
       md << "; at least " << (without_bound > 0 ? 100.0 * (1.0 - with_all / without_bound) : 0.0) << "% over the "
-         << labeled_runs << (labeled_runs == 1 ? " run" : " runs")
-         << " solved with labels (unfinished runs without counted at the limit)\n";
+         << runs(labeled_runs) << " solved with labels (unfinished runs without counted at the limit)\n";
     }
   }
   if (config.kind == "nonmonotone") {

@@ -34,7 +34,6 @@ class SearchTree {
   int add(int parent, const Arrangement& a, Motion motion, int level);
   // The node of lowest level holding arrangement a (the first among equals), or -1.
   int find(const Arrangement& a) const;
-  bool contains(const Arrangement& a) const { return find(a) >= 0; }
   // Whether a search at `level` should leave arrangement a alone: a node holds it already, or,
   // once revisits are allowed, holds it at `level` or lower (a subtree of a lower level may then
   // pass through an arrangement a higher one reached first, as PERTS needs to find a plan with
