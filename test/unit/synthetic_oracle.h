@@ -49,6 +49,12 @@ class SyntheticOracle : public MoveOracle {
     return out;
   }
 
+  std::vector<uint32_t> graspStartBlockers(int object, int16_t where) override {
+    std::vector<uint32_t> out;
+    for (const SyntheticGrasp& g : grasps(object, where)) out.push_back(g.start_blockers);
+    return out;
+  }
+
   // The ground truth of a move (no counting): pick at the object's place, place at target.
   bool feasible(const Arrangement& before, int object, int16_t target) {
     CellMask occupied;

@@ -54,6 +54,23 @@ std::vector<CellMask> ManipulationPlanner::graspCells(int object, int16_t where)
   return out;
 }
 
+std::vector<uint32_t> ManipulationPlanner::graspStartBlockers(int object, int16_t where) {
+  // The two straight motions move() checks for every grasp (approach empty-handed, retreat with
+  // the object; placing is the same pair reversed), each against one other object at its start.
+  std::vector<uint32_t> out;
+  for (const Grasp& g : graspsAt(object, where).grasps) {
+    uint32_t blockers = 0;
+    for (int j = 0; j < instance_.size(); ++j) {
+      if (j == object) continue;
+      const SceneObjects alone{&instance_.objects[j].start, 1, CellMask(), 0};
+      if (!exact(g.q_pregrasp, g.q_grasp, alone, false) || !exact(g.q_grasp, g.q_pregrasp, alone, true))
+        blockers |= 1u << j;
+    }
+    out.push_back(blockers);
+  }
+  return out;
+}
+
 bool ManipulationPlanner::exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding) {
   // Grasp approaches were checked against shelf and arm, with and without the object in hand,
   // when the grasps were made: only the objects remain.

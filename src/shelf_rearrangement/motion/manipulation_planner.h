@@ -23,6 +23,7 @@ class ManipulationPlanner : public MoveOracle {
   void setLabeled(bool labeled) { roadmap_planner_.setLabeled(labeled); }
 
   std::vector<CellMask> graspCells(int object, int16_t where) override;
+  std::vector<uint32_t> graspStartBlockers(int object, int16_t where) override;
   bool move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
             const Deadline& deadline, Motion& out, std::string* why = nullptr) override;
   JointVector home() const override { return roadmap_.nodeConfig(roadmap_.home_node); }

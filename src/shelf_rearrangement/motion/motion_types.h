@@ -50,6 +50,10 @@ class MoveOracle {
   // each of its usable grasps touches (one mask per grasp; grasp, pre-grasp and approach). No
   // grasp at all gives an empty vector.
   virtual std::vector<CellMask> graspCells(int object, int16_t where) = 0;
+  // For the same grasps, in the same order: the objects (bit k: object k) whose presence at
+  // their start positions alone makes the grasp unusable. A set only when certain (checked
+  // exactly), so a lower bound built on it stays a lower bound.
+  virtual std::vector<uint32_t> graspStartBlockers(int object, int16_t where) = 0;
   // Plans moving `object` from its place in `before` to cell `target`, the robot starting at
   // `q_start`. Fills `out` and returns true, or returns false (unreachable, blocked, or out of
   // time) with the failing stage in `why` when given.
