@@ -31,6 +31,7 @@ void printSummary(const PlanResult& r, const Instance& inst) {
   if (!r.solved) return;
   std::cout << "  actions " << r.actions << ", buffers " << r.buffers;
   if (r.buffers_dropped > 0) std::cout << " (" << r.buffers_dropped << " fewer than in the first plan found)";
+  if (r.buffer_lower_bound >= 0) std::cout << " (at least " << r.buffer_lower_bound << " needed)";
   std::cout << ", planning " << r.planning_seconds
             << " s, motion queries " << r.stats.motion_queries << " ("
             << static_cast<double>(r.stats.motion_queries) / r.actions << " per action)\n  order:";
@@ -77,6 +78,7 @@ int plan(int argc, char** argv) {
                      .add("actions", r.actions)
                      .add("buffers", r.buffers)
                      .add("buffers_dropped", r.buffers_dropped)
+                     .add("buffer_lower_bound", r.buffer_lower_bound)
                      .add("planning_seconds", r.planning_seconds)
                      .add("motion_queries", r.stats.motion_queries)
                      .add("motion_queries_per_action", r.actions ? double(r.stats.motion_queries) / r.actions : 0.0)

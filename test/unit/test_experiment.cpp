@@ -12,7 +12,7 @@ using namespace shelf;
 namespace {
 
 RunRecord run(const std::string& kind, int objects, unsigned seed, const std::string& method, bool labeled,
-              bool solved, double seconds, int buffers = 0, int dropped = 0) {
+              bool solved, double seconds, int buffers = 0, int dropped = 0, int bound = -1) {
   RunRecord r;
   r.experiment = kind;
   r.objects = objects;
@@ -24,6 +24,7 @@ RunRecord run(const std::string& kind, int objects, unsigned seed, const std::st
   r.actions = solved ? objects + buffers : 0;
   r.buffers = buffers;
   r.buffers_dropped = dropped;
+  r.buffer_lower_bound = bound;
   return r;
 }
 
@@ -67,18 +68,32 @@ TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
   ExperimentConfig config;
   config.kind = "nonmonotone";
   config.objects = {9};
-  const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1),
-                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0),
-                                    run("nonmonotone", 9, 3, "PERTS(CIRS)", true, false, 360.0),
+  const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1, 1),
+                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, 1),
+                                    run("nonmonotone", 9, 3, "PERTS(CIRS)", true, false, 360.0, 0, 0, 2),
                                     run("nonmonotone", 9, 1, "PERTS(mRS)", true, false, 360.0)};
   const std::string md = summaryMarkdown(runs, config);
-  EXPECT_NE(md.find("| 9 | 3 | 3.00 (3.00) / 66.67% | – / 0.00% | 1.50 | – |"), std::string::npos) << md;
+  // The lower bound is averaged over the same solved runs as the buffers.
+  EXPECT_NE(md.find("| 9 | 3 | 3.00 (3.00) / 66.67% | – / 0.00% | 1.50 (≥ 1.00) | – |"), std::string::npos) << md;
   EXPECT_NE(md.find("removed from PERTS's first plan (solved runs): PERTS(CIRS) 0.50;"), std::string::npos) << md;
+  EXPECT_NE(md.find("as few buffers as the lower bound allows: PERTS(CIRS) 1 of 2; PERTS(mRS) 0 of 0;"),
+            std::string::npos)
+      << md;
+}
+
+TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
+  ExperimentConfig config;
+  config.kind = "nonmonotone";
+  config.objects = {9};
+  const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 0, 1),
+                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, -1)};
+  const std::string md = summaryMarkdown(runs, config);
+  EXPECT_NE(md.find("/ 100.00% | 1.50 |"), std::string::npos) << md;
 }
 
 TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   const std::string path = testing::TempDir() + "experiment_results.csv";
-  writeCsv({run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2)}, path);
+  writeCsv({run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1)}, path);
   std::ifstream in(path);
   std::string header, row, extra;
   ASSERT_TRUE(std::getline(in, header));
@@ -86,7 +101,7 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,"
-            "motion_queries,moves_tried");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,0,0");
+            "buffer_lower_bound,motion_queries,moves_tried");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,1,0,0");
   std::remove(path.c_str());
 }

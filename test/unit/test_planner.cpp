@@ -168,6 +168,9 @@ TEST_F(Planner, PertsSolvesASwapWithExactlyOneBuffer) {
   EXPECT_EQ(r.method, "PERTS(CIRS)");
   EXPECT_EQ(r.actions, 3);
   EXPECT_EQ(r.buffers, 1);
+  // Each object stands where the other is to be placed: the exact checks of the placing
+  // motions against the other's start prove that one buffer is needed.
+  EXPECT_EQ(r.buffer_lower_bound, 1);
   ASSERT_EQ(r.buffer_cells.size(), 1u);
   EXPECT_NE(r.buffer_cells[0], inst.objects[0].goal_cell);
   EXPECT_NE(r.buffer_cells[0], inst.objects[1].goal_cell);

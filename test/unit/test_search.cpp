@@ -218,6 +218,22 @@ TEST(SearchTest, MonotoneSolversHonourDeadline) {
   EXPECT_LT(secs, 0.3 + 1.0);
 }
 
+TEST(PertsTest, BufferBoundOfTheOneBufferInstance) {
+  OneBuffer hb;
+  const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+  BufferBound bound;
+  bound.build(hb.oracle, start, goal, Deadline::never());
+  ASSERT_TRUE(bound.available());
+  EXPECT_EQ(bound.remaining(start), 1);
+  EXPECT_EQ(bound.optimalBufferMoves(start), 1u << 1);  // object 1 is the one to park
+  Arrangement parked = start;
+  parked.where[1] = 5;
+  EXPECT_EQ(bound.remaining(parked), 0);
+  Arrangement blocked = start;  // 1 at its goal while 0 stands: 1 must leave it and come back
+  blocked.where[1] = goal.where[1];
+  EXPECT_EQ(bound.remaining(blocked), 2);
+}
+
 TEST(PertsTest, OneBufferInstanceSolvedWithOneBuffer) {
   for (int method = 0; method < 3; ++method)
     for (unsigned seed = 1; seed <= 30; ++seed) {
@@ -234,6 +250,7 @@ TEST(PertsTest, OneBufferInstanceSolvedWithOneBuffer) {
       const PertsResult r = perts.solve(start, goal, hb.oracle.home(), Deadline::in(5.0));
       ASSERT_TRUE(r.solved);
       EXPECT_EQ(r.buffers, 1);
+      EXPECT_EQ(r.buffer_lower_bound, 1);
       EXPECT_EQ(r.solution.buffers(hb.inst.size()), 1);
       EXPECT_EQ(r.solution.motions.size(), 4u);
       EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
@@ -300,18 +317,22 @@ TEST(PertsTest, DropBuffersKeepsTheVisitTheInstanceNeeds) {
 
 TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
   Scene scene = test::syntheticScene();
-  int tried = 0, improved = 0, first_total = 0, final_total = 0;
+  // Grasps that often touch free cells: buffers get in the way, which the lower bound does not
+  // see, so first plans are not always as short as the bound and there is something to improve.
+  test::SyntheticParams params;
+  params.p_other_cell = 0.25;
+  int tried = 0, improved = 0, first_total = 0, final_total = 0, bound_total = 0;
   for (unsigned seed = 1000; seed < 1400 && tried < 30; ++seed) {
     const int n = 5 + static_cast<int>(seed % 4);
     Instance inst = test::syntheticInstance(scene, n);
     const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
     {
-      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
       DfsDpSolver dfs(o);
       if (runSolver(dfs, o, start, goal).r.solved) continue;
     }
     ++tried;
-    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
+    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
     CirsSolver cirs(o);
     PertsOptions opt;
     opt.seed = seed;
@@ -324,30 +345,49 @@ TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
     EXPECT_LE(r.buffers, r.first_plan_buffers) << "seed " << seed;
     EXPECT_GE(r.buffers, 1);
     improved += r.buffers < r.first_plan_buffers;
+    bound_total += r.buffer_lower_bound;
     first_total += r.first_plan_buffers;
     final_total += r.buffers;
   }
-  std::printf("[ synthetic ] PERTS(CIRS) searching on after its first plan: %d of %d instances improved, buffers %d -> %d\n",
-              improved, tried, first_total, final_total);
+  std::printf("[ synthetic ] PERTS(CIRS) searching on after its first plan: %d of %d instances improved, buffers %d -> %d "
+              "(lower bound %d)\n",
+              improved, tried, first_total, final_total, bound_total);
   EXPECT_GT(improved, 0);
 }
 
-TEST(PertsTest, UnsolvableEndsAtDeadline) {
+TEST(PertsTest, ProvablyUnsolvableEndsAtOnce) {
   Scene scene = test::syntheticScene();
   Instance inst = test::syntheticInstance(scene, 4);
   SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, false);
   oracle.setGrasps(0, Arrangement::kAtStart, {});  // object 0 can never be picked
   CirsSolver cirs(oracle);
   Perts perts(scene, inst, oracle, cirs);
+  const PertsResult r = perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(60.0));
+  EXPECT_FALSE(r.solved);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.buffer_lower_bound, BufferBound::kUnreachable);
+  EXPECT_EQ(r.perturbation_attempts, 0);
+}
+
+TEST(PertsTest, UnsolvableEndsAtDeadline) {
+  // The one-buffer instance with no grasp on any free cell: it needs a buffer and none can be
+  // used, which the bound (blind to buffers) cannot see, so the search runs to its deadline.
+  OneBuffer hb;
+  for (int16_t c = static_cast<int16_t>(hb.inst.size()); c < hb.scene.grid.size(); ++c)
+    for (int k = 0; k < hb.inst.size(); ++k) hb.oracle.setGrasps(k, c, {});
+  CirsSolver cirs(hb.oracle);
+  Perts perts(hb.scene, hb.inst, hb.oracle, cirs);
   const double limit = 1.0;
   const auto t0 = std::chrono::steady_clock::now();
-  const PertsResult r = perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(limit));
+  const PertsResult r =
+      perts.solve(Arrangement::start(hb.inst), Arrangement::goal(hb.inst), hb.oracle.home(), Deadline::in(limit));
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(r.solved);
   EXPECT_TRUE(r.timed_out);
+  EXPECT_EQ(r.buffer_lower_bound, 1);
   EXPECT_GE(secs, limit - 0.05);
   EXPECT_LT(secs, limit + 1.0);
-  EXPECT_GT(r.perturbations, 0);
+  EXPECT_GT(r.perturbation_attempts, 0);
 }
 
 TEST(PertsTest, SameSeedSamePlan) {
@@ -414,6 +454,7 @@ TEST(PertsTest, RandomNonMonotoneInstances) {
       if (!r.solved) continue;
       EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
       EXPECT_GE(r.buffers, 1);
+      EXPECT_GE(r.buffers, r.buffer_lower_bound) << "seed " << seed;
       if (method == 0) {
         ++solved;
         buffers += r.buffers;

@@ -94,7 +94,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
     RunRecord& rec = records[i];
     rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
-           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.stats.motion_queries, r.moves_tried};
+           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.stats.motion_queries, r.moves_tried};
     bar.tick();
   });
   bar.finish();
@@ -104,12 +104,12 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,motion_queries,moves_tried\n";
+  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,buffer_lower_bound,motion_queries,moves_tried\n";
   out << std::setprecision(6);
   for (const RunRecord& r : records)
     out << r.experiment << ',' << r.objects << ',' << r.seed << ',' << r.method << ',' << r.labeled << ','
         << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.actions << ',' << r.buffers << ','
-        << r.buffers_dropped << ',' << r.motion_queries << ',' << r.moves_tried << '\n';
+        << r.buffers_dropped << ',' << r.buffer_lower_bound << ',' << r.motion_queries << ',' << r.moves_tried << '\n';
 }
 
 std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
@@ -127,7 +127,11 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
      << "Time limit " << config.time_limit << " s per run, up to " << config.instances
      << " instances per object count (seeds in order, classified by a complete monotone CIRS solve), "
      << config.jobs << " runs in parallel. Cells: mean seconds of the solved runs (median in brackets) / "
-        "success rate; every solved run passed the independent validator.\n\n";
+        "success rate; every solved run passed the independent validator.";
+  if (config.kind == "nonmonotone")
+    md << " Buffers: mean over the solved runs (in brackets the mean lower bound on the buffers these "
+          "instances need, from the relaxation PERTS computes).";
+  md << "\n\n";
   if (!counts.empty()) {
     md << "Seeds classified per object count: monotone / non-monotone / an object ungraspable where it stands "
           "(unsolvable, skipped) / undecided within " << config.classify_time_limit << " s:";
@@ -173,11 +177,16 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
       }
     if (config.kind == "nonmonotone")
       for (const auto& m : methods) {
-        std::vector<double> b;
+        std::vector<double> b, bound;
         for (const RunRecord* r : groups[{n, m, true}])
-          if (r->solved) b.push_back(r->buffers);
+          if (r->solved) {
+            b.push_back(r->buffers);
+            if (r->buffer_lower_bound >= 0) bound.push_back(r->buffer_lower_bound);
+          }
         if (b.empty())
           md << " – |";
+        else if (bound.size() == b.size())
+          md << ' ' << mean(b) << " (≥ " << mean(bound) << ") |";
         else
           md << ' ' << mean(b) << " |";
       }
@@ -232,6 +241,16 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
     };
     meansOverSolved("Mean buffers over all solved runs", &RunRecord::buffers);
     meansOverSolved("Mean buffer visits removed from PERTS's first plan (solved runs)", &RunRecord::buffers_dropped);
+    md << "\nSolved runs whose plan has as few buffers as the lower bound allows:";
+    for (const auto& m : methods) {
+      int tight = 0, bounded = 0;
+      for (const RunRecord& r : records)
+        if (r.method == m && r.solved && r.buffer_lower_bound >= 0) {
+          ++bounded;
+          tight += r.buffers == r.buffer_lower_bound;
+        }
+      md << ' ' << m << ' ' << tight << " of " << bounded << ';';
+    }
     md << "\n";
   }
   md << "\nMotion queries per object moved (solved runs):";

@@ -41,6 +41,7 @@ struct RunRecord {
   int actions = 0;
   int buffers = 0;
   int buffers_dropped = 0;
+  int buffer_lower_bound = -1;  // -1: not computed
   long motion_queries = 0;
   long moves_tried = 0;
 };

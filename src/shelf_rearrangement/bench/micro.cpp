@@ -6,6 +6,7 @@
 #include <random>
 
 #include "shelf_rearrangement/motion/manipulation_planner.h"
+#include "shelf_rearrangement/task/buffer_bound.h"
 
 namespace shelf {
 namespace {
@@ -13,6 +14,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 // A query without a path makes the non-labeled search check every edge it can reach; bound it.
 constexpr double kQuerySeconds = 5.0;
+constexpr int kBoundSamples = 10;
 
 double micros(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
 
@@ -34,7 +36,7 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
   for (const auto& cell : roadmap.pregrasp_node)
     for (int v : cell)
       if (v >= 0) pregrasps.push_back(v);
-  std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves;
+  std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves, bound_build;
   int labeled_found = 0, nonlabeled_found = 0, agree = 0, moved = 0;
   std::vector<JointVector> path;
   for (int i = 0; i < samples; ++i) {
@@ -100,6 +102,17 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
                        motion);
       moves.push_back(micros(t0, Clock::now()) / 1000.0);
     }
+
+    // The lower bound on buffers PERTS builds once per instance (its exact checks of every grasp
+    // against every other start, and the table), on the first few instances: it takes ~1 s.
+    if (i < kBoundSamples) {
+      ManipulationPlanner mp(roadmap, world, inst, seed + i);
+      for (int k = 0; k < inst.size(); ++k) mp.graspsAt(k, Arrangement::kAtStart);  // made by the planner first
+      BufferBound bound;
+      t0 = Clock::now();
+      bound.build(mp, Arrangement::start(inst), Arrangement::goal(inst), Deadline::never());
+      bound_build.push_back(micros(t0, Clock::now()) / 1000.0);
+    }
   }
   const double ln = median(labeled), nl = median(nonlabeled);
   return {{"samples", static_cast<double>(samples)},
@@ -113,7 +126,8 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
           {"collision_check_us_median", median(checks)},
           {"ik_us_median", median(ik)},
           {"move_ms_median", median(moves)},
-          {"move_success_fraction", moves.empty() ? 0.0 : static_cast<double>(moved) / moves.size()}};
+          {"move_success_fraction", moves.empty() ? 0.0 : static_cast<double>(moved) / moves.size()},
+          {"buffer_bound_ms_median", median(bound_build)}};
 }
 
 }  // namespace shelf

@@ -9,7 +9,8 @@ namespace shelf {
 // Micro-benchmarks of the motion layer on random queries in 12-object arrangements (objects
 // at their starts or goals at random): medians in microseconds (move in milliseconds), keyed
 // astar_labeled_us_median, astar_nonlabeled_us_median, collision_check_us_median,
-// ik_us_median, move_ms_median, plus counts and success fractions.
+// ik_us_median, move_ms_median, buffer_bound_ms_median (PERTS's lower bound on buffers, built
+// for the instance), plus counts and success fractions.
 std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                                  const LabeledRoadmap& roadmap, int samples, unsigned seed);
 

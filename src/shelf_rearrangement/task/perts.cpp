@@ -59,6 +59,12 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
     weight.push_back(1.0 + 3.0 * blocks);
   }
   if (movable.empty()) return false;
+  // Mostly an object whose buffer visit begins a relaxed plan with the fewest buffers (when the
+  // relaxation names one); sometimes any, as the relaxation ignores what buffers are in the way of.
+  const uint32_t optimal = bound_.optimalBufferMoves(cur);
+  if (optimal && std::uniform_real_distribution<double>(0, 1)(rng_) < 0.8)
+    for (std::size_t i = 0; i < movable.size(); ++i)
+      if (!(optimal >> movable[i] & 1u)) weight[i] = 0.0;
   object = movable[std::discrete_distribution<std::size_t>(weight.begin(), weight.end())(rng_)];
   const std::vector<int> cells = bufferCells(cur, goal, object);
   if (cells.empty()) return false;
@@ -74,30 +80,35 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
   return true;
 }
 
-int Perts::selectNode(const Arrangement& goal, int max_level) {
-  // Nodes grouped by perturbation level (std::map: deterministic order), updated incrementally
-  // with the nodes added since the last call.
-  for (; scanned_ < tree_.size(); ++scanned_)
-    if (tree_.node(scanned_).arrangement != goal) by_level_[tree_.node(scanned_).level].push_back(scanned_);
-  const auto end = by_level_.upper_bound(max_level);
-  if (by_level_.begin() == end) return -1;
+int Perts::selectNode(const Arrangement& goal, int max_key) {
+  // Nodes grouped by key (std::map: deterministic order), updated incrementally with the nodes
+  // added since the last call.
+  for (; scanned_ < tree_.size(); ++scanned_) {
+    const SearchNode& node = tree_.node(scanned_);
+    if (node.arrangement == goal) continue;
+    const int remaining = bound_.remaining(node.arrangement);
+    if (remaining == BufferBound::kUnreachable) continue;  // no plan from here
+    by_key_[node.level + (bound_keys_ ? std::max(1, remaining) : 1)].push_back(scanned_);
+  }
+  const auto end = by_key_.upper_bound(max_key);
+  if (by_key_.begin() == end) return -1;
   const std::vector<int>* g = nullptr;
   int chosen = -1;
-  for (auto it = by_level_.begin(); it != end && !g; ++it)
+  for (auto it = by_key_.begin(); it != end && !g; ++it)
     if (attempts_[it->first] < static_cast<long>(options_.attempts_per_node) * static_cast<long>(it->second.size())) {
       g = &it->second;
       chosen = it->first;
     }
   if (!g) {
-    const int lowest = by_level_.begin()->first;
+    const int lowest = by_key_.begin()->first;
     std::vector<double> weights;
     std::vector<std::pair<int, const std::vector<int>*>> groups;
-    for (auto it = by_level_.begin(); it != end; ++it) {
+    for (auto it = by_key_.begin(); it != end; ++it) {
       weights.push_back(std::pow(options_.level_decay, it->first - lowest));
       groups.push_back({it->first, &it->second});
     }
-    std::discrete_distribution<int> pick_level(weights.begin(), weights.end());
-    const auto& pick = groups[static_cast<std::size_t>(pick_level(rng_))];
+    std::discrete_distribution<int> pick_key(weights.begin(), weights.end());
+    const auto& pick = groups[static_cast<std::size_t>(pick_key(rng_))];
     chosen = pick.first;
     g = pick.second;
   }
@@ -111,12 +122,15 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   const auto t0 = std::chrono::steady_clock::now();
   PertsResult res;
   tree_.clear();
-  by_level_.clear();
+  bound_keys_ = false;
+  by_key_.clear();
   grasp_masks_.clear();
   attempts_.clear();
   failed_.clear();
   scanned_ = 0;
   rng_.seed(options_.seed);
+  bound_.build(oracle_, start, goal, deadline);
+  if (bound_.available()) res.buffer_lower_bound = bound_.remaining(start);
   const int root = tree_.addRoot(start, q_start, 0);
   auto absorb = [&](const SolveResult& r) {
     res.moves_tried += r.moves_tried;
@@ -130,8 +144,8 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   int goal_node = r.solved ? r.goal_node : -1;
 
   // Until a plan is found, the deadline alone bounds the search. Then, for a share of the time
-  // the first plan took, the search goes on among nodes from which a plan with fewer buffers
-  // can come (a perturbation adds a level; a plan's level is its buffer count).
+  // the first plan took, the search goes on among the nodes through which the bound allows a
+  // plan with fewer buffers (a plan's level is its buffer count); none left, it stops.
   Deadline until = deadline;
   bool improving = false;
   while (!until.expired()) {
@@ -142,11 +156,15 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
                            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (extra < deadline.remaining()) until = Deadline::in(extra);
       tree_.allowRevisitsAtLowerLevels(true);
+      bound_keys_ = true;  // every node sorted again, by the bound
+      by_key_.clear();
+      attempts_.clear();
+      scanned_ = 0;
       continue;
     }
     if (options_.max_perturbations > 0 && res.perturbations >= options_.max_perturbations) break;
-    const int max_level = goal_node >= 0 ? tree_.node(goal_node).level - 2 : std::numeric_limits<int>::max();
-    const int sel = selectNode(goal, max_level);
+    const int max_key = goal_node >= 0 ? tree_.node(goal_node).level - 1 : std::numeric_limits<int>::max();
+    const int sel = selectNode(goal, max_key);
     if (sel < 0) break;
     const Arrangement cur = tree_.node(sel).arrangement;
     // PerturbNode: an object not at its goal to a free buffer cell, both drawn at random but

@@ -7,6 +7,7 @@
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/scene/deadline.h"
 #include "shelf_rearrangement/scene/instance.h"
+#include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/search_tree.h"
 
@@ -16,10 +17,13 @@ struct PertsOptions {
   unsigned seed = 1;
   // Successful perturbations allowed (0: unlimited, the deadline alone ends the search).
   int max_perturbations = 0;
-  // Node selection promotes few buffers (the paper's perturbation levels): the lowest level l
-  // whose perturbation attempts are below attempts_per_node x (its node count) is chosen; when
-  // every level has used its allowance, a level is drawn with weight level_decay^(l - lowest).
-  // A node is then drawn uniformly within the level.
+  // Node selection promotes few buffers. Nodes are grouped by a key: until the first plan, the
+  // paper's perturbation level; after it, the fewest buffers a plan through a perturbation of the
+  // node can have, its level plus max(1, BufferBound::remaining). The lowest key whose
+  // perturbation attempts are below attempts_per_node x (its node count) is chosen; when every
+  // key has used its allowance, a key is drawn with weight level_decay^(key - lowest). A node is
+  // then drawn uniformly among those with the key. (Ordered by the bound from the start, the
+  // search found plans with fewer buffers but ran out of time on more instances: measured.)
   int attempts_per_node = 8;
   double level_decay = 0.25;
   // Once a plan is found, the search may go on for this fraction of the time it took, among the
@@ -42,14 +46,17 @@ struct PertsResult {
   long nodes_expanded = 0;         // summed over the local solves
   long pruned_moves = 0;
   int first_plan_buffers = 0;      // buffers of the first plan found
+  int buffer_lower_bound = -1;     // BufferBound::remaining(start) (-1: not computed)
   int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
   double seconds = 0.0;
 };
 
 // PERTS (paper Alg. 4): a global planner over subtrees grown by any monotone solver. The first
 // subtree grows from the start; while the goal is not in the tree and time remains, a node is
-// selected (seeded RNG, lower perturbation levels preferred), perturbed (an object not at its goal
-// moved to a free buffer cell) and a new subtree grown from the perturbed node, at one level more.
+// selected (seeded RNG, low perturbation levels first), perturbed (an object not at its goal moved
+// to a free buffer cell; mostly one whose buffer visit begins a plan of the relaxation with the
+// fewest buffers) and a new subtree grown from the perturbed node, at one level more. Nodes from
+// which the relaxation proves no plan exists are never selected.
 class Perts {
  public:
   Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
@@ -82,8 +89,8 @@ class Perts {
   bool replan(const std::vector<Action>& actions, Solution& s, const Arrangement& start, const JointVector& q_start,
               const Deadline& deadline, long& moves_tried);
 
-  // A node of level max_level or lower to perturb (-1: none).
-  int selectNode(const Arrangement& goal, int max_level);
+  // A node to perturb whose key (see PertsOptions) is max_key or lower (-1: none).
+  int selectNode(const Arrangement& goal, int max_key);
   bool informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell);
   const std::vector<CellMask>& graspMasks(int object, int16_t where);
   std::map<std::pair<int, int16_t>, std::vector<CellMask>> grasp_masks_;
@@ -94,14 +101,16 @@ class Perts {
   PertsOptions options_;
   SearchTree tree_;
   std::mt19937 rng_;
-  std::map<int, std::vector<int>> by_level_;  // selectable nodes per perturbation level
-  std::map<int, long> attempts_;              // perturbation attempts per level
+  BufferBound bound_;
+  bool bound_keys_ = false;  // nodes keyed by the bound (after the first plan), not by level
+  std::map<int, std::vector<int>> by_key_;  // selectable nodes per key
+  std::map<int, long> attempts_;            // perturbation attempts per key
   // Perturbations whose move failed, as hashed (arrangement, object, cell) keys: drawn again
   // they are skipped, not planned again. The move would be the same (an arrangement has one
   // node under CIRS and DFS_DP; under mRS another node of it differs only in where the robot
   // starts).
   std::unordered_set<uint64_t> failed_;
-  int scanned_ = 0;                          // tree nodes already sorted into by_level_
+  int scanned_ = 0;                         // tree nodes already sorted into by_key_
 };
 
 }  // namespace shelf

@@ -77,7 +77,12 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     r.moves_tried = p.moves_tried;
     r.pruned_moves = p.pruned_moves;
     r.buffers_dropped = p.buffers_dropped;
-    r.message = found ? "solved" : (p.timed_out ? "time limit reached" : "search exhausted without a solution");
+    r.buffer_lower_bound = p.buffer_lower_bound;
+    r.unsolvable = p.buffer_lower_bound == BufferBound::kUnreachable;
+    r.message = found          ? "solved"
+                : r.unsolvable ? "no plan exists: in every order of moves some grasp stays blocked (PERTS's buffer bound)"
+                : p.timed_out  ? "time limit reached"
+                               : "search exhausted without a solution";
   }
   r.stats = oracle.stats();
   r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

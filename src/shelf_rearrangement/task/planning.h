@@ -21,13 +21,14 @@ struct PlanRequest {
 struct PlanResult {
   bool solved = false;     // a plan was found AND it passed the independent validator
   bool validated = false;
-  bool unsolvable = false;  // proved before any search: an object no grasp reaches (message says which)
+  bool unsolvable = false;  // proved: an object no grasp reaches (message says which), or by PERTS's buffer bound
   std::string message;
   std::string method;      // e.g. "PERTS(CIRS)" or "CIRS"
   int objects = 0;
   int actions = 0;
   int buffers = 0;
   int buffers_dropped = 0;  // buffer visits PERTS removed from its first plan
+  int buffer_lower_bound = -1;  // fewest buffers any plan needs (BufferBound; -1: not computed)
   double planning_seconds = 0.0;
   std::vector<int> order;  // object ids, one per action
   std::vector<int> buffer_cells;  // cells used as buffers
