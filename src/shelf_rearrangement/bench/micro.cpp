@@ -104,7 +104,7 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
     }
 
     // The lower bound on buffers PERTS builds once per instance (its exact checks of every grasp
-    // against every other start, and the table), on the first few instances: it takes ~1 s.
+    // against every other start, and the table), on the first few instances only.
     if (i < kBoundSamples) {
       ManipulationPlanner mp(roadmap, world, inst, seed + i);
       for (int k = 0; k < inst.size(); ++k) mp.graspsAt(k, Arrangement::kAtStart);  // made by the planner first
