@@ -75,8 +75,8 @@ void BufferBound::build(MoveOracle& oracle, const Arrangement& start, const Arra
       masks(s, at_start, at_goal);
       for (int o = 0; o < n_; ++o) {
         const uint32_t bit = 1u << o, pow = pow3_[static_cast<std::size_t>(o)];
-        const uint32_t digit = s / pow % 3;
-        if (digit == kS) continue;  // nothing moves back to its start
+        if (at_start & bit) continue;  // nothing moves back to its start
+        const uint32_t digit = at_goal & bit ? kG : kB;
         const uint32_t others_start = at_start & ~bit, others_goal = at_goal & ~bit;
         const bool goal_clear = clear(at_goal_[static_cast<std::size_t>(o)], others_start, others_goal);
         const bool start_clear = clear(at_start_[static_cast<std::size_t>(o)], others_start, others_goal);

@@ -7,6 +7,11 @@
 #include <utility>
 
 namespace shelf {
+namespace {
+// Share of the perturbations that follow the informed choice (of object, and of buffer cell);
+// the rest draw from everything allowed, so that every perturbation stays reachable.
+constexpr double kInformedShare = 0.8;
+}  // namespace
 
 Perts::Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
              PertsOptions options)
@@ -62,7 +67,7 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
   // Mostly an object whose buffer visit begins a relaxed plan with the fewest buffers (when the
   // relaxation names one); sometimes any, as the relaxation ignores what buffers are in the way of.
   const uint32_t optimal = bound_.optimalBufferMoves(cur);
-  if (optimal && std::uniform_real_distribution<double>(0, 1)(rng_) < 0.8)
+  if (optimal && std::uniform_real_distribution<double>(0, 1)(rng_) < kInformedShare)
     for (std::size_t i = 0; i < movable.size(); ++i)
       if (!(optimal >> movable[i] & 1u)) weight[i] = 0.0;
   object = movable[std::discrete_distribution<std::size_t>(weight.begin(), weight.end())(rng_)];
@@ -75,7 +80,7 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
   std::vector<int> best;
   for (int c : cells)
     if (interference[c] - used[object].test(c) == least) best.push_back(c);
-  const std::vector<int>& pool = std::uniform_real_distribution<double>(0, 1)(rng_) < 0.8 ? best : cells;
+  const std::vector<int>& pool = std::uniform_real_distribution<double>(0, 1)(rng_) < kInformedShare ? best : cells;
   cell = pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng_)];
   return true;
 }
