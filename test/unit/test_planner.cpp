@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/motion/manipulation_planner.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
 #include "shelf_rearrangement/scene/arrangement.h"
+#include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/planning.h"
 #include "shelf_rearrangement/task/solution_validator.h"
 #include "small_roadmap.h"
@@ -340,4 +342,59 @@ TEST_F(Planner, RobotCanGetHomeAfterEveryMove) {
     }
   }
   EXPECT_GE(moves, 10);
+}
+
+// Plans are shortcut once they are found (ManipulationPlanner::smooth), not move by move during
+// the search. Smoothing keeps every plan valid, every move's ends and the straight grasp motions
+// as they were, and never lengthens a roadmap path; on these plans it shortens some.
+TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
+  CollisionWorld world(s, test::robot());
+  const auto length = [](const std::vector<JointVector>& w) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) sum += (w[i + 1] - w[i]).norm();
+    return sum;
+  };
+  int plans = 0, shortened = 0, paths = 0;
+  for (const auto& [n, seed] : kMonotoneCandidates) {
+    const Instance inst = generateInstance(s, n, seed);
+    ManipulationPlanner oracle(test::smallRoadmap(), world, inst, 5);
+    CirsSolver cirs(oracle);
+    SearchTree tree;
+    const Arrangement start = Arrangement::start(inst);
+    const SolveResult r = cirs.solve(tree, tree.addRoot(start, oracle.home()), Arrangement::goal(inst), Deadline::in(30));
+    if (!r.solved) continue;
+    ++plans;
+    const Solution raw = tree.traceBack(r.goal_node);
+    Solution smoothed = raw;
+    oracle.smooth(smoothed, start);
+    const ValidationReport before = validateSolution(s, test::robot(), inst, raw);
+    const ValidationReport after = validateSolution(s, test::robot(), inst, smoothed);
+    EXPECT_TRUE(before.valid) << inst.source << ": " << before.message;
+    EXPECT_TRUE(after.valid) << inst.source << ": " << after.message;
+    ASSERT_EQ(raw.motions.size(), smoothed.motions.size());
+    for (std::size_t m = 0; m < raw.motions.size(); ++m) {
+      const Motion &x = raw.motions[m], &y = smoothed.motions[m];
+      EXPECT_EQ(x.start(), y.start());
+      EXPECT_EQ(x.end(), y.end());
+      ASSERT_EQ(x.segments.size(), y.segments.size());
+      for (std::size_t g = 0; g < x.segments.size(); ++g) {
+        const TrajectorySegment &a = x.segments[g], &b = y.segments[g];
+        EXPECT_EQ(a.waypoints.front(), b.waypoints.front());
+        EXPECT_EQ(a.waypoints.back(), b.waypoints.back());
+        if (a.kind == TrajectorySegment::Kind::Transfer) {
+          EXPECT_EQ(a.waypoints[1], b.waypoints[1]) << "retreat kept";
+        }
+        if (a.kind != TrajectorySegment::Kind::Transit && a.kind != TrajectorySegment::Kind::Transfer) {
+          EXPECT_EQ(a.waypoints, b.waypoints) << "straight motions are not smoothed";
+          continue;
+        }
+        ++paths;
+        EXPECT_LE(length(b.waypoints), length(a.waypoints) + 1e-9);
+        shortened += length(b.waypoints) < length(a.waypoints) - 1e-6;
+      }
+    }
+  }
+  std::cout << "[smooth] plans " << plans << ", roadmap paths " << paths << ", shortened " << shortened << "\n";
+  EXPECT_GE(plans, 2);
+  EXPECT_GT(shortened, 0);
 }

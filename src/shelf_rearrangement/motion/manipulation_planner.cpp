@@ -90,23 +90,14 @@ bool ManipulationPlanner::transit(const Arrangement& before, const JointVector& 
   return true;
 }
 
-bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
-                               const Deadline& deadline, Motion& out, std::string* why) {
-  const Scene& scene = world_.scene();
-  ++stats_.moves_planned;
-  auto fail = [&](const char* stage) {
-    ++stats_.moves_failed;
-    if (why) *why = stage;
-    return false;
-  };
-  // The scene around the move: the others, the object itself where it stands, and where it
-  // lands. Objects on cells are seen by the labels through their cells; objects still at their
+ManipulationPlanner::MoveScene::MoveScene(const Scene& scene, const Instance& instance, const Arrangement& before,
+                                          int object, int16_t target) {
+  // Objects on cells are seen by the labels through their cells; objects still at their
   // (off-grid) starts through the roadmap planner's exact per-object verdicts.
-  std::array<Eigen::Vector2d, kMaxObjects + 1> xy;
   std::array<Eigen::Vector2d, kMaxObjects> others;
-  const int n = positionsExcept(scene, instance_, before, object, others);
+  const int n = positionsExcept(scene, instance, before, object, others);
   std::copy(others.begin(), others.begin() + n, xy.begin());
-  CellMask occupied;
+  std::copy(others.begin(), others.begin() + n, xy_after.begin());
   uint32_t off_grid = 0;
   for (int k = 0; k < before.count; ++k) {
     if (k == object) continue;
@@ -116,12 +107,46 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
   const int16_t where = before.where[object];
   const CellMask own = where >= 0 ? CellMask().set(where) : CellMask();
   const uint32_t own_off_grid = where >= 0 ? 0u : 1u << object;
-  xy[n] = positionOf(scene, instance_, before, object);
-  const SceneObjects with_self{xy.data(), n + 1, occupied | own, off_grid | own_off_grid};
-  const SceneObjects without_self{xy.data(), n, occupied, off_grid};
-  std::array<Eigen::Vector2d, kMaxObjects + 1> xy_after = xy;
+  xy[n] = positionOf(scene, instance, before, object);
   xy_after[n] = scene.grid.center(target);
-  const SceneObjects after{xy_after.data(), n + 1, occupied | CellMask().set(target), off_grid};
+  with_self = {xy.data(), n + 1, occupied | own, off_grid | own_off_grid};
+  without_self = {xy.data(), n, occupied, off_grid};
+  after = {xy_after.data(), n + 1, occupied | CellMask().set(target), off_grid};
+}
+
+void ManipulationPlanner::smooth(Solution& s, const Arrangement& start) {
+  const int iterations = world_.scene().motion.shortcut_iterations;
+  Arrangement a = start;
+  for (Motion& m : s.motions) {
+    const MoveScene ms(world_.scene(), instance_, a, m.object, m.to);
+    for (TrajectorySegment& seg : m.segments) {
+      if (seg.kind == TrajectorySegment::Kind::Transit) {
+        roadmap_planner_.shortcut(seg.waypoints, ms.with_self, false, iterations, rng_);
+      } else if (seg.kind == TrajectorySegment::Kind::Transfer && seg.waypoints.size() > 3) {
+        // From the pre-grasp on: the straight retreat with the object before it stays as it is.
+        std::vector<JointVector> path(seg.waypoints.begin() + 1, seg.waypoints.end());
+        roadmap_planner_.shortcut(path, ms.without_self, true, iterations, rng_);
+        path.insert(path.begin(), seg.waypoints.front());
+        seg.waypoints = std::move(path);
+      }
+    }
+    a.where[m.object] = m.to;
+  }
+}
+
+bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
+                               const Deadline& deadline, Motion& out, std::string* why) {
+  const Scene& scene = world_.scene();
+  ++stats_.moves_planned;
+  auto fail = [&](const char* stage) {
+    ++stats_.moves_failed;
+    if (why) *why = stage;
+    return false;
+  };
+  const MoveScene ms(scene, instance_, before, object, target);
+  const SceneObjects &with_self = ms.with_self, &without_self = ms.without_self, &after = ms.after;
+  const CellMask& occupied = ms.occupied;
+  const int16_t where = before.where[object];
 
   const PositionGrasps& picks = graspsAt(object, where);
   const PositionGrasps& places = roadmap_.cell_grasps[target];
@@ -167,8 +192,6 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
         stage = "no transfer path to the target";
         continue;
       }
-      roadmap_planner_.shortcut(transit_path_, with_self, false, scene.motion.shortcut_iterations, rng_);
-      roadmap_planner_.shortcut(transfer_path_, without_self, true, scene.motion.shortcut_iterations, rng_);
       std::vector<JointVector> transfer{g.q_grasp};
       transfer.insert(transfer.end(), transfer_path_.begin(), transfer_path_.end());
       out = Motion();

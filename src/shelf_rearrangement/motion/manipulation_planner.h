@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <random>
 #include <vector>
 
@@ -11,9 +12,9 @@ namespace shelf {
 // for each grasp of the object where it stands, transit to its pre-grasp, the straight
 // approach, the retreat with the object in hand, the transfer to a pre-grasp at the target,
 // the straight placing motion and the retreat without it. Every segment is checked exactly
-// against the objects at their true positions; roadmap paths are shortcut afterwards. A move
-// never leaves the robot where the roadmap does not lead home (see move()), so whether a move
-// succeeds does not depend on the moves before it.
+// against the objects at their true positions; the roadmap paths of a finished plan are
+// shortcut by smooth(). A move never leaves the robot where the roadmap does not lead home (see
+// move()), so whether a move succeeds does not depend on the moves before it.
 class ManipulationPlanner : public MoveOracle {
  public:
   // `statics`: fine-check verdicts of the roadmap's edges kept from earlier plans (null: none).
@@ -27,6 +28,10 @@ class ManipulationPlanner : public MoveOracle {
   bool move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
             const Deadline& deadline, Motion& out, std::string* why = nullptr) override;
   JointVector home() const override { return roadmap_.nodeConfig(roadmap_.home_node); }
+  // Shortcuts the roadmap paths of a finished plan (transit, and transfer from its pre-grasp on)
+  // among the objects as they stand at each move; the moves' ends stay where they are. Done
+  // once on the plan returned, not on every move the search tries.
+  void smooth(Solution& s, const Arrangement& start);
   const MotionStats& stats() const override;
 
   // Grasps of `object` standing at `where` (its start: generated on first use; a cell: the
@@ -34,6 +39,16 @@ class ManipulationPlanner : public MoveOracle {
   const PositionGrasps& graspsAt(int object, int16_t where);
 
  private:
+  // The objects around one move, as the roadmap planner sees them (positions point into the
+  // struct itself, hence no copies).
+  struct MoveScene {
+    MoveScene(const Scene& scene, const Instance& instance, const Arrangement& before, int object, int16_t target);
+    MoveScene(const MoveScene&) = delete;
+    MoveScene& operator=(const MoveScene&) = delete;
+    std::array<Eigen::Vector2d, kMaxObjects + 1> xy, xy_after;  // the others, then the object / the target
+    CellMask occupied;                                          // cells of the others standing on cells
+    SceneObjects with_self, without_self, after;                // before the pick, in hand, after the place
+  };
   bool exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding);
   // A transit path q -> to; when there is none, one through home (the path q -> home is kept
   // for the next call from the same q and arrangement: the solvers try several moves from a node).
