@@ -378,13 +378,20 @@ TEST_F(Roadmap, OffGridObjectsAreJudgedExactly) {
       const JointVector from = rm.nodeConfig(pick_node(rng)), to = rm.nodeConfig(pick_node(rng));
       std::vector<JointVector> path, other;
       const bool ok = planner.query(from, to, exact, mode, Deadline::in(30), path);
-      solved_conservative += conservative.query(from, to, cells, mode, Deadline::in(30), other);
+      const bool ok_conservative = conservative.query(from, to, cells, mode, Deadline::in(30), other);
+      solved_conservative += ok_conservative;
       ++queries;
       solved += ok;
       for (std::size_t i = 0; ok && i + 1 < path.size(); ++i)
         EXPECT_TRUE(planner.segmentValid(path[i], path[i + 1], exact, mode == MotionMode::Transfer,
                                          RoadmapPlanner::Statics::None))
             << "query " << q << " piece " << i << " touches an off-grid object";
+      // Given only by the cells they overlap, the objects stand on no cell of their own: the
+      // labels do not answer for them and the path is checked against them exactly.
+      for (std::size_t i = 0; ok_conservative && i + 1 < other.size(); ++i)
+        EXPECT_TRUE(planner.segmentValid(other[i], other[i + 1], exact, mode == MotionMode::Transfer,
+                                         RoadmapPlanner::Statics::None))
+            << "query " << q << " piece " << i << " (objects as cells) touches an off-grid object";
     }
   EXPECT_GT(solved, 0);
   std::cout << "[off-grid] edge/object pairs touching " << touching << "; queries solved " << solved << "/" << queries

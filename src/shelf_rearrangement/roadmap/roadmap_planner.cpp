@@ -9,6 +9,7 @@ namespace {
 constexpr int kMaxConnections = 4;       // roadmap nodes kept per joined configuration
 constexpr double kDirectTryDistance = 0.6;  // rad: try the straight motion first when this close
 constexpr int kDeadlinePollMask = 255;
+constexpr double kSamePlace = 1e-9;  // m: an object this close to a cell centre stands on the cell
 }  // namespace
 
 RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
@@ -52,16 +53,26 @@ void RoadmapPlanner::setOffGridObjects(const std::vector<Eigen::Vector2d>& posit
 }
 
 bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
-  uint8_t& verdict = off_grid_verdict_[offGridRow(e, mode) + static_cast<std::size_t>(k)];
-  if (verdict == 0) {
+  const std::size_t row = offGridRow(e, mode);
+  if (off_grid_verdict_[row + static_cast<std::size_t>(k)] == 0) {
+    // The verdicts of every off-grid object at once: one pass along the edge, the arm posed once
+    // per step, costs little more than the check of one object.
     const auto [a, b] = roadmap_.edges[e];
-    const SceneObjects one{&off_grid_xy_[k], 1, CellMask()};
-    verdict = segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), one, mode == MotionMode::Transfer,
-                           Statics::None)
-                  ? 1
-                  : 2;
+    const JointVector qa = roadmap_.nodeConfig(a), qb = roadmap_.nodeConfig(b);
+    const int objects = static_cast<int>(off_grid_xy_.size());
+    uint32_t touched = 0;
+    const uint32_t all = objects >= 32 ? ~0u : (1u << objects) - 1;
+    const int n = interpolationSegments(qa, qb, world_.scene().motion.check_step);
+    for (int i = 0; i <= n && touched != all; ++i) {
+      world_.setConfiguration(qa + (qb - qa) * (static_cast<double>(i) / n), mode == MotionMode::Transfer ? &held_ : nullptr);
+      ++counters_.collision_checks;
+      for (int j = 0; j < objects; ++j)
+        if (!(touched >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, world_.scene().safety_margin))
+          touched |= 1u << j;
+    }
+    for (int j = 0; j < objects; ++j) off_grid_verdict_[row + static_cast<std::size_t>(j)] = touched >> j & 1u ? 2 : 1;
   }
-  return verdict == 1;
+  return off_grid_verdict_[row + static_cast<std::size_t>(k)] == 1;
 }
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
@@ -119,12 +130,38 @@ bool RoadmapPlanner::fineValid(int e, bool holding) {
   return verdict[e] == 1;
 }
 
+void RoadmapPlanner::sortObjects(const SceneObjects& objects) {
+  // An object standing on a cell of `occupied` needs no check of a labelled edge: the labels
+  // cover the whole sweep (see LabeledRoadmap), so a path A* took clear of the cell keeps clear
+  // of it. An off-grid object the query names has its kept verdicts. The rest -- say an
+  // off-grid object given only by the cells it overlaps -- are checked exactly.
+  unvouched_.clear();
+  const CellGrid& grid = world_.scene().grid;
+  for (int i = 0; i < objects.count; ++i) {
+    const Eigen::Vector2d& p = objects.xy[i];
+    const int cell = grid.cellAt(p, kSamePlace);
+    bool vouched = cell >= 0 && objects.occupied.test(static_cast<std::size_t>(cell));
+    for (uint32_t bits = objects.off_grid; bits && !vouched; bits &= bits - 1)
+      vouched = (off_grid_xy_[__builtin_ctz(bits)] - p).norm() < kSamePlace;
+    if (!vouched) unvouched_.push_back(p);
+  }
+}
+
 bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, MotionMode mode) {
   if (edge_checked_[e] == query_id_) return edge_ok_[e];
   const auto [a, b] = roadmap_.edges[e];
   const bool holding = mode == MotionMode::Transfer;
-  const bool ok = fineValid(e, holding) &&
-                  segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
+  bool ok = fineValid(e, holding);
+  if (labeled_) {
+    const CellMask& label = holding ? roadmap_.transfer[e] : roadmap_.transit[e];
+    ok = ok && !intersects(label, objects.occupied);
+    for (uint32_t bits = objects.off_grid; bits && ok; bits &= bits - 1) ok = offGridClear(e, mode, __builtin_ctz(bits));
+    const SceneObjects rest{unvouched_.data(), static_cast<int>(unvouched_.size()), CellMask()};
+    ok = ok && (rest.count == 0 ||
+                segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), rest, holding, Statics::None));
+  } else {
+    ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
+  }
   edge_checked_[e] = query_id_;
   edge_ok_[e] = ok;
   return ok;
@@ -225,6 +262,7 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
   // are checked from here on, so the straight motions from them skip their first configuration.
   if (!configurationValid(from, objects, holding, Statics::All) || !configurationValid(to, objects, holding, Statics::All))
     return false;
+  sortObjects(objects);
   if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance &&
       segmentValid(from, to, objects, holding, Statics::All, true)) {
     path = {from, to};

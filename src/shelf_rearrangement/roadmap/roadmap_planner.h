@@ -44,12 +44,13 @@ struct QueryCounters {
 //
 // Labeled mode (the paper's): A* skips every edge whose label meets the occupied cells (and in
 // transfer mode every edge the held object cannot pass; off-grid objects: see
-// setOffGridObjects); the path found is then checked
-// exactly against the real objects, an edge that fails is excluded and A* runs again. The
-// non-labeled mode is the paper's baseline on the same roadmap: labels ignored, each edge A*
-// expands is checked exactly online (memoized for the query). In both, the start and goal join
-// the roadmap through exactly checked straight motions, and the final word is the exact check
-// at the fine check step (objects, shelf and arm, held object).
+// setOffGridObjects); each edge of the path found is then checked exactly against what its
+// label does not answer for -- shelf and arm at the fine check step, the off-grid objects --
+// and an edge that fails is excluded and A* runs again. (A label covers the edge's whole sweep,
+// so an object on a cell the label leaves out cannot be touched at any step.) The non-labeled
+// mode is the paper's baseline on the same roadmap: labels ignored, each edge A* expands is
+// checked exactly online against every object (memoized for the query). In both, the start and
+// goal join the roadmap through straight motions checked exactly against everything.
 class RoadmapPlanner {
  public:
   // `statics`: verdicts shared with earlier planners on the same roadmap (null: a fresh set).
@@ -64,9 +65,9 @@ class RoadmapPlanner {
   // fails the exact check of the path; the planner then finds out which off-grid objects it
   // touches and keeps these verdicts for its lifetime, so later queries avoid it at once.
   void setOffGridObjects(const std::vector<Eigen::Vector2d>& positions);
-  // That verdict for edge `edge` and off-grid object k (computed on first use): true when the
-  // edge's motion, at the check step, keeps clear of the object (with the held object in
-  // transfer mode).
+  // That verdict for edge `edge` and off-grid object k (computed on first use, for all the
+  // off-grid objects together): true when the edge's motion, at the check step, keeps clear of
+  // the object (with the held object in transfer mode).
   bool offGridClear(int edge, MotionMode mode, int k);
   bool labeled() const { return labeled_; }
 
@@ -108,7 +109,13 @@ class RoadmapPlanner {
              std::vector<int>& nodes, std::vector<int>& edges);
   bool edgeUsable(int edge, const SceneObjects& objects, MotionMode mode);
   bool anyEdgeUsable(int node, const SceneObjects& objects, MotionMode mode);
+  // The exact check of a roadmap edge against the query's objects (memoized for the query).
+  // Labelled: the edge's label clear of the occupied cells, the kept verdicts of the off-grid
+  // objects, and an exact check against the objects neither covers (unvouched_). Non-labelled:
+  // an exact check against every object.
   bool edgeExactlyValid(int edge, const SceneObjects& objects, MotionMode mode);
+  // Fills unvouched_ for a query.
+  void sortObjects(const SceneObjects& objects);
   // The edge is known to fail against the shelf or the arm (with the object in hand in transfer).
   bool staticallyInvalid(int edge, MotionMode mode) const {
     return statics_->robot[edge] == 2 || (mode == MotionMode::Transfer && statics_->held[edge] == 2);
@@ -139,6 +146,7 @@ class RoadmapPlanner {
   std::vector<Eigen::Vector2d> off_grid_xy_;
   std::vector<int> off_grid_cell_;
   std::vector<uint8_t> off_grid_verdict_;
+  std::vector<Eigen::Vector2d> unvouched_;  // the query's objects on no occupied cell and not off-grid
   bool fineValid(int edge, bool holding);
   std::vector<std::pair<double, int>> heap_;
   std::vector<int> near_;
