@@ -328,12 +328,7 @@ TEST_F(Planner, RobotCanGetHomeAfterEveryMove) {
     for (const Motion& m : r.solution.motions) {
       a.where[m.object] = m.to;
       std::array<Eigen::Vector2d, kMaxObjects> xy;
-      const int count = positionsExcept(s, inst, a, -1, xy);
-      SceneObjects objects{xy.data(), count, CellMask()};
-      for (int k = 0; k < a.count; ++k) {
-        if (a.where[k] >= 0) objects.occupied.set(a.where[k]);
-        else objects.off_grid |= 1u << k;
-      }
+      const SceneObjects objects = objectsOf(s, inst, a, -1, xy);
       std::vector<JointVector> path;
       EXPECT_TRUE(planner.query(m.end(), r.solution.motions.front().start(), objects, MotionMode::Transit,
                                 Deadline::in(30), path))

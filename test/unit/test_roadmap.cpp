@@ -549,3 +549,48 @@ TEST(RoadmapDeterminism, CellGraspsDoNotDependOnTheGeneratorsHistory) {
   }
   std::cout << "[determinism] cells compared " << compared << ", differing " << differing << "\n";
 }
+
+// Queries from configurations off the roadmap (the pre-grasps of objects at their starts) join
+// it through straight motions whose sweep is kept per plan and read against each query's
+// objects. Many queries from the same ends, among different objects, by one planner: every
+// path, joins included, passes the exact check against all the objects, and each answer is the
+// one a fresh planner (nothing kept) gives to the same query.
+TEST_F(Roadmap, KeptJoinsAnswerLikeFreshOnes) {
+  CollisionWorld world(s, test::robot());
+  const Instance inst = generateInstance(s, 8, 5);
+  std::vector<Eigen::Vector2d> starts;
+  for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);
+  RoadmapPlanner kept(rm, world);
+  kept.setOffGridObjects(starts);
+  GraspGenerator grasps(world);
+  std::vector<JointVector> ends;
+  for (int k = 0; k < inst.size(); ++k)
+    for (const Grasp& g : grasps.generate(starts[k], 31u + k).grasps) ends.push_back(g.q_pregrasp);
+  ASSERT_GE(ends.size(), 4u);
+  std::mt19937_64 rng(3);
+  int found = 0, joins_checked = 0;
+  for (int q = 0; q < 40; ++q) {
+    Arrangement a = Arrangement::start(inst);
+    for (int k = 0; k < inst.size(); ++k)
+      if (rng() % 3 == 0) a.where[k] = static_cast<int16_t>(inst.objects[k].goal_cell);
+    std::array<Eigen::Vector2d, kMaxObjects> xy;
+    const SceneObjects objects = objectsOf(s, inst, a, -1, xy);
+    const JointVector& from = ends[rng() % ends.size()];
+    const JointVector to = q % 2 ? ends[rng() % ends.size()] : rm.nodeConfig(rm.home_node);
+    const MotionMode mode = q % 4 == 1 ? MotionMode::Transfer : MotionMode::Transit;
+    std::vector<JointVector> path, fresh_path;
+    const bool ok = kept.query(from, to, objects, mode, Deadline::in(30), path);
+    RoadmapPlanner fresh(rm, world);
+    fresh.setOffGridObjects(starts);
+    EXPECT_EQ(ok, fresh.query(from, to, objects, mode, Deadline::in(30), fresh_path)) << "query " << q;
+    found += ok;
+    for (std::size_t i = 0; ok && i + 1 < path.size(); ++i) {
+      EXPECT_TRUE(kept.segmentValid(path[i], path[i + 1], objects, mode == MotionMode::Transfer,
+                                    RoadmapPlanner::Statics::All))
+          << "query " << q << " piece " << i;
+      joins_checked += i == 0 || i + 2 == path.size();
+    }
+  }
+  std::cout << "[joins] queries found " << found << "/40, join motions checked " << joins_checked << "\n";
+  EXPECT_GT(found, 5);
+}

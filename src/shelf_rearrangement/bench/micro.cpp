@@ -42,9 +42,13 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
   for (int i = 0; i < samples; ++i) {
     const Instance inst = generateInstance(scene, std::min<int>(12, scene.goal_cells.size()), seed + i);
     const Arrangement a = randomArrangement(inst, rng);
+    // As a plan's queries see them: off-grid objects named, the rest by their cells.
+    std::vector<Eigen::Vector2d> starts;
+    for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);
+    planner.setOffGridObjects(starts);
     std::array<Eigen::Vector2d, kMaxObjects> xy;
-    const int n = positionsExcept(scene, inst, a, -1, xy);
-    const SceneObjects objects{xy.data(), n, occupiedCells(scene, inst, a)};
+    const SceneObjects objects = objectsOf(scene, inst, a, -1, xy);
+    const int n = objects.count;
     // Ends clear of the objects (drawn again, a bounded number of times): a query from inside
     // an object fails before any search.
     const auto clearPregrasp = [&] {

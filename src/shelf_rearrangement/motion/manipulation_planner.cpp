@@ -95,15 +95,12 @@ ManipulationPlanner::MoveScene::MoveScene(const Scene& scene, const Instance& in
   // Objects on cells are seen by the labels through their cells; objects still at their
   // (off-grid) starts through the roadmap planner's exact per-object verdicts.
   std::array<Eigen::Vector2d, kMaxObjects> others;
-  const int n = positionsExcept(scene, instance, before, object, others);
+  const SceneObjects rest = objectsOf(scene, instance, before, object, others);
+  const int n = rest.count;
   std::copy(others.begin(), others.begin() + n, xy.begin());
   std::copy(others.begin(), others.begin() + n, xy_after.begin());
-  uint32_t off_grid = 0;
-  for (int k = 0; k < before.count; ++k) {
-    if (k == object) continue;
-    if (before.where[k] == Arrangement::kAtStart) off_grid |= 1u << k;
-    else occupied.set(static_cast<std::size_t>(before.where[k]));
-  }
+  occupied = rest.occupied;
+  const uint32_t off_grid = rest.off_grid;
   const int16_t where = before.where[object];
   const CellMask own = where >= 0 ? CellMask().set(where) : CellMask();
   const uint32_t own_off_grid = where >= 0 ? 0u : 1u << object;

@@ -12,6 +12,17 @@ constexpr int kDeadlinePollMask = 255;
 constexpr double kSamePlace = 1e-9;  // m: an object this close to a cell centre stands on the cell
 }  // namespace
 
+SceneObjects objectsOf(const Scene& scene, const Instance& instance, const Arrangement& a, int except,
+                       std::array<Eigen::Vector2d, kMaxObjects>& xy) {
+  SceneObjects objects{xy.data(), positionsExcept(scene, instance, a, except, xy), CellMask()};
+  for (int k = 0; k < a.count; ++k) {
+    if (k == except) continue;
+    if (a.where[k] == Arrangement::kAtStart) objects.off_grid |= 1u << k;
+    else objects.occupied.set(static_cast<std::size_t>(a.where[k]));
+  }
+  return objects;
+}
+
 RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
                                std::shared_ptr<StaticEdgeVerdicts> statics)
     : roadmap_(roadmap),
@@ -50,6 +61,8 @@ void RoadmapPlanner::setOffGridObjects(const std::vector<Eigen::Vector2d>& posit
     off_grid_cell_.push_back(nearest);
   }
   off_grid_verdict_.assign(2 * static_cast<std::size_t>(roadmap_.edgeCount()) * positions.size(), 0);
+  joins_.clear();  // their verdicts name the off-grid objects
+  join_index_.clear();
 }
 
 bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
@@ -93,23 +106,67 @@ bool RoadmapPlanner::configurationValid(const JointVector& q, const SceneObjects
   return world_.clearOfObjects(objects.xy, objects.count, s.safety_margin);
 }
 
-bool RoadmapPlanner::connect(const JointVector& q, const SceneObjects& objects, bool holding, bool widen,
-                             std::vector<std::pair<int, double>>& out) {
-  out.clear();
+RoadmapPlanner::JoinSet& RoadmapPlanner::joinSet(const JointVector& q) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes of the joint values
+  const auto* bytes = reinterpret_cast<const unsigned char*>(q.data());
+  for (std::size_t i = 0; i < sizeof(double) * static_cast<std::size_t>(q.size()); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  auto [it, added] = join_index_.try_emplace(h, -1);
+  for (int i = it->second; i >= 0; i = joins_[static_cast<std::size_t>(i)].next)
+    if (joins_[static_cast<std::size_t>(i)].q == q) return joins_[static_cast<std::size_t>(i)];
+  JoinSet js;
+  js.q = q;
+  js.next = it->second;
   probe_ = q;
   nn_.nearestK(-1, world_.scene().motion.connect_neighbours, near_);
+  for (int u : near_) js.near.push_back({u, (roadmap_.nodeConfig(u) - q).norm()});
+  for (auto& v : js.verdicts) v.resize(js.near.size());
+  it->second = static_cast<int>(joins_.size());
+  joins_.push_back(std::move(js));
+  return joins_.back();
+}
+
+bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
+  JoinVerdict& v = js.verdicts[holding][i];
+  const JointVector qu = roadmap_.nodeConfig(js.near[i].first);
+  if (v.state == 0) {
+    // One pass along the straight motion: shelf and arm, and every cell and off-grid object it
+    // touches at the check step -- what the exact check against any objects would find. (q
+    // itself is checked by every query that joins it.)
+    const Scene& s = world_.scene();
+    v.state = 1;
+    const int n = interpolationSegments(js.q, qu, s.motion.check_step);
+    for (int k = 1; k <= n; ++k) {
+      world_.setConfiguration(js.q + (qu - js.q) * (static_cast<double>(k) / n), holding ? &held_ : nullptr);
+      ++counters_.collision_checks;
+      if (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin))) {
+        v.state = 2;
+        break;
+      }
+      v.cells |= world_.armCells(s.safety_margin) | world_.heldCells(s.safety_margin);
+      for (std::size_t j = 0; j < off_grid_xy_.size(); ++j)
+        if (!(v.off_grid >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, s.safety_margin))
+          v.off_grid |= 1u << j;
+    }
+  }
+  if (v.state == 2 || intersects(v.cells, on_cells_) || (v.off_grid & present_off_grid_)) return false;
+  const SceneObjects rest{unvouched_.data(), static_cast<int>(unvouched_.size()), CellMask()};
+  return rest.count == 0 || segmentValid(js.q, qu, rest, holding, Statics::None, true);
+}
+
+bool RoadmapPlanner::connect(const JointVector& q, bool holding, bool widen, std::vector<std::pair<int, double>>& out) {
+  out.clear();
+  JoinSet& js = joinSet(q);
   bool is_node = false;
   int joined = 0;
-  for (int u : near_) {
-    const JointVector qu = roadmap_.nodeConfig(u);
-    const double d = (qu - q).norm();
+  for (std::size_t i = 0; i < js.near.size(); ++i) {
+    const auto [u, d] = js.near[i];
     if (d < 1e-9) {  // q is this node (the nearest, so the first)
       out.emplace_back(u, 0.0);
       is_node = true;
       if (!widen) return true;
       continue;
     }
-    if (joined < kMaxConnections && segmentValid(q, qu, objects, holding, Statics::All, true)) {
+    if (joined < kMaxConnections && joinClear(js, i, holding)) {
       out.emplace_back(u, d);
       ++joined;
     }
@@ -136,13 +193,22 @@ void RoadmapPlanner::sortObjects(const SceneObjects& objects) {
   // of it. An off-grid object the query names has its kept verdicts. The rest -- say an
   // off-grid object given only by the cells it overlaps -- are checked exactly.
   unvouched_.clear();
+  on_cells_.reset();
+  present_off_grid_ = 0;
   const CellGrid& grid = world_.scene().grid;
   for (int i = 0; i < objects.count; ++i) {
     const Eigen::Vector2d& p = objects.xy[i];
     const int cell = grid.cellAt(p, kSamePlace);
-    bool vouched = cell >= 0 && objects.occupied.test(static_cast<std::size_t>(cell));
+    if (cell >= 0 && objects.occupied.test(static_cast<std::size_t>(cell))) {
+      on_cells_.set(static_cast<std::size_t>(cell));
+      continue;
+    }
+    bool vouched = false;
     for (uint32_t bits = objects.off_grid; bits && !vouched; bits &= bits - 1)
-      vouched = (off_grid_xy_[__builtin_ctz(bits)] - p).norm() < kSamePlace;
+      if ((off_grid_xy_[__builtin_ctz(bits)] - p).norm() < kSamePlace) {
+        present_off_grid_ |= bits & -bits;
+        vouched = true;
+      }
     if (!vouched) unvouched_.push_back(p);
   }
 }
@@ -268,8 +334,8 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
     path = {from, to};
     return true;
   }
-  const bool from_node = connect(from, objects, holding, false, sources_);
-  const bool to_node = connect(to, objects, holding, false, sinks_);
+  const bool from_node = connect(from, holding, false, sources_);
+  const bool to_node = connect(to, holding, false, sinks_);
   if (!sources_.empty() && !sinks_.empty() && searchLazily(from, to, objects, mode, deadline, path)) return true;
   // A node whose own edges are all blocked -- say the pre-grasp the robot stands at, right in
   // front of the object it has just placed -- may still leave by a straight motion to a node
@@ -277,8 +343,8 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
   const bool widen_from = from_node && !anyEdgeUsable(sources_.front().first, objects, mode);
   const bool widen_to = to_node && !anyEdgeUsable(sinks_.front().first, objects, mode);
   if (!(widen_from || widen_to) || deadline.expired()) return false;
-  if (widen_from) connect(from, objects, holding, true, sources_);
-  if (widen_to) connect(to, objects, holding, true, sinks_);
+  if (widen_from) connect(from, holding, true, sources_);
+  if (widen_to) connect(to, holding, true, sinks_);
   return !sources_.empty() && !sinks_.empty() && searchLazily(from, to, objects, mode, deadline, path);
 }
 

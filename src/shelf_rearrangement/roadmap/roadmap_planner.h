@@ -1,11 +1,14 @@
 #pragma once
 #include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 
+#include <array>
 #include <memory>
 #include <random>
+#include <unordered_map>
 #include <vector>
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
+#include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/scene/deadline.h"
 
 namespace shelf {
@@ -20,6 +23,12 @@ struct SceneObjects {
   CellMask occupied;
   uint32_t off_grid = 0;
 };
+
+// The objects of arrangement a but `except` (-1: none), positions written to xy, as the planner
+// of a plan sees them: objects on cells by their cells, objects at their starts as the off-grid
+// objects of the same index (setOffGridObjects given the instance's starts).
+SceneObjects objectsOf(const Scene& scene, const Instance& instance, const Arrangement& a, int except,
+                       std::array<Eigen::Vector2d, kMaxObjects>& xy);
 
 enum class MotionMode { Transit, Transfer };
 
@@ -95,11 +104,28 @@ class RoadmapPlanner {
   CollisionWorld& world() { return world_; }
 
  private:
-  // Nodes the configuration joins the roadmap through (straight motions checked exactly). A
-  // configuration that is a roadmap node joins through itself alone unless `widen`, which adds
-  // straight motions to nearby nodes. Returns whether q is a node.
-  bool connect(const JointVector& q, const SceneObjects& objects, bool holding, bool widen,
-               std::vector<std::pair<int, double>>& out);
+  // Nodes the configuration joins the roadmap through: straight motions to its nearest nodes,
+  // as the exact check against the query's objects (sortObjects) finds them. A configuration
+  // that is a roadmap node joins through itself alone unless `widen`, which adds straight
+  // motions to nearby nodes. Returns whether q is a node.
+  bool connect(const JointVector& q, bool holding, bool widen, std::vector<std::pair<int, double>>& out);
+  // A configuration's nearest nodes and, per mode and node (computed on first use), what the
+  // straight motion to the node touches at the check step. The ends of queries recur -- the
+  // pre-grasps of the objects at their starts, above all -- so each motion is swept once per
+  // plan and later queries read the verdict against their own objects.
+  struct JoinVerdict {
+    uint8_t state = 0;      // 0 not swept yet, 1 clear of shelf and arm, 2 not
+    CellMask cells;         // cells whose standing object it touches
+    uint32_t off_grid = 0;  // off-grid objects it touches
+  };
+  struct JoinSet {
+    JointVector q;
+    std::vector<std::pair<int, double>> near;  // node, distance
+    std::vector<JoinVerdict> verdicts[2];      // transit, transfer
+    int next = -1;                             // next set with the same hash
+  };
+  JoinSet& joinSet(const JointVector& q);
+  bool joinClear(JoinSet& js, std::size_t i, bool holding);
   // A* between sources_ and sinks_, each path found checked exactly; an edge that fails is
   // excluded and A* runs again, up to motion.max_lazy_repairs times.
   bool searchLazily(const JointVector& from, const JointVector& to, const SceneObjects& objects, MotionMode mode,
@@ -114,7 +140,7 @@ class RoadmapPlanner {
   // objects, and an exact check against the objects neither covers (unvouched_). Non-labelled:
   // an exact check against every object.
   bool edgeExactlyValid(int edge, const SceneObjects& objects, MotionMode mode);
-  // Fills unvouched_ for a query.
+  // Sorts the query's objects into on_cells_, present_off_grid_ and unvouched_.
   void sortObjects(const SceneObjects& objects);
   // The edge is known to fail against the shelf or the arm (with the object in hand in transfer).
   bool staticallyInvalid(int edge, MotionMode mode) const {
@@ -146,7 +172,12 @@ class RoadmapPlanner {
   std::vector<Eigen::Vector2d> off_grid_xy_;
   std::vector<int> off_grid_cell_;
   std::vector<uint8_t> off_grid_verdict_;
-  std::vector<Eigen::Vector2d> unvouched_;  // the query's objects on no occupied cell and not off-grid
+  // The query's objects sorted (sortObjects): on occupied cells, off-grid ones it names, the rest.
+  CellMask on_cells_;
+  uint32_t present_off_grid_ = 0;
+  std::vector<Eigen::Vector2d> unvouched_;
+  std::vector<JoinSet> joins_;                      // cleared by setOffGridObjects
+  std::unordered_map<uint64_t, int> join_index_;  // hash of q -> first set in joins_
   bool fineValid(int edge, bool holding);
   std::vector<std::pair<double, int>> heap_;
   std::vector<int> near_;
