@@ -106,7 +106,7 @@ planner:
   method: CIRS
   time_limit: 180
   perts_max_perturbations: 0  # successful PERTS perturbations allowed; 0: no cap, the time limit ends the search
-  perts_improve_time_fraction: 1  # after the first plan, search on for this share of its time for fewer buffers
+  perts_improve_effort: 3  # after the first plan, search on for fewer buffers, planning up to 3x the moves it took
   seed: 1
 
 validator:

@@ -80,7 +80,9 @@ TEST(BufferBoundTest, NeverAboveTheFewestBuffersAPlanNeeds) {
     tight += lower == truth;
     // A buffer visit the bound calls optimal lowers the bound by exactly one.
     const uint32_t optimal = bound.optimalBufferMoves(start);
-    if (lower == 0) EXPECT_EQ(optimal, 0u);
+    if (lower == 0) {
+      EXPECT_EQ(optimal, 0u);
+    }
     for (int k = 0; k < n; ++k)
       if (optimal >> k & 1u) {
         Arrangement parked = start;

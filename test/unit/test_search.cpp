@@ -337,7 +337,7 @@ TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
     PertsOptions opt;
     opt.seed = seed;
     opt.drop_buffers = false;  // the search alone
-    opt.improve_time_fraction = 20.0;
+    opt.improve_effort = 20.0;
     Perts perts(scene, inst, o, cirs, opt);
     const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
     if (!r.solved) continue;
@@ -475,6 +475,40 @@ TEST(SearchTest, SolverFactory) {
   EXPECT_STREQ(makeMonotoneSolver("DFS_DP", o)->name(), "DFSDP");
   EXPECT_STREQ(makeMonotoneSolver("mRS", o)->name(), "mRS");
   EXPECT_EQ(makeMonotoneSolver("astar", o), nullptr);
+}
+
+// The search after the first plan is bounded by moves planned, not by seconds: the same seed
+// gives the same plan, with the same number of moves tried, however busy the machine.
+TEST(PertsTest, SearchAfterTheFirstPlanIsReproducible) {
+  Scene scene = test::syntheticScene();
+  test::SyntheticParams params;
+  params.p_other_cell = 0.25;
+  int compared = 0;
+  for (unsigned seed = 1000; seed < 1400 && compared < 5; ++seed) {
+    Instance inst = test::syntheticInstance(scene, 5 + static_cast<int>(seed % 4));
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    PertsResult runs[2];
+    for (PertsResult& r : runs) {
+      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
+      CirsSolver cirs(o);
+      PertsOptions opt;
+      opt.seed = seed;
+      opt.improve_effort = 3.0;
+      Perts perts(scene, inst, o, cirs, opt);
+      r = perts.solve(start, goal, o.home(), Deadline::in(60.0));
+    }
+    if (!runs[0].solved || runs[0].first_plan_buffers == 0) continue;  // monotone: nothing to search on for
+    ++compared;
+    ASSERT_TRUE(runs[1].solved) << "seed " << seed;
+    EXPECT_EQ(runs[0].moves_tried, runs[1].moves_tried) << "seed " << seed;
+    EXPECT_EQ(runs[0].buffers, runs[1].buffers) << "seed " << seed;
+    ASSERT_EQ(runs[0].solution.motions.size(), runs[1].solution.motions.size()) << "seed " << seed;
+    for (std::size_t m = 0; m < runs[0].solution.motions.size(); ++m) {
+      EXPECT_EQ(runs[0].solution.motions[m].object, runs[1].solution.motions[m].object) << "seed " << seed;
+      EXPECT_EQ(runs[0].solution.motions[m].to, runs[1].solution.motions[m].to) << "seed " << seed;
+    }
+  }
+  EXPECT_EQ(compared, 5);
 }
 
 }  // namespace

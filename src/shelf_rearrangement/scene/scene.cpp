@@ -182,8 +182,8 @@ void readPlanning(const YamlReader& root, Scene& s) {
   requirePositive(p, "time_limit", s.planner.time_limit);
   s.planner.perts_max_perturbations = p.integer("perts_max_perturbations");
   if (s.planner.perts_max_perturbations < 0) p.fail("perts_max_perturbations", "must be 0 (no cap) or positive");
-  s.planner.perts_improve_time_fraction = p.number("perts_improve_time_fraction");
-  if (!(s.planner.perts_improve_time_fraction >= 0.0)) p.fail("perts_improve_time_fraction", "must be 0 or positive");
+  s.planner.perts_improve_effort = p.number("perts_improve_effort");
+  if (!(s.planner.perts_improve_effort >= 0.0)) p.fail("perts_improve_effort", "must be 0 or positive");
   s.planner.seed = static_cast<unsigned>(p.integer("seed"));
 
   const YamlReader v = root.child("validator");

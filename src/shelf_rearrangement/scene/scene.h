@@ -61,7 +61,7 @@ struct PlannerSettings {
   std::string method = "CIRS";
   double time_limit = 180.0;
   int perts_max_perturbations = 0;  // 0: no cap
-  double perts_improve_time_fraction = 0.0;  // 0: PERTS returns its first plan
+  double perts_improve_effort = 0.0;  // see PertsOptions::improve_effort (0: the first plan)
   unsigned seed = 1;
 };
 

@@ -11,6 +11,9 @@ namespace {
 // Share of the perturbations that follow the informed choice (of object, and of buffer cell);
 // the rest draw from everything allowed, so that every perturbation stays reachable.
 constexpr double kInformedShare = 0.8;
+// After the first plan, this many draws in a row with nothing new to plan (every perturbation
+// drawn explored or failed before) end the search: the nodes it may still perturb are used up.
+constexpr int kMaxIdleDraws = 20000;
 }  // namespace
 
 Perts::Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
@@ -148,18 +151,17 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   absorb(r);
   int goal_node = r.solved ? r.goal_node : -1;
 
-  // Until a plan is found, the deadline alone bounds the search. Then, for a share of the time
-  // the first plan took, the search goes on among the nodes through which the bound allows a
-  // plan with fewer buffers (a plan's level is its buffer count); none left, it stops.
-  Deadline until = deadline;
-  bool improving = false;
-  while (!until.expired()) {
-    if (goal_node >= 0 && !improving) {
-      improving = true;
+  // Until a plan is found, the deadline alone bounds the search. Then, for a multiple of the
+  // moves planned to find it (moves, not seconds, so that a seed gives one plan however busy the
+  // machine), the search goes on among the nodes through which the bound allows a plan with
+  // fewer buffers (a plan's level is its buffer count); none left, or none with a perturbation
+  // not tried yet, it stops.
+  long move_budget = -1;  // moves the whole search may plan (-1: until the first plan)
+  int idle_draws = 0;     // since the last move planned
+  while (!deadline.expired() && (move_budget < 0 || res.moves_tried < move_budget)) {
+    if (goal_node >= 0 && move_budget < 0) {
       res.first_plan_buffers = tree_.node(goal_node).level;
-      const double extra = options_.improve_time_fraction *
-                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (extra < deadline.remaining()) until = Deadline::in(extra);
+      move_budget = res.moves_tried + static_cast<long>(options_.improve_effort * static_cast<double>(res.moves_tried));
       tree_.allowRevisitsAtLowerLevels(true);
       bound_keys_ = true;  // every node sorted again, by the bound
       by_key_.clear();
@@ -170,7 +172,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
     if (options_.max_perturbations > 0 && res.perturbations >= options_.max_perturbations) break;
     const int max_key = goal_node >= 0 ? tree_.node(goal_node).level - 1 : std::numeric_limits<int>::max();
     const int sel = selectNode(goal, max_key);
-    if (sel < 0) break;
+    if (sel < 0 || (move_budget >= 0 && ++idle_draws > kMaxIdleDraws)) break;
     const Arrangement cur = tree_.node(sel).arrangement;
     // PerturbNode: an object not at its goal to a free buffer cell, both drawn at random but
     // informed by the grasps (see informedPerturbation).
@@ -183,11 +185,12 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
     const uint64_t key = (static_cast<uint64_t>(cur.hash()) * 31u + static_cast<uint64_t>(obj)) * 1021u + static_cast<uint64_t>(cell);
     if (failed_.count(key)) continue;
     Motion m;
+    idle_draws = 0;
     ++res.perturbation_attempts;
     ++res.moves_tried;
     const JointVector q = tree_.node(sel).q;
-    if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, until, m)) {
-      if (!until.expired()) failed_.insert(key);
+    if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, deadline, m)) {
+      if (!deadline.expired()) failed_.insert(key);
       continue;
     }
     m.object = obj;
@@ -195,7 +198,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
     m.to = static_cast<int16_t>(cell);
     const int pnode = tree_.add(sel, pert, std::move(m), level);
     ++res.perturbations;
-    r = local_.solve(tree_, pnode, goal, until);
+    r = local_.solve(tree_, pnode, goal, deadline);
     absorb(r);
     if (r.solved && (goal_node < 0 || tree_.node(r.goal_node).level < tree_.node(goal_node).level))
       goal_node = r.goal_node;

@@ -26,9 +26,10 @@ struct PertsOptions {
   // search found plans with fewer buffers but ran out of time on more instances: measured.)
   int attempts_per_node = 8;
   double level_decay = 0.25;
-  // Once a plan is found, the search may go on for this fraction of the time it took, among the
-  // nodes from which a plan with fewer buffers can come (0: return the first plan).
-  double improve_time_fraction = 0.0;
+  // Once a plan is found, the search may go on, among the nodes from which a plan with fewer
+  // buffers can come, until it has planned (1 + improve_effort) times the moves it planned to
+  // find the first (0: return the first plan).
+  double improve_effort = 0.0;
   // Then the buffer visits the best plan can do without are dropped (see dropBuffers).
   bool drop_buffers = true;
 };

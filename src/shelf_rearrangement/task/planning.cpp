@@ -69,7 +69,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     PertsOptions options;
     options.seed = request.seed;
     options.max_perturbations = scene_.planner.perts_max_perturbations;
-    options.improve_time_fraction = scene_.planner.perts_improve_time_fraction;
+    options.improve_effort = scene_.planner.perts_improve_effort;
     Perts perts(scene_, instance, oracle, *solver, options);
     const PertsResult p = perts.solve(start, goal, oracle.home(), deadline);
     found = p.solved;
