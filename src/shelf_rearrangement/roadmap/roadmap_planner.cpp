@@ -128,27 +128,39 @@ RoadmapPlanner::JoinSet& RoadmapPlanner::joinSet(const JointVector& q) {
 bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
   JoinVerdict& v = js.verdicts[holding][i];
   const JointVector qu = roadmap_.nodeConfig(js.near[i].first);
-  if (v.state == 0) {
-    // One pass along the straight motion: shelf and arm, and every cell and off-grid object it
-    // touches at the check step -- what the exact check against any objects would find. (q
-    // itself is checked by every query that joins it.)
+  if (v.state == 2) return false;
+  const CellMask ask = on_cells_ & ~v.known;
+  if (v.state == 0 || ask.any()) {
+    // One pass along the straight motion: on the first, shelf and arm and every off-grid
+    // object; on each, the cells asked about for the first time -- what the exact check
+    // against these objects would find. (q itself is checked by every query that joins it.)
     const Scene& s = world_.scene();
-    v.state = 1;
+    const bool first = v.state == 0;
+    CellMask open = ask;  // asked cells not found touched yet
     const int n = interpolationSegments(js.q, qu, s.motion.check_step);
     for (int k = 1; k <= n; ++k) {
       world_.setConfiguration(js.q + (qu - js.q) * (static_cast<double>(k) / n), holding ? &held_ : nullptr);
       ++counters_.collision_checks;
-      if (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin))) {
+      if (first && (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin)))) {
         v.state = 2;
-        break;
+        return false;
       }
-      v.cells |= world_.armCells(s.safety_margin) | world_.heldCells(s.safety_margin);
-      for (std::size_t j = 0; j < off_grid_xy_.size(); ++j)
-        if (!(v.off_grid >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, s.safety_margin))
-          v.off_grid |= 1u << j;
+      if (first)
+        for (std::size_t j = 0; j < off_grid_xy_.size(); ++j)
+          if (!(v.off_grid >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, s.safety_margin))
+            v.off_grid |= 1u << j;
+      for (std::size_t c = open._Find_first(); c < open.size(); c = open._Find_next(c)) {
+        const Eigen::Vector2d centre = s.grid.center(static_cast<int>(c));
+        if (!world_.clearOfObjects(&centre, 1, s.safety_margin)) {
+          v.touched.set(c);
+          open.reset(c);
+        }
+      }
     }
+    v.state = 1;
+    v.known |= ask;
   }
-  if (v.state == 2 || intersects(v.cells, on_cells_) || (v.off_grid & present_off_grid_)) return false;
+  if (intersects(v.touched, on_cells_) || (v.off_grid & present_off_grid_)) return false;
   const SceneObjects rest{unvouched_.data(), static_cast<int>(unvouched_.size()), CellMask()};
   return rest.count == 0 || segmentValid(js.q, qu, rest, holding, Statics::None, true);
 }

@@ -109,14 +109,15 @@ class RoadmapPlanner {
   // that is a roadmap node joins through itself alone unless `widen`, which adds straight
   // motions to nearby nodes. Returns whether q is a node.
   bool connect(const JointVector& q, bool holding, bool widen, std::vector<std::pair<int, double>>& out);
-  // A configuration's nearest nodes and, per mode and node (computed on first use), what the
-  // straight motion to the node touches at the check step. The ends of queries recur -- the
-  // pre-grasps of the objects at their starts, above all -- so each motion is swept once per
-  // plan and later queries read the verdict against their own objects.
+  // A configuration's nearest nodes and, per mode and node, what the straight motion to the node
+  // touches at the check step, found on first need. The ends of queries recur -- the pre-grasps
+  // of the objects at their starts, above all -- so later queries read the verdicts against
+  // their own objects; a sweep along the motion is made only for cells no query asked about yet.
   struct JoinVerdict {
     uint8_t state = 0;      // 0 not swept yet, 1 clear of shelf and arm, 2 not
-    CellMask cells;         // cells whose standing object it touches
-    uint32_t off_grid = 0;  // off-grid objects it touches
+    CellMask known;         // cells asked about
+    CellMask touched;       // of those, the cells whose standing object it touches
+    uint32_t off_grid = 0;  // off-grid objects it touches (all found by the first sweep)
   };
   struct JoinSet {
     JointVector q;
