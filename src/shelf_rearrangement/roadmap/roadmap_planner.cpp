@@ -110,7 +110,7 @@ RoadmapPlanner::JoinSet& RoadmapPlanner::joinSet(const JointVector& q) {
   uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes of the joint values
   const auto* bytes = reinterpret_cast<const unsigned char*>(q.data());
   for (std::size_t i = 0; i < sizeof(double) * static_cast<std::size_t>(q.size()); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-  auto [it, added] = join_index_.try_emplace(h, -1);
+  const auto it = join_index_.try_emplace(h, -1).first;
   for (int i = it->second; i >= 0; i = joins_[static_cast<std::size_t>(i)].next)
     if (joins_[static_cast<std::size_t>(i)].q == q) return joins_[static_cast<std::size_t>(i)];
   JoinSet js;
