@@ -79,13 +79,17 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
     for (int i = 0; i <= n && touched != all; ++i) {
       world_.setConfiguration(qa + (qb - qa) * (static_cast<double>(i) / n), mode == MotionMode::Transfer ? &held_ : nullptr);
       ++counters_.collision_checks;
-      for (int j = 0; j < objects; ++j)
-        if (!(touched >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, world_.scene().safety_margin))
-          touched |= 1u << j;
+      addTouchedOffGrid(touched);
     }
     for (int j = 0; j < objects; ++j) off_grid_verdict_[row + static_cast<std::size_t>(j)] = touched >> j & 1u ? 2 : 1;
   }
   return off_grid_verdict_[row + static_cast<std::size_t>(k)] == 1;
+}
+
+void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
+  for (std::size_t j = 0; j < off_grid_xy_.size(); ++j)
+    if (!(touched >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, world_.scene().safety_margin))
+      touched |= 1u << j;
 }
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
@@ -145,10 +149,7 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
         v.state = 2;
         return false;
       }
-      if (first)
-        for (std::size_t j = 0; j < off_grid_xy_.size(); ++j)
-          if (!(v.off_grid >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, s.safety_margin))
-            v.off_grid |= 1u << j;
+      if (first) addTouchedOffGrid(v.off_grid);
       for (std::size_t c = open._Find_first(); c < open.size(); c = open._Find_next(c)) {
         const Eigen::Vector2d centre = s.grid.center(static_cast<int>(c));
         if (!world_.clearOfObjects(&centre, 1, s.safety_margin)) {
@@ -161,8 +162,7 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
     v.known |= ask;
   }
   if (intersects(v.touched, on_cells_) || (v.off_grid & present_off_grid_)) return false;
-  const SceneObjects rest{unvouched_.data(), static_cast<int>(unvouched_.size()), CellMask()};
-  return rest.count == 0 || segmentValid(js.q, qu, rest, holding, Statics::None, true);
+  return unvouched_.empty() || segmentValid(js.q, qu, unvouchedObjects(), holding, Statics::None, true);
 }
 
 bool RoadmapPlanner::connect(const JointVector& q, bool holding, bool widen, std::vector<std::pair<int, double>>& out) {
@@ -234,9 +234,8 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
     const CellMask& label = holding ? roadmap_.transfer[e] : roadmap_.transit[e];
     ok = ok && !intersects(label, objects.occupied);
     for (uint32_t bits = objects.off_grid; bits && ok; bits &= bits - 1) ok = offGridClear(e, mode, __builtin_ctz(bits));
-    const SceneObjects rest{unvouched_.data(), static_cast<int>(unvouched_.size()), CellMask()};
-    ok = ok && (rest.count == 0 ||
-                segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), rest, holding, Statics::None));
+    ok = ok && (unvouched_.empty() ||
+                segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), unvouchedObjects(), holding, Statics::None));
   } else {
     ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
   }

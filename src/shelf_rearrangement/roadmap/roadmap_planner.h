@@ -143,6 +143,12 @@ class RoadmapPlanner {
   bool edgeExactlyValid(int edge, const SceneObjects& objects, MotionMode mode);
   // Sorts the query's objects into on_cells_, present_off_grid_ and unvouched_.
   void sortObjects(const SceneObjects& objects);
+  SceneObjects unvouchedObjects() const {
+    return {unvouched_.data(), static_cast<int>(unvouched_.size()), CellMask(), 0};
+  }
+  // Adds to `touched` (bit k: off-grid object k) the off-grid objects the robot, as last posed
+  // (with the held object, if any), touches.
+  void addTouchedOffGrid(uint32_t& touched) const;
   // The edge is known to fail against the shelf or the arm (with the object in hand in transfer).
   bool staticallyInvalid(int edge, MotionMode mode) const {
     return statics_->robot[edge] == 2 || (mode == MotionMode::Transfer && statics_->held[edge] == 2);

@@ -20,12 +20,12 @@ Perts::Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, M
              PertsOptions options)
     : scene_(scene), instance_(instance), oracle_(oracle), local_(local), options_(options), rng_(options.seed) {}
 
-std::vector<int> Perts::bufferCells(const Arrangement& a, const Arrangement& goal, int object) const {
+void Perts::bufferCells(const Arrangement& a, const Arrangement& goal, int object, std::vector<int>& cells) const {
   CellMask blocked = occupiedCells(scene_, instance_, a, object);
   for (int k = 0; k < goal.count; ++k)
     if (goal.where[k] >= 0) blocked.set(static_cast<std::size_t>(goal.where[k]));
   const double min_dist = 2.0 * scene_.object_radius - 1e-9;  // touching is fine, overlap is not
-  std::vector<int> cells;
+  cells.clear();
   for (int c = 0; c < scene_.grid.size(); ++c) {
     if (blocked.test(static_cast<std::size_t>(c))) continue;
     const Eigen::Vector2d p = scene_.grid.center(c);
@@ -34,7 +34,6 @@ std::vector<int> Perts::bufferCells(const Arrangement& a, const Arrangement& goa
       if (k != object && (positionOf(scene_, instance_, a, k) - p).norm() < min_dist) clear = false;
     if (clear) cells.push_back(c);
   }
-  return cells;
 }
 
 const std::vector<CellMask>& Perts::graspMasks(int object, int16_t where) {
@@ -47,16 +46,20 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
   // Cells that grasps of the objects still to be moved pass through, counted per cell: where
   // they stand now and at their goals. An object standing on such cells is in the way; a
   // buffer on them would be in the way.
-  std::vector<int> interference(scene_.grid.size(), 0);
-  std::vector<CellMask> used(cur.count);  // per object: cells some grasp of it needs
+  std::vector<int>& interference = draw_.interference;
+  std::vector<CellMask>& used = draw_.used;  // per object: cells some grasp of it needs
+  interference.assign(static_cast<std::size_t>(scene_.grid.size()), 0);
+  used.assign(static_cast<std::size_t>(cur.count), CellMask());
   for (int k = 0; k < cur.count; ++k) {
     if (cur.where[k] == goal.where[k]) continue;
     for (int16_t where : {cur.where[k], goal.where[k]})
       for (const CellMask& m : graspMasks(k, where)) used[k] |= m;
     for (int c = 0; c < scene_.grid.size(); ++c) interference[c] += used[k].test(c);
   }
-  std::vector<int> movable;
-  std::vector<double> weight;
+  std::vector<int>& movable = draw_.movable;
+  std::vector<double>& weight = draw_.weight;
+  movable.clear();
+  weight.clear();
   for (int k = 0; k < cur.count; ++k) {
     if (cur.where[k] == goal.where[k]) continue;
     const CellMask here = cur.where[k] >= 0 ? CellMask().set(cur.where[k])
@@ -74,13 +77,15 @@ bool Perts::informedPerturbation(const Arrangement& cur, const Arrangement& goal
     for (std::size_t i = 0; i < movable.size(); ++i)
       if (!(optimal >> movable[i] & 1u)) weight[i] = 0.0;
   object = movable[std::discrete_distribution<std::size_t>(weight.begin(), weight.end())(rng_)];
-  const std::vector<int> cells = bufferCells(cur, goal, object);
+  std::vector<int>& cells = draw_.cells;
+  bufferCells(cur, goal, object, cells);
   if (cells.empty()) return false;
   // Mostly a cell no other remaining object's grasps need; sometimes any free cell, so that
   // every buffer stays reachable by the search.
   int least = 1 << 30;
   for (int c : cells) least = std::min(least, interference[c] - used[object].test(c));
-  std::vector<int> best;
+  std::vector<int>& best = draw_.best;
+  best.clear();
   for (int c : cells)
     if (interference[c] - used[object].test(c) == least) best.push_back(c);
   const std::vector<int>& pool = std::uniform_real_distribution<double>(0, 1)(rng_) < kInformedShare ? best : cells;

@@ -67,8 +67,8 @@ class Perts {
   const SearchTree& tree() const { return tree_; }
 
   // Cells an object (other than `object`) could be parked on in arrangement a: no object's
-  // footprint on it or within 2r of its centre, and not the goal cell of any object.
-  std::vector<int> bufferCells(const Arrangement& a, const Arrangement& goal, int object) const;
+  // footprint on it or within 2r of its centre, and not the goal cell of any object (into cells).
+  void bufferCells(const Arrangement& a, const Arrangement& goal, int object, std::vector<int>& cells) const;
 
   // The search stops at the first plan, whose buffer visits reflect the order in which it
   // happened to explore. For each visit of an object to a buffer, two edits are tried: leave the
@@ -95,6 +95,11 @@ class Perts {
   bool informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell);
   const std::vector<CellMask>& graspMasks(int object, int16_t where);
   std::map<std::pair<int, int16_t>, std::vector<CellMask>> grasp_masks_;
+  struct DrawScratch {  // informedPerturbation's buffers, kept between draws
+    std::vector<int> interference, movable, cells, best;
+    std::vector<double> weight;
+    std::vector<CellMask> used;
+  } draw_;
   const Scene& scene_;
   const Instance& instance_;
   MoveOracle& oracle_;
