@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Prints each failed test case, then 'N passed, N failed' over every gtest and rostest case.
+"""Prints each failed test case with the start of its failure message, then 'N passed, N failed' over every gtest and rostest case.
 
 Exits with catkin_test_results' verdict (non-zero when anything failed, errored or is missing).
 """
@@ -7,6 +7,18 @@ import glob
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+
+
+def print_message(case, max_lines=12):
+    """The failure text gtest wrote, so a log that keeps only its tail still says what broke."""
+    for kind in ("failure", "error"):
+        for node in case.findall(kind):
+            text = (node.get("message") or node.text or "").strip()
+            lines = text.splitlines()
+            for line in lines[:max_lines]:
+                print("    " + line)
+            if len(lines) > max_lines:
+                print(f"    ... ({len(lines) - max_lines} more lines)")
 
 
 def main(results_dir):
@@ -26,6 +38,7 @@ def main(results_dir):
             if bad:
                 failed += 1
                 print("FAILED:", case.get("classname", ""), case.get("name", ""), "(" + path + ")")
+                print_message(case)
             else:
                 passed += 1
     verdict = subprocess.call(["catkin_test_results", results_dir], stdout=subprocess.DEVNULL)

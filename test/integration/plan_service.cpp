@@ -27,7 +27,7 @@ struct Listener {
   trajectory_msgs::JointTrajectory traj;
   int traj_count = 0;
   sensor_msgs::JointState joints;
-  ros::WallTime joints_at;
+  int joints_count = 0;
   bool record_objects = false;
   std::map<int, std::vector<geometry_msgs::Point>> object_track;  // object id -> distinct positions
   void onScene(const visualization_msgs::MarkerArray& a) {
@@ -49,9 +49,25 @@ struct Listener {
   void onJoints(const sensor_msgs::JointState& j) {
     std::lock_guard<std::mutex> l(m);
     joints = j;
-    joints_at = ros::WallTime::now();
+    ++joints_count;
   }
 };
+
+// Waits until done() holds (checked under the listener's lock) or `seconds` pass; says which.
+// Deadlines are generous: they only bound how long a broken node can hang the test, and a
+// shared, loaded machine may be slow to build the roadmap or to deliver messages.
+template <class Done>
+bool waitFor(Listener& listener, double seconds, Done done) {
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (true) {
+    {
+      std::lock_guard<std::mutex> l(listener.m);
+      if (done()) return true;
+    }
+    if (ros::WallTime::now() > until) return false;
+    ros::WallDuration(0.05).sleep();
+  }
+}
 
 class PlanService : public ::testing::Test {
  protected:
@@ -68,10 +84,11 @@ class PlanService : public ::testing::Test {
     ASSERT_TRUE(ros::service::waitForService("/planner_node/plan", ros::Duration(30)));
     ASSERT_TRUE(ros::service::waitForService("/planner_node/execute", ros::Duration(5)));
   }
-  // Calls ~plan, retrying while the node is still loading its roadmap.
+  // Calls ~plan, retrying while the node is still loading its roadmap (about 20 s to build on
+  // an idle machine, several times that on a busy one).
   static shelf_rearrangement::Plan plan(shelf_rearrangement::Plan::Request req) {
     shelf_rearrangement::Plan srv;
-    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(60);
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(300);
     while (true) {
       srv.request = req;
       EXPECT_TRUE(ros::service::call("/planner_node/plan", srv));
@@ -123,13 +140,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   EXPECT_GE(t.points.front().time_from_start.toSec(), 0.0);
 
   // The same trajectory is latched on ~trajectory.
-  for (int i = 0; i < 100; ++i) {
-    {
-      std::lock_guard<std::mutex> l(listener.m);
-      if (listener.traj_count > 0 && listener.traj.points.size() == t.points.size()) break;
-    }
-    ros::WallDuration(0.05).sleep();
-  }
+  waitFor(listener, 30, [&] { return listener.traj_count > 0 && listener.traj.points.size() == t.points.size(); });
   {
     std::lock_guard<std::mutex> l(listener.m);
     EXPECT_EQ(listener.traj.points.size(), t.points.size());
@@ -148,21 +159,52 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   std_srvs::Trigger exec;
   ASSERT_TRUE(ros::service::call("/planner_node/execute", exec));
   ASSERT_TRUE(exec.response.success) << exec.response.message;
-  const double wall = t.points.back().time_from_start.toSec() / playback_rate + 1.5;
-  ros::WallDuration(wall).sleep();
+  // Playback ends at the last point and stays there. It runs on the wall clock, so it is over
+  // duration / playback_rate seconds after ~execute; joint_states then show the last point (the
+  // deadline allows a loaded machine a minute to deliver them). The plan may end where it began,
+  // so the wait starts only then.
+  const auto at_end = [&] {
+    if (listener.joints.name != t.joint_names || listener.joints.position.size() != t.joint_names.size()) return false;
+    for (std::size_t j = 0; j < t.joint_names.size(); ++j)
+      if (std::abs(listener.joints.position[j] - t.points.back().positions[j]) > 1e-6) return false;
+    return true;
+  };
+  ros::WallDuration(t.points.back().time_from_start.toSec() / playback_rate).sleep();
+  ASSERT_TRUE(waitFor(listener, 60, at_end)) << "joint_states never reached the trajectory's last point";
+  // ... and keep coming while the node is idle (robot_state_publisher needs them for RViz).
+  int seen = 0;
+  {
+    std::lock_guard<std::mutex> l(listener.m);
+    seen = listener.joints_count;
+  }
+  EXPECT_TRUE(waitFor(listener, 10, [&] { return listener.joints_count > seen + 3; })) << "joint_states stopped";
+  {
+    std::lock_guard<std::mutex> l(listener.m);
+    EXPECT_TRUE(at_end()) << "the robot left the last point after playback";
+  }
   // robot_state_publisher's tool frame (from the URDF) agrees with the library's kinematics at
   // the last point, so the carried markers drawn from the library line up with the robot in RViz.
+  // Its newest transform may still be one from just before the end: read until it settles.
   {
     shelf::Kinematics kin(robot, scene->ik);
     shelf::JointVector q(robot->dof());
     for (int j = 0; j < robot->dof(); ++j) q[j] = t.points.back().positions[j];
-    const Eigen::Isometry3d ee = kin.toolPose(q);
-    geometry_msgs::TransformStamped tf;
-    ASSERT_NO_THROW(tf = tf_buffer.lookupTransform(scene->robot.base_link, scene->robot.tool_link, ros::Time(0),
-                                                   ros::Duration(2.0)));
-    EXPECT_NEAR(tf.transform.translation.x, ee.translation().x(), 1e-3);
-    EXPECT_NEAR(tf.transform.translation.y, ee.translation().y(), 1e-3);
-    EXPECT_NEAR(tf.transform.translation.z, ee.translation().z(), 1e-3);
+    const Eigen::Vector3d ee = kin.toolPose(q).translation();
+    Eigen::Vector3d from_tf = Eigen::Vector3d::Constant(std::nan(""));
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10);
+    const auto settled = [&] { return (from_tf - ee).cwiseAbs().maxCoeff() <= 1e-3; };  // false while NaN
+    while (!settled() && ros::WallTime::now() < until) {
+      try {
+        const auto tf = tf_buffer.lookupTransform(scene->robot.base_link, scene->robot.tool_link, ros::Time(0),
+                                                  ros::Duration(1.0));
+        from_tf = {tf.transform.translation.x, tf.transform.translation.y, tf.transform.translation.z};
+      } catch (const tf2::TransformException&) {
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+    EXPECT_NEAR(from_tf.x(), ee.x(), 1e-3);
+    EXPECT_NEAR(from_tf.y(), ee.y(), 1e-3);
+    EXPECT_NEAR(from_tf.z(), ee.z(), 1e-3);
   }
   std::lock_guard<std::mutex> l(listener.m);
   // Every moved object's marker travels with the gripper rather than jumping from start to
@@ -177,10 +219,6 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     ASSERT_FALSE(track.empty());
     EXPECT_NEAR(track.back().z, scene->objectCenterZ(), 1e-6) << "object " << id << " ends standing";
   }
-  EXPECT_LT((ros::WallTime::now() - listener.joints_at).toSec(), 0.5);
-  ASSERT_EQ(listener.joints.name, t.joint_names);
-  for (std::size_t j = 0; j < t.joint_names.size(); ++j)
-    EXPECT_NEAR(listener.joints.position[j], t.points.back().positions[j], 1e-6) << t.joint_names[j];
 }
 
 TEST_F(PlanService, BadRequestsFailAndNodeStaysUp) {
