@@ -355,6 +355,40 @@ TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
   EXPECT_GT(improved, 0);
 }
 
+// After the first plan, a search with an unbounded move budget ends on its own once every
+// perturbation it may draw has been tried. While the best plan has max(1, bound) + 1 buffers or
+// more, the root stays selectable, so only the stop after many idle draws can end the search
+// before the deadline.
+TEST(PertsTest, SearchAfterTheFirstPlanEndsWhenNothingIsLeftToTry) {
+  const Scene scene = test::syntheticScene(2, 4);  // 8 cells: few perturbations to try
+  test::SyntheticParams params;
+  params.p_goal_cell = 0.3;
+  params.p_other_cell = 0.25;  // buffers in the way, which the bound ignores: loose bounds
+  params.p_start_blocker = 0.2;
+  int checked = 0;
+  for (unsigned seed = 1; seed <= 400 && checked < 3; ++seed) {
+    Instance inst = test::syntheticInstance(scene, 4 + static_cast<int>(seed % 2));
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
+    CirsSolver cirs(o);
+    PertsOptions opt;
+    opt.seed = seed;
+    opt.improve_effort = 1e9;  // never the budget
+    opt.drop_buffers = false;
+    Perts perts(scene, inst, o, cirs, opt);
+    // PERTS finds no plan for some of these instances, and before a first plan only the deadline
+    // ends its search: a short first run leaves them out.
+    if (!perts.solve(start, goal, o.home(), Deadline::in(1.0)).solved) continue;
+    const Deadline deadline = Deadline::in(20.0);
+    const PertsResult r = perts.solve(start, goal, o.home(), deadline);
+    if (!r.solved || r.buffers - 1 < std::max(1, r.buffer_lower_bound)) continue;  // the root left the search
+    ++checked;
+    EXPECT_FALSE(deadline.expired()) << "seed " << seed << ": the search ran to the deadline";
+    EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
 TEST(PertsTest, ProvablyUnsolvableEndsAtOnce) {
   Scene scene = test::syntheticScene();
   Instance inst = test::syntheticInstance(scene, 4);
