@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Prints each failed test case with the start of its failure message, then 'N passed, N failed' over every gtest and rostest case.
+"""Prints each failed test case with the start of its failure message, then
+'N passed, N failed' over every gtest and rostest case.
 
 Exits with catkin_test_results' verdict (non-zero when anything failed, errored or is missing).
 """
