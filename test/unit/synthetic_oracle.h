@@ -41,6 +41,11 @@ class SyntheticOracle : public MoveOracle {
   void setGrasps(int object, int16_t where, std::vector<SyntheticGrasp> grasps) {
     grasps_[{object, where}] = std::move(grasps);
   }
+  // A blockage no grasp reports (as a path blocked in the shelf would be): moving `object` to
+  // `target` fails while `blocker` stands at `blocker_where`.
+  void addHiddenBlock(int object, int16_t target, int blocker, int16_t blocker_where) {
+    hidden_.push_back({object, target, blocker, blocker_where});
+  }
   int size() const { return static_cast<int>(goals_.size()); }
 
   std::vector<CellMask> graspCells(int object, int16_t where) override {
@@ -59,8 +64,10 @@ class SyntheticOracle : public MoveOracle {
   bool feasible(const Arrangement& before, int object, int16_t target) {
     CellMask occupied;
     uint32_t at_start = 0;
+    for (const HiddenBlock& h : hidden_)
+      if (h.object == object && h.target == target && before.where[h.blocker] == h.blocker_where) return false;
     for (int k = 0; k < before.count; ++k) {
-      if (k == object) continue;
+      if (k == object || before.where[k] == Arrangement::kAbsent) continue;
       if (before.where[k] == Arrangement::kAtStart) at_start |= 1u << k;
       else occupied.set(static_cast<std::size_t>(before.where[k]));
     }
@@ -146,6 +153,13 @@ class SyntheticOracle : public MoveOracle {
   bool random_;
   SyntheticParams params_;
   std::map<std::pair<int, int16_t>, std::vector<SyntheticGrasp>> grasps_;
+  struct HiddenBlock {
+    int object;
+    int16_t target;
+    int blocker;
+    int16_t blocker_where;
+  };
+  std::vector<HiddenBlock> hidden_;
   MotionStats stats_;
 };
 

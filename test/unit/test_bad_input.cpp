@@ -66,6 +66,12 @@ TEST(BadInput, MistypedSceneValue) {
   expectInputError([&] { loadScene(p); }, {p, "grid.step", "sixty"});
 }
 
+TEST(BadInput, NegativeModelBudget) {
+  const std::string p = test::sceneVariant("negative_budget.yaml", "  perts_model_move_budget: 3000",
+                                           "  perts_model_move_budget: -1");
+  expectInputError([&] { loadScene(p); }, {p, "planner.perts_model_move_budget", "0 or positive"});
+}
+
 TEST(BadInput, MistypedInstanceValue) {
   const std::string p = test::writeTemp("inst_mistyped.yaml",
                                         instanceText("  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n"));

@@ -178,6 +178,28 @@ TEST_F(Planner, PertsSolvesASwapWithExactlyOneBuffer) {
   EXPECT_NE(r.buffer_cells[0], inst.objects[1].goal_cell);
 }
 
+// Arrangement::kAbsent takes an object out of the scene for the motion layer (how the grasp
+// model finds which objects make a move fail): in the swap, object 0 cannot be placed on its
+// goal while object 1 stands there, and can once object 1 is absent; the motion found is valid
+// with object 1 nowhere.
+TEST_F(Planner, AnAbsentObjectIsOutOfTheWay) {
+  const Instance inst = swapInstance(s);
+  CollisionWorld world(s, test::robot());
+  ManipulationPlanner oracle(test::smallRoadmap(), world, inst, 1);
+  Arrangement a = Arrangement::start(inst);
+  const int16_t goal0 = static_cast<int16_t>(inst.objects[0].goal_cell);
+  Motion m;
+  EXPECT_FALSE(oracle.move(a, 0, goal0, oracle.home(), Deadline::in(30), m));
+  a.where[1] = Arrangement::kAbsent;
+  ASSERT_TRUE(oracle.move(a, 0, goal0, oracle.home(), Deadline::in(30), m));
+  Instance alone = inst;
+  alone.objects.resize(1);
+  Solution one;
+  one.motions.push_back(m);
+  const ValidationReport v = validateSolution(s, test::robot(), alone, one);
+  EXPECT_TRUE(v.valid) << v.message;
+}
+
 // An object that no grasp reaches where it stands, or a goal no grasp reaches: proved
 // unsolvable before any search, and the message names the object.
 TEST_F(Planner, UngraspableObjectIsReportedAtOnce) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "test_support.h"
 
@@ -28,6 +29,23 @@ TEST(Scene, OffGridObjectOccupiesEveryOverlappingCell) {
   EXPECT_TRUE(m.test(22));
   EXPECT_EQ(m.count(), 4u);
   EXPECT_EQ(s.grid.overlapping(s.grid.center(30), s.object_radius).count(), 1u);
+}
+
+TEST(Scene, AbsentObjectsOccupyNothing) {
+  const Scene& s = test::scene();
+  const Instance inst = generateInstance(s, 4, 1);
+  Arrangement a = Arrangement::start(inst);
+  a.where[1] = 30;
+  std::array<Eigen::Vector2d, kMaxObjects> xy;
+  EXPECT_EQ(positionsExcept(s, inst, a, -1, xy), 4);
+  EXPECT_TRUE(occupiedCells(s, inst, a).test(30));
+  a.where[1] = Arrangement::kAbsent;
+  a.where[2] = Arrangement::kAbsent;
+  EXPECT_EQ(positionsExcept(s, inst, a, -1, xy), 2);
+  EXPECT_EQ(positionsExcept(s, inst, a, 0, xy), 1);
+  EXPECT_EQ(xy[0], inst.objects[3].start);
+  EXPECT_EQ(occupiedCells(s, inst, a), s.grid.overlapping(inst.objects[0].start, s.object_radius) |
+                                           s.grid.overlapping(inst.objects[3].start, s.object_radius));
 }
 
 TEST(Instance, GeneratedInstancesAreValidAndReproducible) {

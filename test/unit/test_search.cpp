@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/invalidity_detector.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/perts.h"
@@ -543,6 +544,158 @@ TEST(PertsTest, SearchAfterTheFirstPlanIsReproducible) {
     }
   }
   EXPECT_EQ(compared, 5);
+}
+
+}  // namespace
+}  // namespace shelf
+
+namespace shelf {
+namespace {
+
+// Whether the model's actions are a plan in the synthetic oracle's ground truth.
+::testing::AssertionResult feasiblePlan(SyntheticOracle& oracle, Arrangement a, const Arrangement& goal,
+                                        const std::vector<GraspModelSearch::Action>& plan) {
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (!oracle.feasible(a, plan[i].object, plan[i].to)) return ::testing::AssertionFailure() << "action " << i << " infeasible";
+    a.where[plan[i].object] = plan[i].to;
+  }
+  if (a != goal) return ::testing::AssertionFailure() << "the actions do not end at the goal";
+  return ::testing::AssertionSuccess();
+}
+
+int bufferVisits(const std::vector<GraspModelSearch::Action>& plan, const Arrangement& goal) {
+  int visits = 0;
+  for (const GraspModelSearch::Action& a : plan) visits += a.to != goal.where[a.object];
+  return visits;
+}
+
+TEST(GraspModelTest, OneBufferInstanceNeedsExactlyOne) {
+  OneBuffer hb;
+  const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+  BufferBound bound;
+  bound.build(hb.oracle, start, goal, Deadline::never());
+  GraspModelSearch model(hb.scene, hb.inst, hb.oracle, start, goal, bound);
+  std::vector<GraspModelSearch::Action> plan;
+  EXPECT_EQ(model.find(0, 100000, Deadline::never(), plan), GraspModelSearch::Outcome::NoPlan);
+  ASSERT_EQ(model.find(1, 100000, Deadline::never(), plan), GraspModelSearch::Outcome::Found);
+  ASSERT_EQ(plan.size(), 4u);
+  EXPECT_EQ(bufferVisits(plan, goal), 1);
+  EXPECT_TRUE(feasiblePlan(hb.oracle, start, goal, plan));
+  EXPECT_EQ(model.find(1, 1, Deadline::never(), plan), GraspModelSearch::Outcome::OutOfBudget);
+}
+
+// With the synthetic oracle the grasps are the whole truth, so the model is exact: each plan it
+// finds is feasible, and as it searches PERTS's moves completely, PERTS finds none with fewer
+// buffers.
+TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
+  Scene scene = test::syntheticScene();
+  test::SyntheticParams params;
+  params.p_other_cell = 0.25;  // buffers in the way: the bound is often loose
+  int tried = 0, fewer = 0, model_total = 0, perts_total = 0, bound_total = 0;
+  for (unsigned seed = 1000; seed < 1400 && tried < 25; ++seed) {
+    Instance inst = test::syntheticInstance(scene, 5 + static_cast<int>(seed % 4));
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
+    BufferBound bound;
+    bound.build(o, start, goal, Deadline::never());
+    if (bound.remaining(start) == BufferBound::kUnreachable) continue;
+    GraspModelSearch model(scene, inst, o, start, goal, bound);
+    std::vector<GraspModelSearch::Action> plan;
+    int buffers = bound.remaining(start);
+    GraspModelSearch::Outcome outcome = GraspModelSearch::Outcome::NoPlan;
+    for (; buffers <= inst.size(); ++buffers) {
+      outcome = model.find(buffers, 2000000, Deadline::never(), plan);
+      if (outcome != GraspModelSearch::Outcome::NoPlan) break;
+    }
+    ASSERT_NE(outcome, GraspModelSearch::Outcome::OutOfBudget) << "seed " << seed;
+    if (outcome != GraspModelSearch::Outcome::Found || buffers == 0) continue;  // unsolvable or monotone
+    ++tried;
+    EXPECT_TRUE(feasiblePlan(o, start, goal, plan)) << "seed " << seed;
+    EXPECT_EQ(bufferVisits(plan, goal), buffers) << "seed " << seed;
+    CirsSolver cirs(o);
+    PertsOptions opt;
+    opt.seed = seed;
+    opt.improve_effort = 20.0;
+    Perts perts(scene, inst, o, cirs, opt);
+    const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
+    if (!r.solved) continue;
+    EXPECT_LE(buffers, r.buffers) << "seed " << seed;
+    fewer += buffers < r.buffers;
+    model_total += buffers;
+    perts_total += r.buffers;
+    bound_total += bound.remaining(start);
+  }
+  std::printf("[ synthetic ] grasp model on %d non-monotone instances: buffers %d (PERTS alone %d, lower bound %d), "
+              "fewer than PERTS on %d\n",
+              tried, model_total, perts_total, bound_total, fewer);
+  EXPECT_GE(tried, 15);
+}
+
+// A blockage no grasp shows, met by the model's first plan for the one-buffer instance: its
+// first move fails while another object stands at its start. (A conflict holds for the place
+// the mover is picked from: a blockage of a move from a buffer would be learnt once per buffer.)
+struct HiddenBlockOnFirstPlan : OneBuffer {
+  int mover = -1, blocker = -1;
+  HiddenBlockOnFirstPlan() {
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    BufferBound bound;
+    bound.build(oracle, start, goal, Deadline::never());
+    GraspModelSearch model(scene, inst, oracle, start, goal, bound);
+    std::vector<GraspModelSearch::Action> plan;
+    if (model.find(1, 100000, Deadline::never(), plan) != GraspModelSearch::Outcome::Found) return;
+    mover = plan.front().object;
+    blocker = mover == 0 ? 1 : 0;
+    oracle.addHiddenBlock(mover, plan.front().to, blocker, Arrangement::kAtStart);
+  }
+};
+
+TEST(GraspModelTest, LearnsAFailureTheGraspsDoNotShow) {
+  HiddenBlockOnFirstPlan hb;
+  ASSERT_GE(hb.mover, 0);
+  const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+  BufferBound bound;
+  bound.build(hb.oracle, start, goal, Deadline::never());
+  GraspModelSearch model(hb.scene, hb.inst, hb.oracle, start, goal, bound);
+  std::vector<GraspModelSearch::Action> plan;
+  long moves = 0;
+  bool feasible = false;
+  for (int buffers = 1, round = 0; buffers <= hb.inst.size() && round < 20 && !feasible; ++round) {
+    const GraspModelSearch::Outcome outcome = model.find(buffers, 100000, Deadline::never(), plan);
+    ASSERT_NE(outcome, GraspModelSearch::Outcome::OutOfBudget);
+    if (outcome == GraspModelSearch::Outcome::NoPlan) {
+      ++buffers;
+      continue;
+    }
+    Arrangement a = start;
+    std::size_t i = 0;
+    for (; i < plan.size() && hb.oracle.feasible(a, plan[i].object, plan[i].to); ++i) a.where[plan[i].object] = plan[i].to;
+    feasible = i == plan.size();
+    if (feasible) break;
+    const long before = moves;
+    model.learnFailure(a, plan[i].object, plan[i].to, hb.oracle.home(), Deadline::never(), moves);
+    EXPECT_EQ(moves - before, hb.inst.size() - 1);  // one move() per other object
+  }
+  EXPECT_TRUE(feasible);
+  ASSERT_EQ(model.conflicts(), 1);  // learnt once, it covers every arrangement with the blocker there
+  EXPECT_EQ(model.conflict(0).objects, 1u << hb.blocker);  // reduced to the object that blocks
+  EXPECT_TRUE(feasiblePlan(hb.oracle, start, goal, plan));
+}
+
+TEST(PertsTest, GraspModelCandidatesComeBeforePerturbations) {
+  HiddenBlockOnFirstPlan hb;
+  ASSERT_GE(hb.mover, 0);
+  const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+  CirsSolver cirs(hb.oracle);
+  PertsOptions opt;
+  opt.model_move_budget = 1000;
+  Perts perts(hb.scene, hb.inst, hb.oracle, cirs, opt);
+  const PertsResult r = perts.solve(start, goal, hb.oracle.home(), Deadline::in(10.0));
+  ASSERT_TRUE(r.solved);
+  EXPECT_GE(r.model_plan_buffers, 1);
+  EXPECT_LE(r.buffers, r.model_plan_buffers);
+  EXPECT_EQ(r.model_conflicts, 1);
+  EXPECT_EQ(r.moves_tried, static_cast<long>(hb.oracle.stats().moves_planned));
+  EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
 }
 
 }  // namespace

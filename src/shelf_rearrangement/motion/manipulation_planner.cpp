@@ -57,17 +57,26 @@ std::vector<CellMask> ManipulationPlanner::graspCells(int object, int16_t where)
 std::vector<uint32_t> ManipulationPlanner::graspStartBlockers(int object, int16_t where) {
   // The two straight motions move() checks for every grasp (approach empty-handed, retreat with
   // the object; placing is the same pair reversed), each against one other object at its start.
-  std::vector<uint32_t> out;
-  for (const Grasp& g : graspsAt(object, where).grasps) {
-    uint32_t blockers = 0;
-    for (int j = 0; j < instance_.size(); ++j) {
-      if (j == object) continue;
-      const SceneObjects alone{&instance_.objects[j].start, 1, CellMask(), 0};
-      if (!exact(g.q_pregrasp, g.q_grasp, alone, false) || !exact(g.q_grasp, g.q_pregrasp, alone, true))
-        blockers |= 1u << j;
+  auto blockersOf = [&](int except) {
+    std::vector<uint32_t> out;
+    for (const Grasp& g : graspsAt(object, where).grasps) {
+      uint32_t blockers = 0;
+      for (int j = 0; j < instance_.size(); ++j) {
+        if (j == except) continue;
+        const SceneObjects alone{&instance_.objects[j].start, 1, CellMask(), 0};
+        if (!exact(g.q_pregrasp, g.q_grasp, alone, false) || !exact(g.q_grasp, g.q_pregrasp, alone, true))
+          blockers |= 1u << j;
+      }
+      out.push_back(blockers);
     }
-    out.push_back(blockers);
-  }
+    return out;
+  };
+  if (where < 0) return blockersOf(object);
+  if (cell_start_blockers_.empty()) cell_start_blockers_.resize(roadmap_.cell_grasps.size());
+  std::vector<uint32_t>& cached = cell_start_blockers_[static_cast<std::size_t>(where)];
+  if (cached.size() != graspsAt(object, where).grasps.size()) cached = blockersOf(-1);
+  std::vector<uint32_t> out = cached;
+  for (uint32_t& b : out) b &= ~(1u << object);
   return out;
 }
 

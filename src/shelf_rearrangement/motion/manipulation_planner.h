@@ -63,6 +63,9 @@ class ManipulationPlanner : public MoveOracle {
   GraspGenerator grasp_generator_;
   std::vector<PositionGrasps> start_grasps_;
   std::vector<uint8_t> start_grasps_ready_;
+  // Per cell, once asked: graspStartBlockers for every object at its start (a cell's grasps are
+  // the same whichever object stands there; the mover's own bit is cleared on return).
+  std::vector<std::vector<uint32_t>> cell_start_blockers_;
   std::mt19937_64 rng_;
   mutable MotionStats stats_;
   std::vector<JointVector> transit_path_, transfer_path_;

@@ -16,7 +16,7 @@ SceneObjects objectsOf(const Scene& scene, const Instance& instance, const Arran
                        std::array<Eigen::Vector2d, kMaxObjects>& xy) {
   SceneObjects objects{xy.data(), positionsExcept(scene, instance, a, except, xy), CellMask()};
   for (int k = 0; k < a.count; ++k) {
-    if (k == except) continue;
+    if (k == except || a.where[k] == Arrangement::kAbsent) continue;
     if (a.where[k] == Arrangement::kAtStart) objects.off_grid |= 1u << k;
     else objects.occupied.set(static_cast<std::size_t>(a.where[k]));
   }

@@ -32,14 +32,14 @@ int positionsExcept(const Scene& scene, const Instance& inst, const Arrangement&
                     std::array<Eigen::Vector2d, kMaxObjects>& out) {
   int n = 0;
   for (int k = 0; k < a.count; ++k)
-    if (k != except) out[n++] = positionOf(scene, inst, a, k);
+    if (k != except && a.where[k] != Arrangement::kAbsent) out[n++] = positionOf(scene, inst, a, k);
   return n;
 }
 
 CellMask occupiedCells(const Scene& scene, const Instance& inst, const Arrangement& a, int except) {
   CellMask m;
   for (int k = 0; k < a.count; ++k) {
-    if (k == except) continue;
+    if (k == except || a.where[k] == Arrangement::kAbsent) continue;
     if (a.where[k] == Arrangement::kAtStart)
       m |= scene.grid.overlapping(inst.objects[k].start, scene.object_radius);
     else

@@ -184,6 +184,8 @@ void readPlanning(const YamlReader& root, Scene& s) {
   if (s.planner.perts_max_perturbations < 0) p.fail("perts_max_perturbations", "must be 0 (no cap) or positive");
   s.planner.perts_improve_effort = p.number("perts_improve_effort");
   if (!(s.planner.perts_improve_effort >= 0.0)) p.fail("perts_improve_effort", "must be 0 or positive");
+  s.planner.perts_model_move_budget = p.integer("perts_model_move_budget");
+  if (s.planner.perts_model_move_budget < 0) p.fail("perts_model_move_budget", "must be 0 or positive");
   s.planner.seed = static_cast<unsigned>(p.integer("seed"));
 
   const YamlReader v = root.child("validator");

@@ -62,6 +62,7 @@ struct PlannerSettings {
   double time_limit = 180.0;
   int perts_max_perturbations = 0;  // 0: no cap
   double perts_improve_effort = 0.0;  // see PertsOptions::improve_effort (0: the first plan)
+  long perts_model_move_budget = 0;   // see PertsOptions::model_move_budget (0: off)
   unsigned seed = 1;
 };
 

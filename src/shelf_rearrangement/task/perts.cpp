@@ -155,6 +155,14 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   SolveResult r = local_.solve(tree_, root, goal, deadline);
   absorb(r);
   int goal_node = r.solved ? r.goal_node : -1;
+  // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
+  Solution model_plan;
+  int model_level = std::numeric_limits<int>::max();
+  if (goal_node < 0 && options_.model_move_budget > 0 && bound_.available() &&
+      planWithModel(start, goal, q_start, std::max(1, res.buffer_lower_bound), options_.model_move_budget, deadline,
+                    model_plan, res))
+    model_level = res.model_plan_buffers;
+  auto best_level = [&] { return goal_node >= 0 ? std::min(tree_.node(goal_node).level, model_level) : model_level; };
 
   // Until a plan is found, the deadline alone bounds the search. Then, for a multiple of the
   // moves planned to find it (moves, not seconds, so that a seed gives one plan however busy the
@@ -164,8 +172,8 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   long move_budget = -1;  // moves the whole search may plan (-1: until the first plan)
   int idle_draws = 0;     // since the last move planned
   while (!deadline.expired() && (move_budget < 0 || res.moves_tried < move_budget)) {
-    if (goal_node >= 0 && move_budget < 0) {
-      res.first_plan_buffers = tree_.node(goal_node).level;
+    if (best_level() < std::numeric_limits<int>::max() && move_budget < 0) {
+      res.first_plan_buffers = best_level();
       move_budget = res.moves_tried + static_cast<long>(options_.improve_effort * static_cast<double>(res.moves_tried));
       tree_.allowRevisitsAtLowerLevels(true);
       bound_keys_ = true;  // every node sorted again, by the bound
@@ -175,7 +183,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
       continue;
     }
     if (options_.max_perturbations > 0 && res.perturbations >= options_.max_perturbations) break;
-    const int max_key = goal_node >= 0 ? tree_.node(goal_node).level - 1 : std::numeric_limits<int>::max();
+    const int max_key = move_budget >= 0 ? best_level() - 1 : std::numeric_limits<int>::max();
     const int sel = selectNode(goal, max_key);
     if (sel < 0 || (move_budget >= 0 && ++idle_draws > kMaxIdleDraws)) break;
     const Arrangement cur = tree_.node(sel).arrangement;
@@ -210,9 +218,10 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   }
 
   res.nodes = tree_.size();
-  if (goal_node >= 0) {
+  if (best_level() < std::numeric_limits<int>::max()) {
     res.solved = true;
-    res.solution = tree_.traceBack(goal_node);
+    res.solution = goal_node >= 0 && tree_.node(goal_node).level < model_level ? tree_.traceBack(goal_node)
+                                                                              : std::move(model_plan);
     if (options_.drop_buffers)
       res.buffers_dropped = dropBuffers(res.solution, start, goal, q_start, deadline, res.moves_tried);
     int to_move = 0;
@@ -280,6 +289,50 @@ int Perts::dropBuffers(Solution& s, const Arrangement& start, const Arrangement&
     }
   }
   return dropped;
+}
+
+bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
+                          int min_buffers, long max_moves, const Deadline& deadline, Solution& plan, PertsResult& res) {
+  GraspModelSearch model(scene_, instance_, oracle_, start, goal, bound_);
+  const long end = res.moves_tried + max_moves;
+  const int to_move = start.count - __builtin_popcount(atGoalMask(start, goal));
+  // Arrangements the model may expand per candidate: a few times the most the paper's instances
+  // needed (about 300 000 at 12 objects), few enough that a hopeless target ends in seconds.
+  constexpr long kMaxModelNodes = 1000000;
+  std::vector<Action> actions;
+  Solution trial;  // the motions of the last candidate, up to the move that failed
+  bool found = false;
+  for (int buffers = min_buffers; !found && buffers <= to_move && res.moves_tried < end && !deadline.expired();) {
+    if (model.find(buffers, kMaxModelNodes, deadline, actions) != GraspModelSearch::Outcome::Found) {
+      ++buffers;  // none left with this many (or too many to look through): one more
+      continue;
+    }
+    // The moves the last candidate shares with this one are planned already.
+    std::size_t same = 0;
+    while (same < trial.motions.size() && same < actions.size() && trial.motions[same].object == actions[same].object &&
+           trial.motions[same].to == actions[same].to)
+      ++same;
+    trial.motions.resize(same);
+    if (replan(actions, trial, start, q_start, deadline, res.moves_tried)) {
+      found = true;
+      break;
+    }
+    if (deadline.expired()) break;
+    // The candidate's first move that failed, learnt from the arrangement before it.
+    Arrangement a = start;
+    JointVector q = q_start;
+    for (const Motion& m : trial.motions) {
+      a.where[m.object] = m.to;
+      if (!m.segments.empty()) q = m.end();
+    }
+    const Action& failed = actions[trial.motions.size()];
+    model.learnFailure(a, failed.object, failed.to, q, deadline, res.moves_tried);
+  }
+  res.model_conflicts = model.conflicts();
+  if (!found) return false;
+  res.model_plan_buffers = static_cast<int>(trial.motions.size()) - to_move;
+  plan = std::move(trial);
+  return true;
 }
 
 }  // namespace shelf

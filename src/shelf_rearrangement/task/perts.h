@@ -8,6 +8,7 @@
 #include "shelf_rearrangement/scene/deadline.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/task/buffer_bound.h"
+#include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/search_tree.h"
 
@@ -30,6 +31,10 @@ struct PertsOptions {
   // buffers can come, until it has planned (1 + improve_effort) times the moves it planned to
   // find the first (0: return the first plan).
   double improve_effort = 0.0;
+  // When the first subtree holds no plan, candidate plans are drawn from GraspModelSearch and
+  // planned (see planWithModel) before any perturbation, for up to this many moves planned
+  // (0: not at all). Perturbations take over when none succeeds.
+  long model_move_budget = 0;
   // Then the buffer visits the best plan can do without are dropped (see dropBuffers).
   bool drop_buffers = true;
 };
@@ -49,6 +54,8 @@ struct PertsResult {
   int first_plan_buffers = 0;      // buffers of the first plan found
   int buffer_lower_bound = -1;     // BufferBound::remaining(start) (-1: not computed)
   int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
+  int model_plan_buffers = -1;     // buffers of the plan planWithModel found (-1: none)
+  long model_conflicts = 0;        // failed moves GraspModelSearch learnt from
   double seconds = 0.0;
 };
 
@@ -57,7 +64,10 @@ struct PertsResult {
 // selected (seeded RNG, low perturbation levels first), perturbed (an object not at its goal moved
 // to a free buffer cell; mostly one whose buffer visit begins a plan of the relaxation with the
 // fewest buffers) and a new subtree grown from the perturbed node, at one level more. Nodes from
-// which the relaxation proves no plan exists are never selected.
+// which the relaxation proves no plan exists are never selected. Optionally (model_move_budget),
+// when the first subtree holds no plan, the candidates of GraspModelSearch are planned first: a
+// plan found so counts as the first plan, and perturbations then search for one with fewer
+// buffers.
 class Perts {
  public:
   Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
@@ -79,11 +89,16 @@ class Perts {
   int dropBuffers(Solution& s, const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
                   const Deadline& deadline, long& moves_tried);
 
+  // A plan with as few buffer visits as the grasp model allows: GraspModelSearch proposes a plan
+  // with min_buffers visits and its moves are planned; a move that fails is learnt by the model,
+  // which proposes again; when it has none left with that many, one more visit is allowed. Ends
+  // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
+  // planned (all counted in res.moves_tried), or at the deadline.
+  bool planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start, int min_buffers,
+                     long max_moves, const Deadline& deadline, Solution& plan, PertsResult& res);
+
  private:
-  struct Action {
-    int object;
-    int16_t to;
-  };
+  using Action = GraspModelSearch::Action;
   // Plans the actions after the ones s holds motions for (its motions are the plan's first
   // moves, kept); an action moving an object to where it stands is dropped. False at the first
   // move that fails.

@@ -70,6 +70,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     options.seed = request.seed;
     options.max_perturbations = scene_.planner.perts_max_perturbations;
     options.improve_effort = scene_.planner.perts_improve_effort;
+    options.model_move_budget = scene_.planner.perts_model_move_budget;
     Perts perts(scene_, instance, oracle, *solver, options);
     const PertsResult p = perts.solve(start, goal, oracle.home(), deadline);
     found = p.solved;

@@ -1,0 +1,185 @@
+#include "shelf_rearrangement/task/grasp_model_search.h"
+
+#include <algorithm>
+
+namespace shelf {
+
+GraspModelSearch::GraspModelSearch(const Scene& scene, const Instance& instance, MoveOracle& oracle,
+                                   const Arrangement& start, const Arrangement& goal, const BufferBound& bound)
+    : n_(start.count), goal_(goal), bound_(bound), oracle_(oracle), cur_(start) {
+  const int cells = scene.grid.size();
+  first_conflict_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(cells), -1);
+  places_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(cells + 1), Place());
+  start_overlap_.assign(static_cast<std::size_t>(cells), 0u);
+  const double min_dist = 2.0 * scene.object_radius - 1e-9;  // touching is fine, overlap is not
+  for (int c = 0; c < cells; ++c)
+    for (int k = 0; k < n_; ++k)
+      if (start.where[k] == Arrangement::kAtStart && (instance.objects[k].start - scene.grid.center(c)).norm() < min_dist)
+        start_overlap_[static_cast<std::size_t>(c)] |= 1u << k;
+  CellMask goals;
+  for (int k = 0; k < n_; ++k)
+    if (goal.where[k] >= 0) goals.set(static_cast<std::size_t>(goal.where[k]));
+  for (int c = 0; c < cells; ++c)
+    if (!goals.test(static_cast<std::size_t>(c))) buffer_cells_.push_back(static_cast<int16_t>(c));
+}
+
+const GraspModelSearch::Place& GraspModelSearch::placeOf(int object, int16_t where) {
+  const std::size_t slot = static_cast<std::size_t>(object) * (start_overlap_.size() + 1) +
+                           static_cast<std::size_t>(where == Arrangement::kAtStart ? start_overlap_.size() : where);
+  Place& p = places_[slot];
+  if (p.loaded) return p;
+  // Read once per (object, position), as the search first needs it: the start blockers take
+  // exact checks, so the deadline is looked at first.
+  static const Place kUnread;  // no grasp: the move waits for a search with time left
+  if (deadline_->expired()) {
+    out_of_budget_ = true;
+    return kUnread;
+  }
+  const std::vector<CellMask> cells = oracle_.graspCells(object, where);
+  const std::vector<uint32_t> blockers = oracle_.graspStartBlockers(object, where);
+  p.first = static_cast<int>(grasps_.size());
+  p.count = static_cast<int>(cells.size());
+  for (std::size_t g = 0; g < cells.size(); ++g) grasps_.push_back({cells[g], g < blockers.size() ? blockers[g] : 0u});
+  p.loaded = true;
+  return p;
+}
+
+bool GraspModelSearch::clearGrasp(const Place& p, const CellMask& others_cells, uint32_t others_at_start) const {
+  for (int g = p.first; g < p.first + p.count; ++g) {
+    const ModelGrasp& m = grasps_[static_cast<std::size_t>(g)];
+    if (!(m.start_blockers & others_at_start) && !intersects(m.cells, others_cells)) return true;
+  }
+  return false;
+}
+
+bool GraspModelSearch::canMove(int object, int16_t to) {
+  const int16_t from = cur_.where[object];
+  const uint32_t bit = 1u << object;
+  const uint32_t others_at_start = at_start_ & ~bit;
+  CellMask others_cells = on_cells_;
+  if (from >= 0) others_cells.reset(static_cast<std::size_t>(from));
+  if (others_cells.test(static_cast<std::size_t>(to)) || (start_overlap_[static_cast<std::size_t>(to)] & others_at_start))
+    return false;
+  if (!clearGrasp(placeOf(object, from), others_cells, others_at_start)) return false;
+  if (!clearGrasp(placeOf(object, to), others_cells, others_at_start)) return false;
+  for (int i = first_conflict_[static_cast<std::size_t>(object) * start_overlap_.size() + static_cast<std::size_t>(to)];
+       i >= 0;) {
+    const Conflict& c = conflicts_[static_cast<std::size_t>(i)];
+    i = c.next;
+    if (c.where.where[object] != from) continue;
+    bool all = true;
+    for (uint32_t bits = c.objects; bits && all; bits &= bits - 1)
+      all = cur_.where[__builtin_ctz(bits)] == c.where.where[__builtin_ctz(bits)];
+    if (all) return false;
+  }
+  return true;
+}
+
+void GraspModelSearch::learnFailure(const Arrangement& before, int object, int16_t to, const JointVector& q,
+                                    const Deadline& deadline, long& moves_tried) {
+  Arrangement probe = before;
+  uint32_t needed = 0;
+  Motion scratch;
+  for (int j = 0; j < n_; ++j) {
+    if (j == object) continue;
+    if (deadline.expired()) return;  // an unfinished reduction proves nothing
+    probe.where[j] = Arrangement::kAbsent;
+    ++moves_tried;
+    if (oracle_.move(probe, object, to, q, deadline, scratch)) {
+      if (deadline.expired()) return;
+      probe.where[j] = before.where[j];  // needed for the failure: it stays
+      needed |= 1u << j;
+    } else if (deadline.expired()) {
+      return;
+    }
+  }
+  const std::size_t slot = static_cast<std::size_t>(object) * start_overlap_.size() + static_cast<std::size_t>(to);
+  conflicts_.push_back({needed, before, first_conflict_[slot]});
+  first_conflict_[slot] = static_cast<int>(conflicts_.size()) - 1;
+}
+
+bool GraspModelSearch::visit(int g) {
+  uint64_t key = static_cast<uint64_t>(cur_.hash()) | 1u;  // never 0, the empty mark
+  const std::size_t mask = memo_keys_.size() - 1;
+  for (std::size_t i = key & mask;; i = (i + 1) & mask) {
+    if (memo_keys_[i] == 0) {
+      memo_keys_[i] = key;
+      memo_cost_[i] = static_cast<uint8_t>(g);
+      return true;
+    }
+    if (memo_keys_[i] == key) {
+      if (memo_cost_[i] <= g) return false;
+      memo_cost_[i] = static_cast<uint8_t>(g);
+      return true;
+    }
+  }
+}
+
+bool GraspModelSearch::search(int g) {
+  if (cur_ == goal_) return true;
+  if (out_of_budget_) return false;
+  const int h = bound_.remaining(cur_);
+  if (h == BufferBound::kUnreachable || g + h > max_buffers_) return false;
+  if (!visit(g)) return false;
+  if (++expanded_ > max_nodes_ || ((expanded_ & 1023) == 0 && deadline_->expired())) {
+    out_of_budget_ = true;
+    return false;
+  }
+  auto apply = [&](int object, int16_t to, int cost) {
+    const int16_t from = cur_.where[object];
+    const uint32_t bit = 1u << object;
+    if (from >= 0) on_cells_.reset(static_cast<std::size_t>(from));
+    on_cells_.set(static_cast<std::size_t>(to));
+    const uint32_t saved_at_start = at_start_;
+    at_start_ &= ~bit;
+    cur_.where[object] = to;
+    stack_.push_back({object, to});
+    if (search(g + cost)) return true;
+    stack_.pop_back();
+    cur_.where[object] = from;
+    at_start_ = saved_at_start;
+    on_cells_.reset(static_cast<std::size_t>(to));
+    if (from >= 0) on_cells_.set(static_cast<std::size_t>(from));
+    return false;
+  };
+  // Straight to the goal first: free of cost.
+  for (int k = 0; k < n_; ++k)
+    if (cur_.where[k] != goal_.where[k] && canMove(k, goal_.where[k]) && apply(k, goal_.where[k], 0)) return true;
+  if (g + 1 > max_buffers_) return false;
+  for (int k = 0; k < n_; ++k) {
+    if (cur_.where[k] == goal_.where[k]) continue;
+    for (int16_t c : buffer_cells_)
+      if (c != cur_.where[k] && canMove(k, c) && apply(k, c, 1)) return true;
+  }
+  return false;
+}
+
+GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_nodes, const Deadline& deadline,
+                                                 std::vector<Action>& plan) {
+  const Arrangement start = cur_;
+  max_buffers_ = max_buffers;
+  max_nodes_ = max_nodes;
+  deadline_ = &deadline;
+  expanded_ = 0;
+  out_of_budget_ = false;
+  on_cells_.reset();
+  at_start_ = 0;
+  for (int k = 0; k < n_; ++k) {
+    if (cur_.where[k] == Arrangement::kAtStart)
+      at_start_ |= 1u << k;
+    else
+      on_cells_.set(static_cast<std::size_t>(cur_.where[k]));
+  }
+  std::size_t capacity = 1024;
+  while (capacity < 2 * static_cast<std::size_t>(max_nodes) + 2) capacity *= 2;
+  memo_keys_.assign(capacity, 0);
+  memo_cost_.assign(capacity, 0);
+  stack_.clear();
+  const bool found = search(0);
+  plan = stack_;
+  cur_ = start;
+  if (found) return Outcome::Found;
+  return out_of_budget_ ? Outcome::OutOfBudget : Outcome::NoPlan;
+}
+
+}  // namespace shelf

@@ -1,0 +1,109 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "shelf_rearrangement/motion/motion_types.h"
+#include "shelf_rearrangement/scene/arrangement.h"
+#include "shelf_rearrangement/scene/deadline.h"
+#include "shelf_rearrangement/task/buffer_bound.h"
+
+namespace shelf {
+
+// A search for plans with few buffer visits in a model of the problem that sees only the grasps.
+// Unlike BufferBound's relaxation, buffers are real cells: an object parked on one blocks the
+// grasps that touch it, and must be picked from there again. A move of object o to cell t is
+// possible in the model when t is free, and one grasp where o stands and one at t are clear: their
+// cells free of the other objects on cells, their straight motions clear of the objects at their
+// starts (the first tests ManipulationPlanner::move makes, before it plans any path). The plans
+// it finds are candidates that PERTS then plans for real. A move that fails there is passed back
+// (learnFailure), reduced to the objects that make it fail, and the model leaves out that move
+// wherever these objects stand where they stood.
+//
+// The search is a depth-first search for a plan with at most a given number of buffer visits,
+// pruned with BufferBound (a lower bound for the model too: the model's moves are a subset of
+// the relaxation's), each arrangement explored once per cost. Its moves are PERTS's: an object
+// goes to its goal, or to a buffer from its start or another buffer, and never leaves its goal.
+class GraspModelSearch {
+ public:
+  struct Action {
+    int object;
+    int16_t to;
+  };
+  enum class Outcome {
+    Found,     // a plan within the buffers asked for
+    NoPlan,    // none exists in the model (with the moves learnt to fail left out)
+    OutOfBudget  // the node budget or the deadline ran out first
+  };
+
+  // For the problem start -> goal; the grasps are read from the oracle as the search needs them.
+  // `bound` must be built for the same problem and outlive the search.
+  GraspModelSearch(const Scene& scene, const Instance& instance, MoveOracle& oracle, const Arrangement& start,
+                   const Arrangement& goal, const BufferBound& bound);
+
+  // A plan from the start with at most max_buffers buffer visits (the first one found), in
+  // `plan`. At most max_nodes arrangements are expanded.
+  Outcome find(int max_buffers, long max_nodes, const Deadline& deadline, std::vector<Action>& plan);
+  long nodesExpanded() const { return expanded_; }
+
+  // The motion layer failed to move `object` from `before` to `to` (not for lack of time). The
+  // other objects are taken away one at a time (Arrangement::kAbsent) while the move still
+  // fails, which leaves a set of objects each needed for the failure; from then on the model
+  // forbids the move whenever all of them stand where they stood in `before` (and the mover
+  // where it stood). That holds for a motion layer that fails less with fewer objects in the
+  // way, as a roadmap search does, up to its repair bound and the robot's start `q`; a conflict
+  // that does not hold hides candidates but never lets a plan through, as each is planned for
+  // real. Each removal costs one move() call, counted in moves_tried.
+  void learnFailure(const Arrangement& before, int object, int16_t to, const JointVector& q,
+                    const Deadline& deadline, long& moves_tried);
+  struct Conflict {
+    uint32_t objects;   // these objects ...
+    Arrangement where;  // ... standing here (and the mover at where.where[mover]) forbid the move
+    int next;           // the next conflict of the same (mover, target), or -1
+  };
+  long conflicts() const { return static_cast<long>(conflicts_.size()); }
+  const Conflict& conflict(int i) const { return conflicts_[static_cast<std::size_t>(i)]; }
+
+ private:
+  struct ModelGrasp {
+    CellMask cells;           // cells the grasp touches (labels)
+    uint32_t start_blockers;  // objects whose start positions block its straight motions
+  };
+  struct Place {              // the grasps of one position: [first, first + count) of grasps_
+    int first = 0, count = 0;
+    bool loaded = false;
+  };
+
+  bool clearGrasp(const Place& p, const CellMask& others_cells, uint32_t others_at_start) const;
+  // The grasps of `object` at `where` (a cell or Arrangement::kAtStart), read on first use.
+  const Place& placeOf(int object, int16_t where);
+  bool canMove(int object, int16_t to);
+  bool search(int g);
+  // Records the cost at which arrangement cur_ is explored; false when it was explored at that
+  // cost or lower already.
+  bool visit(int g);
+
+  int n_ = 0;
+  int max_buffers_ = 0;
+  long max_nodes_ = 0;
+  long expanded_ = 0;
+  bool out_of_budget_ = false;
+  const Deadline* deadline_ = nullptr;
+  Arrangement goal_;
+  const BufferBound& bound_;
+  MoveOracle& oracle_;
+  std::vector<Conflict> conflicts_;
+  std::vector<int> first_conflict_;  // per (mover, target cell): a list through Conflict::next
+  std::vector<ModelGrasp> grasps_;
+  std::vector<Place> places_;            // per object: per cell, then its start
+  std::vector<uint32_t> start_overlap_;  // per cell: objects whose start stands on it
+  std::vector<int16_t> buffer_cells_;    // cells that are no object's goal
+  // Search state: the current arrangement, its objects on cells and at their starts.
+  Arrangement cur_;
+  CellMask on_cells_;
+  uint32_t at_start_ = 0;
+  std::vector<Action> stack_;
+  std::vector<uint64_t> memo_keys_;  // open addressing; 0 = empty
+  std::vector<uint8_t> memo_cost_;
+};
+
+}  // namespace shelf
