@@ -698,5 +698,32 @@ TEST(PertsTest, GraspModelCandidatesComeBeforePerturbations) {
   EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
 }
 
+
+// Both objects block each other's goal move from their starts, which no grasp shows: the grasp
+// bound says 0, the complete monotone search that fails proves 1. The model's plan has one
+// buffer, and as a perturbation adds one, nothing is left to search for, even with an unlimited
+// budget after it.
+TEST(PertsTest, AFailedMonotoneSearchProvesOneBuffer) {
+  Scene scene = test::syntheticScene();
+  Instance inst = test::syntheticInstance(scene, 2);
+  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
+  const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+  oracle.addHiddenBlock(0, goal.where[0], 1, Arrangement::kAtStart);
+  oracle.addHiddenBlock(1, goal.where[1], 0, Arrangement::kAtStart);
+  CirsSolver cirs(oracle);
+  PertsOptions opt;
+  opt.model_move_budget = 1000;
+  opt.improve_effort = 1e9;  // never the budget
+  opt.drop_buffers = false;
+  Perts perts(scene, inst, oracle, cirs, opt);
+  const PertsResult r = perts.solve(start, goal, oracle.home(), Deadline::in(10.0));
+  ASSERT_TRUE(r.solved);
+  EXPECT_EQ(r.buffer_lower_bound, 1);
+  EXPECT_EQ(r.model_plan_buffers, 1);
+  EXPECT_EQ(r.buffers, 1);
+  EXPECT_EQ(r.perturbation_attempts, 0);
+  EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), r.solution));
+}
+
 }  // namespace
 }  // namespace shelf

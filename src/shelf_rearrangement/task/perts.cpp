@@ -155,6 +155,9 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   SolveResult r = local_.solve(tree_, root, goal, deadline);
   absorb(r);
   int goal_node = r.solved ? r.goal_node : -1;
+  // A complete monotone search that ended without a plan proves, for this motion layer, that
+  // one buffer is needed.
+  if (!r.solved && !r.timed_out && res.buffer_lower_bound == 0) res.buffer_lower_bound = 1;
   // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
   Solution model_plan;
   int model_level = std::numeric_limits<int>::max();

@@ -52,7 +52,8 @@ struct PertsResult {
   long nodes_expanded = 0;         // summed over the local solves
   long pruned_moves = 0;
   int first_plan_buffers = 0;      // buffers of the first plan found
-  int buffer_lower_bound = -1;     // BufferBound::remaining(start) (-1: not computed)
+  int buffer_lower_bound = -1;     // BufferBound::remaining(start), at least 1 when the first
+                                   // subtree proved no monotone plan (-1: not computed)
   int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
   int model_plan_buffers = -1;     // buffers of the plan planWithModel found (-1: none)
   long model_conflicts = 0;        // failed moves GraspModelSearch learnt from
