@@ -604,7 +604,7 @@ TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
     int buffers = bound.remaining(start);
     GraspModelSearch::Outcome outcome = GraspModelSearch::Outcome::NoPlan;
     for (; buffers <= inst.size(); ++buffers) {
-      outcome = model.find(buffers, 2000000, Deadline::never(), plan);
+      outcome = model.find(buffers, 100000000, Deadline::never(), plan);
       if (outcome != GraspModelSearch::Outcome::NoPlan) break;
     }
     ASSERT_NE(outcome, GraspModelSearch::Outcome::OutOfBudget) << "seed " << seed;
@@ -629,6 +629,44 @@ TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
               "fewer than PERTS on %d\n",
               tried, model_total, perts_total, bound_total, fewer);
   EXPECT_GE(tried, 15);
+}
+
+// The memo a search keeps for the next with as many buffers: the arrangements off the plan it
+// found led nowhere, and the next search skips them, so it finds the same plan with fewer checks
+// where the first had to back up.
+TEST(GraspModelTest, ASecondSearchSkipsWhatTheFirstShowedLeadsNowhere) {
+  Scene scene = test::syntheticScene();
+  test::SyntheticParams params;
+  params.p_other_cell = 0.25;
+  int compared = 0, cheaper = 0;
+  for (unsigned seed = 1000; seed < 1400 && compared < 15; ++seed) {
+    Instance inst = test::syntheticInstance(scene, 5 + static_cast<int>(seed % 4));
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
+    BufferBound bound;
+    bound.build(o, start, goal, Deadline::never());
+    if (bound.remaining(start) == BufferBound::kUnreachable) continue;
+    GraspModelSearch model(scene, inst, o, start, goal, bound);
+    std::vector<GraspModelSearch::Action> first, second;
+    int buffers = std::max(1, bound.remaining(start));
+    GraspModelSearch::Outcome outcome = GraspModelSearch::Outcome::NoPlan;
+    for (; buffers <= inst.size() && outcome == GraspModelSearch::Outcome::NoPlan; ++buffers)
+      outcome = model.find(buffers, 100000000, Deadline::never(), first);
+    if (outcome != GraspModelSearch::Outcome::Found) continue;
+    --buffers;
+    const long first_checks = model.checksMade();
+    ASSERT_EQ(model.find(buffers, 100000000, Deadline::never(), second), GraspModelSearch::Outcome::Found) << "seed " << seed;
+    ++compared;
+    ASSERT_EQ(first.size(), second.size()) << "seed " << seed;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      EXPECT_EQ(first[i].object, second[i].object) << "seed " << seed;
+      EXPECT_EQ(first[i].to, second[i].to) << "seed " << seed;
+    }
+    EXPECT_LE(model.checksMade(), first_checks) << "seed " << seed;
+    cheaper += model.checksMade() < first_checks;
+  }
+  EXPECT_EQ(compared, 15);
+  EXPECT_GT(cheaper, 0);
 }
 
 // A blockage no grasp shows, met by the model's first plan for the one-buffer instance: its

@@ -52,15 +52,23 @@ bool GraspModelSearch::clearGrasp(const Place& p, const CellMask& others_cells, 
   return false;
 }
 
-bool GraspModelSearch::canMove(int object, int16_t to) {
+CellMask GraspModelSearch::othersCells(int object) const {
+  CellMask others = on_cells_;
+  if (cur_.where[object] >= 0) others.reset(static_cast<std::size_t>(cur_.where[object]));
+  return others;
+}
+
+bool GraspModelSearch::canPick(int object) {
+  ++checks_;
+  return clearGrasp(placeOf(object, cur_.where[object]), othersCells(object), at_start_ & ~(1u << object));
+}
+
+bool GraspModelSearch::canPlace(int object, int16_t to, const CellMask& others_cells) {
+  ++checks_;
   const int16_t from = cur_.where[object];
-  const uint32_t bit = 1u << object;
-  const uint32_t others_at_start = at_start_ & ~bit;
-  CellMask others_cells = on_cells_;
-  if (from >= 0) others_cells.reset(static_cast<std::size_t>(from));
+  const uint32_t others_at_start = at_start_ & ~(1u << object);
   if (others_cells.test(static_cast<std::size_t>(to)) || (start_overlap_[static_cast<std::size_t>(to)] & others_at_start))
     return false;
-  if (!clearGrasp(placeOf(object, from), others_cells, others_at_start)) return false;
   if (!clearGrasp(placeOf(object, to), others_cells, others_at_start)) return false;
   for (int i = first_conflict_[static_cast<std::size_t>(object) * start_overlap_.size() + static_cast<std::size_t>(to)];
        i >= 0;) {
@@ -98,21 +106,44 @@ void GraspModelSearch::learnFailure(const Arrangement& before, int object, int16
   first_conflict_[slot] = static_cast<int>(conflicts_.size()) - 1;
 }
 
-bool GraspModelSearch::visit(int g) {
-  uint64_t key = static_cast<uint64_t>(cur_.hash()) | 1u;  // never 0, the empty mark
+std::size_t GraspModelSearch::memoSlot(const Arrangement& a) const {
+  const uint64_t key = static_cast<uint64_t>(a.hash()) | 1u;  // never 0, the empty mark
   const std::size_t mask = memo_keys_.size() - 1;
-  for (std::size_t i = key & mask;; i = (i + 1) & mask) {
-    if (memo_keys_[i] == 0) {
-      memo_keys_[i] = key;
-      memo_cost_[i] = static_cast<uint8_t>(g);
-      return true;
-    }
-    if (memo_keys_[i] == key) {
-      if (memo_cost_[i] <= g) return false;
-      memo_cost_[i] = static_cast<uint8_t>(g);
-      return true;
-    }
+  std::size_t i = key & mask;
+  while (memo_keys_[i] != 0 && memo_keys_[i] != key) i = (i + 1) & mask;
+  return i;
+}
+
+void GraspModelSearch::growMemo() {
+  std::vector<uint64_t> keys(2 * memo_keys_.size(), 0);
+  std::vector<uint8_t> costs(keys.size(), kUnexplored);
+  const std::size_t mask = keys.size() - 1;
+  for (std::size_t j = 0; j < memo_keys_.size(); ++j) {
+    if (memo_keys_[j] == 0) continue;
+    std::size_t k = memo_keys_[j] & mask;
+    while (keys[k] != 0) k = (k + 1) & mask;
+    keys[k] = memo_keys_[j];
+    costs[k] = memo_cost_[j];
   }
+  memo_keys_.swap(keys);
+  memo_cost_.swap(costs);
+}
+
+bool GraspModelSearch::visit(int g) {
+  std::size_t i = memoSlot(cur_);
+  if (memo_keys_[i] != 0) {
+    if (memo_cost_[i] <= g) return false;
+    memo_cost_[i] = static_cast<uint8_t>(g);
+    return true;
+  }
+  if (2 * (memo_filled_ + 1) > memo_keys_.size()) {
+    growMemo();
+    i = memoSlot(cur_);
+  }
+  memo_keys_[i] = static_cast<uint64_t>(cur_.hash()) | 1u;
+  memo_cost_[i] = static_cast<uint8_t>(g);
+  ++memo_filled_;
+  return true;
 }
 
 bool GraspModelSearch::search(int g) {
@@ -121,7 +152,7 @@ bool GraspModelSearch::search(int g) {
   const int h = bound_.remaining(cur_);
   if (h == BufferBound::kUnreachable || g + h > max_buffers_) return false;
   if (!visit(g)) return false;
-  if (++expanded_ > max_nodes_ || ((expanded_ & 1023) == 0 && deadline_->expired())) {
+  if (++checks_ > max_checks_ || ((++expanded_ & 255) == 0 && deadline_->expired())) {
     out_of_budget_ = true;
     return false;
   }
@@ -142,25 +173,33 @@ bool GraspModelSearch::search(int g) {
     if (from >= 0) on_cells_.set(static_cast<std::size_t>(from));
     return false;
   };
-  // Straight to the goal first: free of cost.
+  // The objects that can be picked where they stand (the same for every target), then straight
+  // to the goal first: free of cost.
+  uint32_t pickable = 0;
   for (int k = 0; k < n_; ++k)
-    if (cur_.where[k] != goal_.where[k] && canMove(k, goal_.where[k]) && apply(k, goal_.where[k], 0)) return true;
+    if (cur_.where[k] != goal_.where[k] && canPick(k)) pickable |= 1u << k;
+  for (uint32_t bits = pickable; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(bits);
+    if (canPlace(k, goal_.where[k], othersCells(k)) && apply(k, goal_.where[k], 0)) return true;
+  }
   if (g + 1 > max_buffers_) return false;
-  for (int k = 0; k < n_; ++k) {
-    if (cur_.where[k] == goal_.where[k]) continue;
+  for (uint32_t bits = pickable; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(bits);
+    const CellMask others = othersCells(k);
     for (int16_t c : buffer_cells_)
-      if (c != cur_.where[k] && canMove(k, c) && apply(k, c, 1)) return true;
+      if (c != cur_.where[k] && canPlace(k, c, others) && apply(k, c, 1)) return true;
   }
   return false;
 }
 
-GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_nodes, const Deadline& deadline,
+GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_checks, const Deadline& deadline,
                                                  std::vector<Action>& plan) {
   const Arrangement start = cur_;
   max_buffers_ = max_buffers;
-  max_nodes_ = max_nodes;
+  max_checks_ = max_checks;
   deadline_ = &deadline;
   expanded_ = 0;
+  checks_ = 0;
   out_of_budget_ = false;
   on_cells_.reset();
   at_start_ = 0;
@@ -170,15 +209,30 @@ GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_nodes
     else
       on_cells_.set(static_cast<std::size_t>(cur_.where[k]));
   }
-  std::size_t capacity = 1024;
-  while (capacity < 2 * static_cast<std::size_t>(max_nodes) + 2) capacity *= 2;
-  memo_keys_.assign(capacity, 0);
-  memo_cost_.assign(capacity, 0);
+  // Moves learnt to fail only take moves away, so an arrangement that led to no plan with these
+  // buffers still leads to none: the memo is kept from the last search with as many buffers,
+  // unless that one ran out of budget.
+  if (max_buffers != memo_buffers_ || !memo_complete_) {
+    memo_keys_.assign(1024, 0);
+    memo_cost_.assign(1024, kUnexplored);
+    memo_filled_ = 0;
+    memo_buffers_ = max_buffers;
+  }
   stack_.clear();
   const bool found = search(0);
   plan = stack_;
   cur_ = start;
-  if (found) return Outcome::Found;
+  memo_complete_ = !out_of_budget_;
+  if (found) {
+    // The arrangements on the plan did not fail: explored again by the next search.
+    Arrangement a = start;
+    for (std::size_t step = 0; step <= plan.size(); ++step) {
+      const std::size_t i = memoSlot(a);
+      if (memo_keys_[i] != 0) memo_cost_[i] = kUnexplored;
+      if (step < plan.size()) a.where[plan[step].object] = plan[step].to;
+    }
+    return Outcome::Found;
+  }
   return out_of_budget_ ? Outcome::OutOfBudget : Outcome::NoPlan;
 }
 

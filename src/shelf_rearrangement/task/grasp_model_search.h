@@ -41,9 +41,12 @@ class GraspModelSearch {
                    const Arrangement& goal, const BufferBound& bound);
 
   // A plan from the start with at most max_buffers buffer visits (the first one found), in
-  // `plan`. At most max_nodes arrangements are expanded.
-  Outcome find(int max_buffers, long max_nodes, const Deadline& deadline, std::vector<Action>& plan);
-  long nodesExpanded() const { return expanded_; }
+  // `plan`. At most max_checks checks are made: one per arrangement expanded, one per object
+  // tested for a pick and one per target tested for a place, so the budget follows the time. A
+  // search with the max_buffers of the last one skips the arrangements that one showed to lead
+  // to no plan.
+  Outcome find(int max_buffers, long max_checks, const Deadline& deadline, std::vector<Action>& plan);
+  long checksMade() const { return checks_; }
 
   // The motion layer failed to move `object` from `before` to `to` (not for lack of time). The
   // other objects are taken away one at a time (Arrangement::kAbsent) while the move still
@@ -76,16 +79,26 @@ class GraspModelSearch {
   bool clearGrasp(const Place& p, const CellMask& others_cells, uint32_t others_at_start) const;
   // The grasps of `object` at `where` (a cell or Arrangement::kAtStart), read on first use.
   const Place& placeOf(int object, int16_t where);
-  bool canMove(int object, int16_t to);
+  // The cells of the objects on cells other than `object`.
+  CellMask othersCells(int object) const;
+  // Whether `object` can be picked where it stands in cur_, and placed at `to`.
+  bool canPick(int object);
+  bool canPlace(int object, int16_t to, const CellMask& others_cells);
   bool search(int g);
   // Records the cost at which arrangement cur_ is explored; false when it was explored at that
   // cost or lower already.
   bool visit(int g);
+  // The memo's slot of `a`: the one holding its key, or the empty one where it would go.
+  std::size_t memoSlot(const Arrangement& a) const;
+  // Twice the slots, to keep the memo at most half full: the size a search needs is not known
+  // before it ends, and doubling makes the copies rare.
+  void growMemo();
 
   int n_ = 0;
   int max_buffers_ = 0;
-  long max_nodes_ = 0;
-  long expanded_ = 0;
+  long max_checks_ = 0;
+  long checks_ = 0;
+  long expanded_ = 0;  // arrangements, to look at the deadline now and then
   bool out_of_budget_ = false;
   const Deadline* deadline_ = nullptr;
   Arrangement goal_;
@@ -102,8 +115,12 @@ class GraspModelSearch {
   CellMask on_cells_;
   uint32_t at_start_ = 0;
   std::vector<Action> stack_;
+  static constexpr uint8_t kUnexplored = 255;
   std::vector<uint64_t> memo_keys_;  // open addressing; 0 = empty
-  std::vector<uint8_t> memo_cost_;
+  std::vector<uint8_t> memo_cost_;   // the lowest cost explored at (kUnexplored: none)
+  std::size_t memo_filled_ = 0;
+  int memo_buffers_ = -1;            // the max_buffers the memo was made for
+  bool memo_complete_ = false;       // the last search ended within its budget
 };
 
 }  // namespace shelf

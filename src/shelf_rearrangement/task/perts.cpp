@@ -299,14 +299,18 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   GraspModelSearch model(scene_, instance_, oracle_, start, goal, bound_);
   const long end = res.moves_tried + max_moves;
   const int to_move = start.count - __builtin_popcount(atGoalMask(start, goal));
-  // Arrangements the model may expand per candidate: a few times the most the paper's instances
-  // needed (about 300 000 at 12 objects), few enough that a hopeless target ends in seconds.
-  constexpr long kMaxModelNodes = 1000000;
+  // Checks the model may make per candidate, and in all (about 0.1 us a check: two seconds and
+  // twenty): a model too large to search through hands over to the perturbations soon.
+  constexpr long kCandidateChecks = 20000000;
+  long checks_left = 10 * kCandidateChecks;
   std::vector<Action> actions;
   Solution trial;  // the motions of the last candidate, up to the move that failed
   bool found = false;
-  for (int buffers = min_buffers; !found && buffers <= to_move && res.moves_tried < end && !deadline.expired();) {
-    if (model.find(buffers, kMaxModelNodes, deadline, actions) != GraspModelSearch::Outcome::Found) {
+  for (int buffers = min_buffers;
+       !found && buffers <= to_move && checks_left > 0 && res.moves_tried < end && !deadline.expired();) {
+    const GraspModelSearch::Outcome outcome = model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions);
+    checks_left -= model.checksMade();
+    if (outcome != GraspModelSearch::Outcome::Found) {
       ++buffers;  // none left with this many (or too many to look through): one more
       continue;
     }
