@@ -569,6 +569,39 @@ int bufferVisits(const std::vector<GraspModelSearch::Action>& plan, const Arrang
   return visits;
 }
 
+// A synthetic instance for the model's tests: grasps that often touch free cells, so buffers get
+// in the way and the bound is often loose.
+struct ModelCase {
+  Instance inst;
+  Arrangement start, goal;
+  SyntheticOracle oracle;
+  BufferBound bound;
+  static test::SyntheticParams params() {
+    test::SyntheticParams p;
+    p.p_other_cell = 0.25;
+    return p;
+  }
+  ModelCase(const Scene& scene, unsigned seed)
+      : inst(test::syntheticInstance(scene, 5 + static_cast<int>(seed % 4))),
+        start(Arrangement::start(inst)),
+        goal(Arrangement::goal(inst)),
+        oracle(test::goalCells(inst), scene.grid.size(), seed, true, params()) {
+    bound.build(oracle, start, goal, Deadline::never());
+  }
+};
+
+// The model's plan with the fewest buffers, `buffers` or more: the outcome of the last search,
+// and in `buffers` the count it was asked for.
+GraspModelSearch::Outcome fewestBuffers(GraspModelSearch& model, int most, int& buffers,
+                                        std::vector<GraspModelSearch::Action>& plan) {
+  GraspModelSearch::Outcome outcome = GraspModelSearch::Outcome::NoPlan;
+  for (; buffers <= most; ++buffers) {
+    outcome = model.find(buffers, 100000000, Deadline::never(), plan);
+    if (outcome != GraspModelSearch::Outcome::NoPlan) break;
+  }
+  return outcome;
+}
+
 TEST(GraspModelTest, OneBufferInstanceNeedsExactlyOne) {
   OneBuffer hb;
   const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
@@ -589,24 +622,18 @@ TEST(GraspModelTest, OneBufferInstanceNeedsExactlyOne) {
 // buffers.
 TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
   Scene scene = test::syntheticScene();
-  test::SyntheticParams params;
-  params.p_other_cell = 0.25;  // buffers in the way: the bound is often loose
   int tried = 0, fewer = 0, model_total = 0, perts_total = 0, bound_total = 0;
   for (unsigned seed = 1000; seed < 1400 && tried < 25; ++seed) {
-    Instance inst = test::syntheticInstance(scene, 5 + static_cast<int>(seed % 4));
-    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
-    BufferBound bound;
-    bound.build(o, start, goal, Deadline::never());
+    ModelCase mc(scene, seed);
+    const Instance& inst = mc.inst;
+    const Arrangement &start = mc.start, &goal = mc.goal;
+    SyntheticOracle& o = mc.oracle;
+    const BufferBound& bound = mc.bound;
     if (bound.remaining(start) == BufferBound::kUnreachable) continue;
     GraspModelSearch model(scene, inst, o, start, goal, bound);
     std::vector<GraspModelSearch::Action> plan;
     int buffers = bound.remaining(start);
-    GraspModelSearch::Outcome outcome = GraspModelSearch::Outcome::NoPlan;
-    for (; buffers <= inst.size(); ++buffers) {
-      outcome = model.find(buffers, 100000000, Deadline::never(), plan);
-      if (outcome != GraspModelSearch::Outcome::NoPlan) break;
-    }
+    const GraspModelSearch::Outcome outcome = fewestBuffers(model, inst.size(), buffers, plan);
     ASSERT_NE(outcome, GraspModelSearch::Outcome::OutOfBudget) << "seed " << seed;
     if (outcome != GraspModelSearch::Outcome::Found || buffers == 0) continue;  // unsolvable or monotone
     ++tried;
@@ -636,24 +663,14 @@ TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
 // where the first had to back up.
 TEST(GraspModelTest, ASecondSearchSkipsWhatTheFirstShowedLeadsNowhere) {
   Scene scene = test::syntheticScene();
-  test::SyntheticParams params;
-  params.p_other_cell = 0.25;
   int compared = 0, cheaper = 0;
   for (unsigned seed = 1000; seed < 1400 && compared < 15; ++seed) {
-    Instance inst = test::syntheticInstance(scene, 5 + static_cast<int>(seed % 4));
-    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-    SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
-    BufferBound bound;
-    bound.build(o, start, goal, Deadline::never());
-    if (bound.remaining(start) == BufferBound::kUnreachable) continue;
-    GraspModelSearch model(scene, inst, o, start, goal, bound);
+    ModelCase mc(scene, seed);
+    if (mc.bound.remaining(mc.start) == BufferBound::kUnreachable) continue;
+    GraspModelSearch model(scene, mc.inst, mc.oracle, mc.start, mc.goal, mc.bound);
     std::vector<GraspModelSearch::Action> first, second;
-    int buffers = std::max(1, bound.remaining(start));
-    GraspModelSearch::Outcome outcome = GraspModelSearch::Outcome::NoPlan;
-    for (; buffers <= inst.size() && outcome == GraspModelSearch::Outcome::NoPlan; ++buffers)
-      outcome = model.find(buffers, 100000000, Deadline::never(), first);
-    if (outcome != GraspModelSearch::Outcome::Found) continue;
-    --buffers;
+    int buffers = std::max(1, mc.bound.remaining(mc.start));
+    if (fewestBuffers(model, mc.inst.size(), buffers, first) != GraspModelSearch::Outcome::Found) continue;
     const long first_checks = model.checksMade();
     ASSERT_EQ(model.find(buffers, 100000000, Deadline::never(), second), GraspModelSearch::Outcome::Found) << "seed " << seed;
     ++compared;
