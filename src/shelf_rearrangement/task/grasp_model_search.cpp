@@ -106,8 +106,11 @@ void GraspModelSearch::learnFailure(const Arrangement& before, int object, int16
   first_conflict_[slot] = static_cast<int>(conflicts_.size()) - 1;
 }
 
-std::size_t GraspModelSearch::memoSlot(const Arrangement& a) const {
-  const uint64_t key = static_cast<uint64_t>(a.hash()) | 1u;  // never 0, the empty mark
+uint64_t GraspModelSearch::memoKey(const Arrangement& a) {
+  return static_cast<uint64_t>(a.hash()) | 1u;  // never 0, the empty mark
+}
+
+std::size_t GraspModelSearch::memoSlot(uint64_t key) const {
   const std::size_t mask = memo_keys_.size() - 1;
   std::size_t i = key & mask;
   while (memo_keys_[i] != 0 && memo_keys_[i] != key) i = (i + 1) & mask;
@@ -117,20 +120,19 @@ std::size_t GraspModelSearch::memoSlot(const Arrangement& a) const {
 void GraspModelSearch::growMemo() {
   std::vector<uint64_t> keys(2 * memo_keys_.size(), 0);
   std::vector<uint8_t> costs(keys.size(), kUnexplored);
-  const std::size_t mask = keys.size() - 1;
-  for (std::size_t j = 0; j < memo_keys_.size(); ++j) {
-    if (memo_keys_[j] == 0) continue;
-    std::size_t k = memo_keys_[j] & mask;
-    while (keys[k] != 0) k = (k + 1) & mask;
-    keys[k] = memo_keys_[j];
-    costs[k] = memo_cost_[j];
-  }
   memo_keys_.swap(keys);
   memo_cost_.swap(costs);
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    if (keys[j] == 0) continue;
+    const std::size_t i = memoSlot(keys[j]);
+    memo_keys_[i] = keys[j];
+    memo_cost_[i] = costs[j];
+  }
 }
 
 bool GraspModelSearch::visit(int g) {
-  std::size_t i = memoSlot(cur_);
+  const uint64_t key = memoKey(cur_);
+  std::size_t i = memoSlot(key);
   if (memo_keys_[i] != 0) {
     if (memo_cost_[i] <= g) return false;
     memo_cost_[i] = static_cast<uint8_t>(g);
@@ -138,9 +140,9 @@ bool GraspModelSearch::visit(int g) {
   }
   if (2 * (memo_filled_ + 1) > memo_keys_.size()) {
     growMemo();
-    i = memoSlot(cur_);
+    i = memoSlot(key);
   }
-  memo_keys_[i] = static_cast<uint64_t>(cur_.hash()) | 1u;
+  memo_keys_[i] = key;
   memo_cost_[i] = static_cast<uint8_t>(g);
   ++memo_filled_;
   return true;
@@ -227,7 +229,7 @@ GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_check
     // The arrangements on the plan did not fail: explored again by the next search.
     Arrangement a = start;
     for (std::size_t step = 0; step <= plan.size(); ++step) {
-      const std::size_t i = memoSlot(a);
+      const std::size_t i = memoSlot(memoKey(a));
       if (memo_keys_[i] != 0) memo_cost_[i] = kUnexplored;
       if (step < plan.size()) a.where[plan[step].object] = plan[step].to;
     }

@@ -88,8 +88,9 @@ class GraspModelSearch {
   // Records the cost at which arrangement cur_ is explored; false when it was explored at that
   // cost or lower already.
   bool visit(int g);
-  // The memo's slot of `a`: the one holding its key, or the empty one where it would go.
-  std::size_t memoSlot(const Arrangement& a) const;
+  static uint64_t memoKey(const Arrangement& a);
+  // The memo's slot of `key`: the one holding it, or the empty one where it would go.
+  std::size_t memoSlot(uint64_t key) const;
   // Twice the slots, to keep the memo at most half full: the size a search needs is not known
   // before it ends, and doubling makes the copies rare.
   void growMemo();
