@@ -441,6 +441,65 @@ TEST_F(Roadmap, BlockedGoalFailsWithinTheRepairBound) {
   EXPECT_GE(tested, 4);
 }
 
+// The nodes reachable from `from` over the edges whose transit label is free of `occupied` (a
+// superset of those a query can use: the exact checks only take edges away).
+int labelComponentSize(const LabeledRoadmap& rm, int from, const CellMask& occupied) {
+  std::vector<char> seen(static_cast<std::size_t>(rm.nodeCount()), 0);
+  std::vector<int> queue{from};
+  seen[static_cast<std::size_t>(from)] = 1;
+  for (std::size_t i = 0; i < queue.size(); ++i)
+    for (int h = rm.offsets[queue[i]]; h < rm.offsets[queue[i] + 1]; ++h) {
+      const int u = rm.targets[h];
+      if (seen[static_cast<std::size_t>(u)] || intersects(rm.transit[rm.edge_of[h]], occupied)) continue;
+      seen[static_cast<std::size_t>(u)] = 1;
+      queue.push_back(u);
+    }
+  return static_cast<int>(queue.size());
+}
+
+// A pre-grasp boxed in by objects: the query fails after about as many steps as the boxed-in
+// side has nodes (A* and the flood from the goal side take turns), not after A* has gone through
+// everything it can reach from home.
+TEST_F(Roadmap, BoxedInGoalFailsOnItsOwnSide) {
+  CollisionWorld world(s, test::robot());
+  RoadmapPlanner planner(rm, world);
+  std::map<std::vector<double>, int> node_of;
+  for (int v = 0; v < rm.nodeCount(); ++v) node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
+  const JointVector home = rm.nodeConfig(rm.home_node);
+  int tested = 0;
+  for (int c : {s.grid.index(3, 10), s.grid.index(2, 5), s.grid.index(4, 15)}) {
+    ASSERT_FALSE(rm.cell_grasps[c].grasps.empty()) << "cell " << c;
+    const Grasp& g = rm.cell_grasps[c].grasps.front();
+    const auto node = node_of.find(std::vector<double>(g.q_pregrasp.data(), g.q_pregrasp.data() + rm.dof));
+    ASSERT_TRUE(node != node_of.end()) << "the pre-grasp of cell " << c << " is a roadmap node";
+    // Every cell holds an object except c and those the grasp and its pre-grasp touch.
+    std::vector<Eigen::Vector2d> xy;
+    SceneObjects objects;
+    for (int k = 0; k < s.grid.size(); ++k) {
+      if (k == c || g.grasp_cells.test(k) || g.pregrasp_cells.test(k)) continue;
+      xy.push_back(s.grid.center(k));
+      objects.occupied.set(k);
+    }
+    objects.xy = xy.data();
+    objects.count = static_cast<int>(xy.size());
+    const int boxed_in = labelComponentSize(rm, node->second, objects.occupied);
+    const int from_home = labelComponentSize(rm, rm.home_node, objects.occupied);
+    std::cout << "[boxed in] cell " << c << ": " << boxed_in << " nodes on the pre-grasp's side, " << from_home
+              << " on home's\n";
+    if (from_home <= 4 * boxed_in) continue;  // the sides are alike: nothing to tell apart
+    std::vector<JointVector> path;
+    const long before = planner.counters().search_steps;
+    EXPECT_FALSE(planner.query(home, g.q_pregrasp, objects, MotionMode::Transit, Deadline::never(), path))
+        << "cell " << c;
+    const long steps = planner.counters().search_steps - before;
+    std::cout << "[boxed in] cell " << c << ": the failing query took " << steps << " steps\n";
+    // Two passes (the node alone, then widened to nearby nodes), each at most twice the side.
+    EXPECT_LE(steps, 2 * 2 * (boxed_in + 1)) << "cell " << c;
+    ++tested;
+  }
+  EXPECT_GE(tested, 1);
+}
+
 TEST_F(Roadmap, CacheRoundTripIsBitIdentical) {
   const uint64_t hash = sourceHash(s);
   const std::string p1 = test::tempPath("rt1.bin"), p2 = test::tempPath("rt2.bin");

@@ -45,6 +45,8 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
   seen_.assign(n + 1, 0);
   closed_.assign(n + 1, 0);
   sink_of_.assign(n + 1, 0);
+  flooded_.assign(n, 0);
+  flood_queue_.reserve(n);
   edge_checked_.assign(roadmap_.edgeCount(), 0);
   edge_ok_.assign(roadmap_.edgeCount(), 0);
   heap_.reserve(4 * static_cast<std::size_t>(roadmap_.targets.size()) + 16);
@@ -290,14 +292,36 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
     heap_.emplace_back(cost + heuristic(v), v);
     std::push_heap(heap_.begin(), heap_.end(), greater);
   }
+  flood_queue_.clear();
+  bool flooding = true;
+  for (const auto& [v, cost] : sinks) {
+    if (flooded_[v] == search_id_) continue;
+    flooded_[v] = search_id_;
+    flood_queue_.push_back(v);
+    flooding = flooding && seen_[v] != search_id_;  // a source is a sink: nothing to prove
+  }
+  std::size_t flood_next = 0;
   long pops = 0;
   while (!heap_.empty()) {
     if ((++pops & kDeadlinePollMask) == 0 && deadline.expired()) return false;
+    if (flooding) {
+      if (flood_next == flood_queue_.size()) return false;  // the sinks' side is closed, with no source in it
+      const int w = flood_queue_[flood_next++];
+      ++counters_.search_steps;
+      for (int h = roadmap_.offsets[w]; h < roadmap_.offsets[w + 1] && flooding; ++h) {
+        const int u = roadmap_.targets[h];
+        if (flooded_[u] == search_id_ || !edgeUsable(roadmap_.edge_of[h], objects, mode)) continue;
+        flooded_[u] = search_id_;
+        flood_queue_.push_back(u);
+        flooding = seen_[u] != search_id_;  // met A*: the sides may join, A* alone decides
+      }
+    }
     std::pop_heap(heap_.begin(), heap_.end(), greater);
     const int v = heap_.back().second;
     heap_.pop_back();
     if (closed_[v] == search_id_) continue;
     closed_[v] = search_id_;
+    ++counters_.search_steps;
     if (v == n) {
       nodes.clear();
       edges.clear();

@@ -46,6 +46,7 @@ struct QueryCounters {
   long searches = 0;          // A* runs: up to 2 x (motion.max_lazy_repairs + 1) per query
   long collision_checks = 0;  // configurations checked exactly
   long lazy_repairs = 0;      // edges found invalid by the exact check after a labeled search
+  long search_steps = 0;      // nodes the searches expanded: A*'s, and the flood's from the goal side
   double search_seconds = 0;  // spent in the graph searches themselves (exact checks of paths excluded)
 };
 
@@ -131,6 +132,11 @@ class RoadmapPlanner {
   // excluded and A* runs again, up to motion.max_lazy_repairs times.
   bool searchLazily(const JointVector& from, const JointVector& to, const SceneObjects& objects, MotionMode mode,
                     const Deadline& deadline, std::vector<JointVector>& path);
+  // A* from the sources to the sinks over the usable edges. Beside it, one node per A* step, a
+  // breadth-first flood from the sinks: when the flood runs out before it meets a node A* has
+  // seen, no path exists, and the search ends there. A failing query then costs the smaller of
+  // the two sides (a pre-grasp boxed in by objects fails in a few steps) instead of all the
+  // roadmap A* can reach; the paths found are A*'s, unchanged.
   bool astar(const std::vector<std::pair<int, double>>& sources, const std::vector<std::pair<int, double>>& sinks,
              const JointVector& goal, const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
              std::vector<int>& nodes, std::vector<int>& edges);
@@ -171,6 +177,7 @@ class RoadmapPlanner {
   int search_id_ = 0, query_id_ = 0;
   std::vector<double> g_;
   std::vector<int> parent_, parent_edge_, seen_, closed_, sink_of_;
+  std::vector<int> flooded_, flood_queue_;  // the flood from the sinks: stamps, and its FIFO
   std::vector<double> sink_cost_;
   std::vector<int> edge_checked_, edge_ok_;
   std::shared_ptr<StaticEdgeVerdicts> statics_;
