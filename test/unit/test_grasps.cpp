@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <memory>
+#include <random>
 
 #include "shelf_rearrangement/grasps/grasp_set.h"
 #include "test_support.h"
@@ -130,4 +132,43 @@ TEST(Grasps, InterpolationSegmentsRespectTheStep) {
   EXPECT_EQ(n, static_cast<int>(std::ceil(0.1 / 0.0087)));
   EXPECT_LE(0.1 / n, 0.0087 + 1e-12);
   EXPECT_EQ(interpolationSegments(a, a, 0.0087), 1);
+}
+
+TEST_F(GraspsOfAllCells, SeedingFromTheCellsAroundKeepsTheGraspsOfOffGridPositions) {
+  // Off-grid starts get their grasps from generateAmong: IK from the postures of the cells
+  // around, no random restarts. Against the full search at random start positions: the yaws it
+  // finds, and the validity of what it returns.
+  const Scene& s = test::scene();
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> x(s.sampling.x_min, s.sampling.x_max), y(s.sampling.y_min, s.sampling.y_max);
+  int full_yaws = 0, lost = 0, gained = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector2d p(x(rng), y(rng));
+    const unsigned seed = 500u + static_cast<unsigned>(i);
+    const PositionGrasps full = gen_->generate(p, seed), among = gen_->generateAmong(p, seed, *all_);
+    auto has = [](const PositionGrasps& pg, double yaw) {
+      for (const Grasp& g : pg.grasps)
+        if (g.yaw == yaw) return true;
+      return false;
+    };
+    for (double yaw : s.grasp.approach_yaws) {
+      full_yaws += has(full, yaw);
+      lost += has(full, yaw) && !has(among, yaw);
+      gained += !has(full, yaw) && has(among, yaw);
+    }
+    EXPECT_EQ(among.footprint, full.footprint);
+    for (const Grasp& g : among.grasps) {
+      const auto [dp, dr] = Kinematics::poseError(world_->kinematics().toolPose(g.q_grasp), gen_->toolTarget(p, g.yaw, 0.0));
+      EXPECT_LT(dp, s.ik.position_tolerance);
+      EXPECT_LT(dr, s.ik.orientation_tolerance);
+      EXPECT_FALSE(intersects(g.allCells() | g.holding_cells, among.footprint));
+      world_->setConfiguration(g.q_grasp);
+      EXPECT_TRUE(world_->robotValid(s.safety_margin));
+    }
+  }
+  RecordProperty("yaws_full_search", full_yaws);
+  RecordProperty("yaws_lost", lost);
+  RecordProperty("yaws_gained", gained);
+  std::cout << "full search " << full_yaws << " yaws, seeded " << lost << " lost, " << gained << " gained\n";
+  EXPECT_EQ(lost, 0);
 }

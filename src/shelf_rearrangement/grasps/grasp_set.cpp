@@ -51,6 +51,24 @@ bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, const
 }
 
 PositionGrasps GraspGenerator::generate(const Eigen::Vector2d& xy, unsigned seed) {
+  return generateSeeded(xy, seed, nullptr);
+}
+
+PositionGrasps GraspGenerator::generateAmong(const Eigen::Vector2d& xy, unsigned seed,
+                                             const std::vector<PositionGrasps>& cells) {
+  const CellGrid& grid = world_.scene().grid;
+  // The 2 x 2 block of cells whose centres surround xy (fewer at the grid's edge).
+  std::vector<const PositionGrasps*> around;
+  const Eigen::Vector2d rc = (xy - grid.origin()) / grid.step();
+  const int r0 = static_cast<int>(std::floor(rc.x())), c0 = static_cast<int>(std::floor(rc.y()));
+  for (int r = r0; r <= r0 + 1; ++r)
+    for (int c = c0; c <= c0 + 1; ++c)
+      if (r >= 0 && r < grid.rows() && c >= 0 && c < grid.cols()) around.push_back(&cells[grid.index(r, c)]);
+  return generateSeeded(xy, seed, &around);
+}
+
+PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigned seed,
+                                              const std::vector<const PositionGrasps*>* around) {
   const Scene& s = world_.scene();
   PositionGrasps out;
   out.xy = xy;
@@ -60,14 +78,26 @@ PositionGrasps GraspGenerator::generate(const Eigen::Vector2d& xy, unsigned seed
   const HeldObject held = HeldObject::standard(s);
   int unreachable = 0, blocked = 0;
   JointVector hint = world_.kinematics().robot().home();
+  std::vector<JointVector> seeds;
   for (double yaw : s.grasp.approach_yaws) {
     // IK may land on an arm posture that hits the shelf while another posture reaches the same
-    // pose cleanly, so each attempt starts from a new seed (the first from the last success).
+    // pose cleanly, so each attempt starts from a new seed: the last success, then random ones.
+    // Between grid cells, the postures of this yaw's grasps at the cells around take the place
+    // of both: the random restarts are most of the cost where no grasp exists.
+    seeds.clear();
+    if (around)
+      for (const PositionGrasps* p : *around)
+        for (const Grasp& g : p->grasps)
+          if (g.yaw == yaw) seeds.push_back(g.q_grasp);
+    if (seeds.empty()) seeds.push_back(hint);
+    const int attempts = static_cast<int>(seeds.size()) + (around ? 0 : s.ik.restarts);
     bool reached = false, found = false;
-    for (int attempt = 0; attempt <= s.ik.restarts && !found; ++attempt) {
+    for (int attempt = 0; attempt < attempts && !found; ++attempt) {
       Grasp g;
       g.yaw = yaw;
-      const JointVector seed_q = attempt == 0 ? hint : uniformConfiguration(world_.kinematics().robot(), rng);
+      const JointVector seed_q = attempt < static_cast<int>(seeds.size())
+                                     ? seeds[static_cast<std::size_t>(attempt)]
+                                     : uniformConfiguration(world_.kinematics().robot(), rng);
       if (!solveIk(toolTarget(xy, yaw, 0.0), seed_q, rng, 0, g.q_grasp)) continue;
       // The pre-grasp from the grasp itself: the approach stays a short motion.
       if (!solveIk(toolTarget(xy, yaw, s.grasp.pregrasp_distance), g.q_grasp, rng, 0, g.q_pregrasp)) continue;

@@ -38,6 +38,11 @@ class GraspGenerator {
 
   // Deterministic for a given (position, seed).
   PositionGrasps generate(const Eigen::Vector2d& xy, unsigned seed);
+  // The same for an off-grid position, faster: IK starts from the postures of the grasps at the
+  // grid cells around xy (`cells`: the grasps of every cell, index = cell), with no random
+  // restarts; a yaw none of those cells has gets one attempt. test_grasps compares it with the
+  // full search at random positions.
+  PositionGrasps generateAmong(const Eigen::Vector2d& xy, unsigned seed, const std::vector<PositionGrasps>& cells);
   // Grasps of every grid cell, index = cell.
   std::vector<PositionGrasps> forAllCells(unsigned seed);
   // The tool pose of a grasp (pre-grasp when `back` is the pre-grasp distance).
@@ -48,6 +53,9 @@ class GraspGenerator {
   const std::vector<double>& ikMillis() const { return ik_millis_; }
 
  private:
+  // `around`: the cells whose grasps seed IK (null: the last success and random seeds).
+  PositionGrasps generateSeeded(const Eigen::Vector2d& xy, unsigned seed,
+                                const std::vector<const PositionGrasps*>* around);
   bool solveIk(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng, int restarts,
                JointVector& out);
   // Cells the arm (and optionally a held object) touches along q_from -> q_to at the label

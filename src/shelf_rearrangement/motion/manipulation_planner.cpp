@@ -42,7 +42,8 @@ const MotionStats& ManipulationPlanner::stats() const {
 const PositionGrasps& ManipulationPlanner::graspsAt(int object, int16_t where) {
   if (where >= 0) return roadmap_.cell_grasps[where];
   if (!start_grasps_ready_[object]) {
-    start_grasps_[object] = grasp_generator_.generate(instance_.objects[object].start, seed_ * 104729u + object);
+    start_grasps_[object] =
+        grasp_generator_.generateAmong(instance_.objects[object].start, seed_ * 104729u + object, roadmap_.cell_grasps);
     start_grasps_ready_[object] = 1;
   }
   return start_grasps_[object];
