@@ -96,10 +96,19 @@ void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
                                   bool holding, Statics statics, bool a_checked) {
+  // The waypoints of the walk from a to b, visited coarse to fine: b, then the odd multiples of
+  // each stride from the coarsest down (every i in 1..n is the odd multiple of one power of 2).
+  // A motion that fails usually fails over a stretch, which the coarse passes hit early, and
+  // most motions tried -- shortcuts above all -- fail.
   const int n = interpolationSegments(a, b, world_.scene().motion.check_step);
-  for (int i = a_checked ? 1 : 0; i <= n; ++i)
-    if (!configurationValid(a + (b - a) * (static_cast<double>(i) / n), objects, holding, statics)) return false;
-  return true;
+  const auto at = [&](int i) -> JointVector { return a + (b - a) * (static_cast<double>(i) / n); };
+  if (!configurationValid(at(n), objects, holding, statics)) return false;
+  int stride = 1;
+  while (stride * 2 <= n) stride *= 2;
+  for (; stride >= 1; stride /= 2)
+    for (int i = stride; i < n; i += 2 * stride)
+      if (!configurationValid(at(i), objects, holding, statics)) return false;
+  return a_checked || configurationValid(a, objects, holding, statics);
 }
 
 bool RoadmapPlanner::configurationValid(const JointVector& q, const SceneObjects& objects, bool holding,
