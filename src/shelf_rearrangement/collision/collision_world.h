@@ -110,6 +110,12 @@ class CollisionWorld {
   double reach_bound_ = 0.0;
   long config_stamp_ = 0;
   bool held_upright_ = false;
+  // The box around every shape (held object included) that reaches the objects' height band
+  // widened by kBandSlack, at the last configuration: an object outside it, by more than the
+  // margin, is clear of all (clearOfObjects tests it first; most objects stand far from the arm).
+  static constexpr double kBandSlack = 0.05;
+  btVector3 band_min_, band_max_;
+  bool band_empty_ = true;
   mutable std::vector<Eigen::Vector2d> shadow_scratch_;
   mutable btVoronoiSimplexSolver simplex_;
   mutable btGjkEpaPenetrationDepthSolver epa_;
