@@ -79,6 +79,9 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     r.pruned_moves = p.pruned_moves;
     r.buffers_dropped = p.buffers_dropped;
     r.buffer_lower_bound = p.buffer_lower_bound;
+    if (p.solved) r.first_plan_buffers = p.first_plan_buffers;
+    r.model_plan_buffers = p.model_plan_buffers;
+    r.model_conflicts = p.model_conflicts;
     r.unsolvable = p.buffer_lower_bound == BufferBound::kUnreachable;
     r.message = found          ? "solved"
                 : r.unsolvable ? "no plan exists: in every order of moves some grasp stays blocked (PERTS's buffer bound)"

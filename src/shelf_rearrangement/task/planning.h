@@ -29,6 +29,11 @@ struct PlanResult {
   int buffers = 0;
   int buffers_dropped = 0;  // buffer visits PERTS removed from its first plan
   int buffer_lower_bound = -1;  // fewest buffers any plan needs (BufferBound; -1: not computed)
+  // How PERTS got there: the buffers of its first plan and of the grasp model's plan (-1: none),
+  // and the failed moves the model learnt from.
+  int first_plan_buffers = -1;
+  int model_plan_buffers = -1;
+  long model_conflicts = 0;
   double planning_seconds = 0.0;
   std::vector<int> order;  // object ids, one per action
   std::vector<int> buffer_cells;  // cells used as buffers
