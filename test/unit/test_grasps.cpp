@@ -136,14 +136,16 @@ TEST(Grasps, InterpolationSegmentsRespectTheStep) {
 
 TEST_F(GraspsOfAllCells, SeedingFromTheCellsAroundKeepsTheGraspsOfOffGridPositions) {
   // Off-grid starts get their grasps from generateAmong: IK from the postures of the cells
-  // around, no random restarts. Against the full search at random start positions: the yaws it
-  // finds, and the validity of what it returns.
+  // around, no random restarts, the full search where that finds none. Against the full search
+  // at random start positions: the yaws it finds, and the validity of what it returns.
   const Scene& s = test::scene();
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> x(s.sampling.x_min, s.sampling.x_max), y(s.sampling.y_min, s.sampling.y_max);
   int full_yaws = 0, lost = 0, gained = 0;
-  for (int i = 0; i < 60; ++i) {
-    const Eigen::Vector2d p(x(rng), y(rng));
+  for (int i = 0; i < 61; ++i) {
+    // The last: a start by the unreachable back corner where seeds from the cells around alone
+    // found no grasp (9 objects, seed 16).
+    const Eigen::Vector2d p = i < 60 ? Eigen::Vector2d(x(rng), y(rng)) : Eigen::Vector2d(1.254, -0.570);
     const unsigned seed = 500u + static_cast<unsigned>(i);
     const PositionGrasps full = gen_->generate(p, seed), among = gen_->generateAmong(p, seed, *all_);
     auto has = [](const PositionGrasps& pg, double yaw) {

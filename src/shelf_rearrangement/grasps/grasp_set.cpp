@@ -64,7 +64,9 @@ PositionGrasps GraspGenerator::generateAmong(const Eigen::Vector2d& xy, unsigned
   for (int r = r0; r <= r0 + 1; ++r)
     for (int c = c0; c <= c0 + 1; ++c)
       if (r >= 0 && r < grid.rows() && c >= 0 && c < grid.cols()) around.push_back(&cells[grid.index(r, c)]);
-  return generateSeeded(xy, seed, &around);
+  PositionGrasps out = generateSeeded(xy, seed, &around);
+  // No grasp at all would make the instance unsolvable: that answer only from the full search.
+  return out.grasps.empty() ? generateSeeded(xy, seed, nullptr) : out;
 }
 
 PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigned seed,

@@ -40,8 +40,8 @@ class GraspGenerator {
   PositionGrasps generate(const Eigen::Vector2d& xy, unsigned seed);
   // The same for an off-grid position, faster: IK starts from the postures of the grasps at the
   // grid cells around xy (`cells`: the grasps of every cell, index = cell), with no random
-  // restarts; a yaw none of those cells has gets one attempt. test_grasps compares it with the
-  // full search at random positions.
+  // restarts; a yaw none of those cells has gets one attempt. Where that finds no grasp at all,
+  // the full search decides. test_grasps compares it with the full search at start positions.
   PositionGrasps generateAmong(const Eigen::Vector2d& xy, unsigned seed, const std::vector<PositionGrasps>& cells);
   // Grasps of every grid cell, index = cell.
   std::vector<PositionGrasps> forAllCells(unsigned seed);
