@@ -10,6 +10,22 @@ constexpr int kMaxConnections = 4;       // roadmap nodes kept per joined config
 constexpr double kDirectTryDistance = 0.6;  // rad: try the straight motion first when this close
 constexpr int kDeadlinePollMask = 255;
 constexpr double kSamePlace = 1e-9;  // m: an object this close to a cell centre stands on the cell
+
+// Calls visit(i) for the waypoints i = 1..n of a straight motion cut into n segments (and i = 0
+// too when `with_start`), coarse to fine: n, then the odd multiples of each power of 2 from the
+// largest below n down (every i in 1..n is the odd multiple of exactly one). Stops, returning
+// false, at the first visit that does. A motion that fails usually fails over a stretch, which
+// the coarse passes hit early, and most motions tried (shortcuts, joins, edges) fail.
+template <class Visit>
+bool coarseToFine(int n, bool with_start, Visit&& visit) {
+  if (!visit(n)) return false;
+  int stride = 1;
+  while (stride * 2 <= n) stride *= 2;
+  for (; stride >= 1; stride /= 2)
+    for (int i = stride; i < n; i += 2 * stride)
+      if (!visit(i)) return false;
+  return !with_start || visit(0);
+}
 }  // namespace
 
 SceneObjects objectsOf(const Scene& scene, const Instance& instance, const Arrangement& a, int except,
@@ -96,19 +112,10 @@ void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
                                   bool holding, Statics statics, bool a_checked) {
-  // The waypoints of the walk from a to b, visited coarse to fine: b, then the odd multiples of
-  // each stride from the coarsest down (every i in 1..n is the odd multiple of one power of 2).
-  // A motion that fails usually fails over a stretch, which the coarse passes hit early, and
-  // most motions tried -- shortcuts above all -- fail.
   const int n = interpolationSegments(a, b, world_.scene().motion.check_step);
-  const auto at = [&](int i) -> JointVector { return a + (b - a) * (static_cast<double>(i) / n); };
-  if (!configurationValid(at(n), objects, holding, statics)) return false;
-  int stride = 1;
-  while (stride * 2 <= n) stride *= 2;
-  for (; stride >= 1; stride /= 2)
-    for (int i = stride; i < n; i += 2 * stride)
-      if (!configurationValid(at(i), objects, holding, statics)) return false;
-  return a_checked || configurationValid(a, objects, holding, statics);
+  return coarseToFine(n, !a_checked, [&](int i) {
+    return configurationValid(a + (b - a) * (static_cast<double>(i) / n), objects, holding, statics);
+  });
 }
 
 bool RoadmapPlanner::configurationValid(const JointVector& q, const SceneObjects& objects, bool holding,
@@ -153,13 +160,11 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
     const bool first = v.state == 0;
     CellMask open = ask;  // asked cells not found touched yet
     const int n = interpolationSegments(js.q, qu, s.motion.check_step);
-    for (int k = 1; k <= n; ++k) {
+    const bool clear = coarseToFine(n, false, [&](int k) {
       world_.setConfiguration(js.q + (qu - js.q) * (static_cast<double>(k) / n), holding ? &held_ : nullptr);
       ++counters_.collision_checks;
-      if (first && (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin)))) {
-        v.state = 2;
+      if (first && (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin))))
         return false;
-      }
       if (first) addTouchedOffGrid(v.off_grid);
       for (std::size_t c = open._Find_first(); c < open.size(); c = open._Find_next(c)) {
         const Eigen::Vector2d centre = s.grid.center(static_cast<int>(c));
@@ -168,6 +173,11 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
           open.reset(c);
         }
       }
+      return true;
+    });
+    if (!clear) {
+      v.state = 2;
+      return false;
     }
     v.state = 1;
     v.known |= ask;
