@@ -177,18 +177,14 @@ void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* he
     held_.shape->getAabb(held_.world, held_.aabb_min, held_.aabb_max);
     held_upright_ = held_.world.getBasis().getColumn(2).z() > 1.0 - 1e-9;
   }
-  band_empty_ = true;
+  // Empty until a shape widens it (min above max): every object then lies outside.
+  band_min_.setValue(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
+  band_max_ = -band_min_;
   const double band_lo = scene_.surface_z - kBandSlack, band_hi = scene_.surface_z + scene_.object_height + kBandSlack;
   auto widen = [&](const Shape& s) {
     if (s.aabb_max.z() < band_lo || s.aabb_min.z() > band_hi) return;
-    if (band_empty_) {
-      band_min_ = s.aabb_min;
-      band_max_ = s.aabb_max;
-      band_empty_ = false;
-    } else {
-      band_min_.setMin(s.aabb_min);
-      band_max_.setMax(s.aabb_max);
-    }
+    band_min_.setMin(s.aabb_min);
+    band_max_.setMax(s.aabb_max);
   };
   for (const Shape& s : robot_shapes_) widen(s);
   if (has_held_) widen(held_);
@@ -265,7 +261,6 @@ bool CollisionWorld::heldValid(double margin) const {
 
 bool CollisionWorld::clearOfObjects(const Eigen::Vector2d* objects, int count, double margin) const {
   const bool banded = margin <= kBandSlack;
-  if (banded && band_empty_) return true;
   const double reach = scene_.object_radius + margin;
   for (int k = 0; k < count; ++k) {
     if (banded && (objects[k].x() + reach < band_min_.x() || objects[k].x() - reach > band_max_.x() ||

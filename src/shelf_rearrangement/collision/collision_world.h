@@ -115,7 +115,6 @@ class CollisionWorld {
   // margin, is clear of all (clearOfObjects tests it first; most objects stand far from the arm).
   static constexpr double kBandSlack = 0.05;
   btVector3 band_min_, band_max_;
-  bool band_empty_ = true;
   mutable std::vector<Eigen::Vector2d> shadow_scratch_;
   mutable btVoronoiSimplexSolver simplex_;
   mutable btGjkEpaPenetrationDepthSolver epa_;
