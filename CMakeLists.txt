@@ -37,6 +37,9 @@ target_include_directories(shelf_rearrangement_core PUBLIC
   ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 target_compile_definitions(shelf_rearrangement_core PRIVATE
   SHELF_REARRANGEMENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A shared library's own functions may be inlined and called directly: the collision checks'
+# small helpers (bounding-box tests) otherwise go through the PLT, a call each.
+target_compile_options(shelf_rearrangement_core PRIVATE -fno-semantic-interposition)
 target_link_libraries(shelf_rearrangement_core PUBLIC
   BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES}
   yaml-cpp Threads::Threads)

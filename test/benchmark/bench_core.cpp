@@ -2,6 +2,8 @@
 //   BM_CollisionCheck: one exact check of the arm against the shelf and 12 objects at the goal
 //     cells (setConfiguration + robotValid + clearOfObjects), cycling through a fixed list of
 //     random configurations whose tool lies in the shelf above the objects.
+//   BM_LinkPoses / BM_LinkPosesReference: the pose of every link, by the collision checks'
+//     chain product and by KDL's recursive solver (the validator's), same configurations.
 //   BM_IkSolve: one IK solve of a random reachable target (FK of a random configuration) from a
 //     random seed.
 // Run: micro_benchmarks --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -92,6 +94,25 @@ void BM_CollisionCheckFull(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CollisionCheckFull)->Unit(benchmark::kMicrosecond);
+
+template <void (Kinematics::*Fk)(const JointVector&, std::vector<Eigen::Isometry3d>&)>
+void linkPosesBenchmark(benchmark::State& state) {
+  Kinematics kin(robot(), scene().ik);
+  std::mt19937_64 rng(3);
+  std::vector<JointVector> qs;
+  for (int i = 0; i < 256; ++i) qs.push_back(uniformConfiguration(*robot(), rng));
+  std::vector<Eigen::Isometry3d> poses;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    (kin.*Fk)(qs[i], poses);
+    benchmark::DoNotOptimize(poses.back());
+    if (++i == qs.size()) i = 0;
+  }
+}
+void BM_LinkPoses(benchmark::State& state) { linkPosesBenchmark<&Kinematics::linkPoses>(state); }
+void BM_LinkPosesReference(benchmark::State& state) { linkPosesBenchmark<&Kinematics::linkPosesReference>(state); }
+BENCHMARK(BM_LinkPoses)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LinkPosesReference)->Unit(benchmark::kMicrosecond);
 
 void BM_IkSolve(benchmark::State& state) {
   const auto r = robot();

@@ -106,6 +106,26 @@ TEST(Kinematics, ToolPoseMatchesHandComputedChain) {
   }
 }
 
+TEST(Kinematics, ChainProductMatchesKdlForEveryLink) {
+  // The collision checks' own chain product against KDL's recursive solver, which the
+  // validator uses: every link, 1000 random configurations, also outside the joint limits.
+  Kinematics kin(test::robot(), test::scene().ik);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> angle(-2 * M_PI, 2 * M_PI);
+  std::vector<Eigen::Isometry3d> fast, reference;
+  double worst = 0;
+  for (int i = 0; i < 1000; ++i) {
+    JointVector q(test::robot()->dof());
+    for (int j = 0; j < q.size(); ++j) q[j] = angle(rng);
+    kin.linkPoses(q, fast);
+    kin.linkPosesReference(q, reference);
+    ASSERT_EQ(fast.size(), reference.size());
+    for (std::size_t k = 0; k < fast.size(); ++k)
+      worst = std::max(worst, (fast[k].matrix() - reference[k].matrix()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(worst, 1e-12);
+}
+
 TEST(Kinematics, HomeToolPointIsInFrontOfTheRobot) {
   // A sanity figure of the hand chain at home (no KDL involved): the tool point sits in front
   // of the torso, between the base top and the shelf.

@@ -41,9 +41,54 @@ Kinematics::Kinematics(std::shared_ptr<const RobotModel> robot, const IkSettings
       q_kdl_(robot_->dof()),
       q_out_kdl_(robot_->dof()),
       jac_(robot_->dof()),
-      frames_(robot_->chain().getNrOfSegments()) {}
+      frames_(robot_->chain().getNrOfSegments()) {
+  // RobotModel builds each segment with its frame to tip the URDF joint origin and, for a
+  // revolute joint, the axis through the origin's point in the parent frame (origin.M * axis).
+  int joint = 0;
+  for (const KDL::Segment& kdl : chain_->segments) {
+    const KDL::Frame& origin = kdl.getFrameToTip();
+    Segment s;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) s.rotation(r, c) = origin.M(r, c);
+      s.translation(r) = origin.p(r);
+    }
+    s.rotation_cross.setZero();
+    s.rotation_axis_axis.setZero();
+    if (kdl.getJoint().getType() != KDL::Joint::None) {
+      const KDL::Vector parent_axis = kdl.getJoint().JointAxis();
+      const Eigen::Vector3d a =
+          s.rotation.transpose() * Eigen::Vector3d(parent_axis.x(), parent_axis.y(), parent_axis.z()).normalized();
+      Eigen::Matrix3d cross;
+      cross << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+      s.joint = joint++;
+      s.rotation_cross = s.rotation * cross;
+      s.rotation_axis_axis = s.rotation * a * a.transpose();
+    }
+    segments_.push_back(s);
+  }
+}
 
 void Kinematics::linkPoses(const JointVector& q, std::vector<Eigen::Isometry3d>& poses) {
+  poses.resize(segments_.size() + 1);
+  poses[0] = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const Segment& s = segments_[i];
+    const Eigen::Isometry3d& parent = poses[i];
+    Eigen::Isometry3d& pose = poses[i + 1];
+    if (s.joint < 0) {
+      pose.linear().noalias() = parent.linear() * s.rotation;
+    } else {
+      const double t = q[s.joint], c = std::cos(t), sn = std::sin(t);
+      const Eigen::Matrix3d local = c * s.rotation + sn * s.rotation_cross + (1.0 - c) * s.rotation_axis_axis;
+      pose.linear().noalias() = parent.linear() * local;
+    }
+    pose.translation().noalias() = parent.linear() * s.translation;
+    pose.translation() += parent.translation();
+    pose.makeAffine();
+  }
+}
+
+void Kinematics::linkPosesReference(const JointVector& q, std::vector<Eigen::Isometry3d>& poses) {
   q_kdl_.data = q;
   fk_.JntToCart(q_kdl_, frames_);
   poses.resize(frames_.size() + 1);

@@ -11,8 +11,10 @@
 
 namespace shelf {
 
-// Forward kinematics, Jacobian and inverse kinematics on a RobotModel, with orocos-kdl's
-// solvers. Holds solver buffers, so one per thread; nothing here allocates after construction.
+// Forward kinematics, Jacobian and inverse kinematics on a RobotModel. IK and the Jacobian are
+// orocos-kdl's solvers; the link poses every collision check needs are a chain product of our
+// own (below), and KDL's recursive solver stays as the reference the validator and the tests
+// use. Holds solver buffers, so one per thread; nothing here allocates after construction.
 class Kinematics {
  public:
   Kinematics(std::shared_ptr<const RobotModel> robot, const IkSettings& ik);
@@ -20,6 +22,9 @@ class Kinematics {
   const RobotModel& robot() const { return *robot_; }
   // Pose of every link of the chain (index as RobotModel::links()) in the base frame.
   void linkPoses(const JointVector& q, std::vector<Eigen::Isometry3d>& poses);
+  // The same poses from KDL's recursive solver: independent of linkPoses' product, and several
+  // times slower (an axis-angle rotation and a frame product per segment, then a copy).
+  void linkPosesReference(const JointVector& q, std::vector<Eigen::Isometry3d>& poses);
   Eigen::Isometry3d toolPose(const JointVector& q);
   // 6 x dof geometric Jacobian of the tool point (linear rows first), in the base frame.
   Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const JointVector& q);
@@ -37,8 +42,18 @@ class Kinematics {
   bool solveFrom(const KDL::Frame& target, const JointVector& seed, const Eigen::Isometry3d& target_pose,
                  JointVector& out);
 
+  // One segment of the chain product: its link's pose is the parent's times the joint origin
+  // times the joint's rotation. By Rodrigues, origin.M * Rot(axis, t) = cos t * M + sin t * M[a]x
+  // + (1 - cos t) * M a a^T, so the three matrices are kept and the product costs one sincos.
+  struct Segment {
+    int joint = -1;  // index into q, -1 for a fixed joint
+    Eigen::Matrix3d rotation, rotation_cross, rotation_axis_axis;
+    Eigen::Vector3d translation;
+  };
+
   std::shared_ptr<const RobotModel> robot_;
   IkSettings settings_;
+  std::vector<Segment> segments_;
   // A private copy of the robot's chain for the solvers: KDL::Joint::pose caches its last
   // rotation in mutable members, so solvers on one shared chain race between threads (and the
   // parallel roadmap build came out different from run to run). Held by pointer so that the

@@ -227,7 +227,7 @@ class ReplayWorld {
 
   // Empty when q is free of penetration, otherwise what penetrates what and by how much.
   std::string collision(const JointVector& q) {
-    kin_.linkPoses(q, poses_);
+    kin_.linkPosesReference(q, poses_);  // KDL's, not the planner's own product
     for (Entry& e : entries_) {
       if (e.kind == Kind::Link) e.pose = poses_[e.link] * e.local;
       if (e.kind == Kind::Held) e.pose = poses_.back() * held_.tool_T_object;
