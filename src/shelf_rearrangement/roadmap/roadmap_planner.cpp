@@ -63,6 +63,7 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
   sink_of_.assign(n + 1, 0);
   flooded_.assign(n, 0);
   flood_queue_.reserve(n);
+  setOffGridObjects({});
   edge_checked_.assign(roadmap_.edgeCount(), 0);
   edge_ok_.assign(roadmap_.edgeCount(), 0);
   heap_.reserve(4 * static_cast<std::size_t>(roadmap_.targets.size()) + 16);
@@ -78,14 +79,15 @@ void RoadmapPlanner::setOffGridObjects(const std::vector<Eigen::Vector2d>& posit
       if ((grid.center(c) - p).squaredNorm() < (grid.center(nearest) - p).squaredNorm()) nearest = c;
     off_grid_cell_.push_back(nearest);
   }
-  off_grid_verdict_.assign(2 * static_cast<std::size_t>(roadmap_.edgeCount()) * positions.size(), 0);
+  off_grid_swept_.assign(2 * static_cast<std::size_t>(roadmap_.edgeCount()), 0);
+  off_grid_touched_.assign(2 * static_cast<std::size_t>(roadmap_.edgeCount()), 0);
   joins_.clear();  // their verdicts name the off-grid objects
   join_index_.clear();
 }
 
 bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
   const std::size_t row = offGridRow(e, mode);
-  if (off_grid_verdict_[row + static_cast<std::size_t>(k)] == 0) {
+  if (!off_grid_swept_[row]) {
     // The verdicts of every off-grid object at once: one pass along the edge, the arm posed once
     // per step, costs little more than the check of one object.
     const auto [a, b] = roadmap_.edges[e];
@@ -99,9 +101,10 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
       ++counters_.collision_checks;
       addTouchedOffGrid(touched);
     }
-    for (int j = 0; j < objects; ++j) off_grid_verdict_[row + static_cast<std::size_t>(j)] = touched >> j & 1u ? 2 : 1;
+    off_grid_swept_[row] = 1;
+    off_grid_touched_[row] = touched;
   }
-  return off_grid_verdict_[row + static_cast<std::size_t>(k)] == 1;
+  return !(off_grid_touched_[row] >> k & 1u);
 }
 
 void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
@@ -228,6 +231,9 @@ void RoadmapPlanner::sortObjects(const SceneObjects& objects) {
   unvouched_.clear();
   on_cells_.reset();
   present_off_grid_ = 0;
+  blocked_cells_ = objects.occupied;
+  for (uint32_t bits = objects.off_grid; bits; bits &= bits - 1)
+    blocked_cells_.set(static_cast<std::size_t>(off_grid_cell_[__builtin_ctz(bits)]));
   const CellGrid& grid = world_.scene().grid;
   for (int i = 0; i < objects.count; ++i) {
     const Eigen::Vector2d& p = objects.xy[i];
@@ -271,13 +277,7 @@ bool RoadmapPlanner::edgeUsable(int e, const SceneObjects& objects, MotionMode m
   if (staticallyInvalid(e, mode)) return false;
   if (mode == MotionMode::Transfer && !roadmap_.holdable[e]) return false;
   const CellMask& label = mode == MotionMode::Transit ? roadmap_.transit[e] : roadmap_.transfer[e];
-  if (intersects(label, objects.occupied)) return false;
-  const std::size_t row = offGridRow(e, mode);
-  for (uint32_t bits = objects.off_grid; bits; bits &= bits - 1) {
-    const int k = __builtin_ctz(bits);
-    if (label.test(static_cast<std::size_t>(off_grid_cell_[k])) || off_grid_verdict_[row + k] == 2) return false;
-  }
-  return true;
+  return !intersects(label, blocked_cells_) && !(off_grid_touched_[offGridRow(e, mode)] & objects.off_grid);
 }
 
 bool RoadmapPlanner::anyEdgeUsable(int v, const SceneObjects& objects, MotionMode mode) {

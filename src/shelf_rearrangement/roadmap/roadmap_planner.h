@@ -147,7 +147,7 @@ class RoadmapPlanner {
   // objects, and an exact check against the objects neither covers (unvouched_). Non-labelled:
   // an exact check against every object.
   bool edgeExactlyValid(int edge, const SceneObjects& objects, MotionMode mode);
-  // Sorts the query's objects into on_cells_, present_off_grid_ and unvouched_.
+  // Sorts the query's objects into on_cells_, present_off_grid_ and unvouched_, and sets blocked_cells_.
   void sortObjects(const SceneObjects& objects);
   SceneObjects unvouchedObjects() const {
     return {unvouched_.data(), static_cast<int>(unvouched_.size()), CellMask(), 0};
@@ -159,10 +159,9 @@ class RoadmapPlanner {
   bool staticallyInvalid(int edge, MotionMode mode) const {
     return statics_->robot[edge] == 2 || (mode == MotionMode::Transfer && statics_->held[edge] == 2);
   }
-  // Index of the verdict of (edge, mode, off-grid object 0); object k follows at + k.
+  // Index of the off-grid verdicts of (edge, mode).
   std::size_t offGridRow(int edge, MotionMode mode) const {
-    return ((mode == MotionMode::Transfer ? roadmap_.edgeCount() : 0) + static_cast<std::size_t>(edge)) *
-           off_grid_xy_.size();
+    return (mode == MotionMode::Transfer ? roadmap_.edgeCount() : 0) + static_cast<std::size_t>(edge);
   }
 
   const LabeledRoadmap& roadmap_;
@@ -181,13 +180,16 @@ class RoadmapPlanner {
   std::vector<double> sink_cost_;
   std::vector<int> edge_checked_, edge_ok_;
   std::shared_ptr<StaticEdgeVerdicts> statics_;
-  // Off-grid objects: positions, nearest cells, and per (mode, edge, object) verdicts
-  // (0 unknown, 1 clear, 2 touches), index (mode * edges + edge) * objects + k.
+  // Off-grid objects: positions, nearest cells, and per (mode, edge) (index offGridRow) whether
+  // the edge was swept against them and, if so, the objects it touches (bit k: object k).
   std::vector<Eigen::Vector2d> off_grid_xy_;
   std::vector<int> off_grid_cell_;
-  std::vector<uint8_t> off_grid_verdict_;
-  // The query's objects sorted (sortObjects): on occupied cells, off-grid ones it names, the rest.
-  CellMask on_cells_;
+  std::vector<uint8_t> off_grid_swept_;
+  std::vector<uint32_t> off_grid_touched_;
+  // The query's objects sorted (sortObjects): on occupied cells, off-grid ones it names, the rest;
+  // and the cells A* keeps its edges' labels clear of (the occupied ones and those the off-grid
+  // objects it names stand for).
+  CellMask on_cells_, blocked_cells_;
   uint32_t present_off_grid_ = 0;
   std::vector<Eigen::Vector2d> unvouched_;
   std::vector<JoinSet> joins_;                      // cleared by setOffGridObjects
