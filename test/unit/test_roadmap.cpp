@@ -183,7 +183,13 @@ TEST_F(Roadmap, CsrIsConsistent) {
   ASSERT_EQ(rm.transit.size(), static_cast<std::size_t>(m));
   ASSERT_EQ(rm.transfer.size(), static_cast<std::size_t>(m));
   ASSERT_EQ(rm.holdable.size(), static_cast<std::size_t>(m));
+  ASSERT_EQ(rm.half_transit.size(), static_cast<std::size_t>(2 * m));
+  ASSERT_EQ(rm.half_transfer.size(), static_cast<std::size_t>(2 * m));
   for (int v = 0; v < n; ++v) ASSERT_LE(rm.offsets[v], rm.offsets[v + 1]);
+  for (int h = 0; h < 2 * m; ++h) {
+    ASSERT_EQ(rm.half_transit[h], rm.transit[rm.edge_of[h]]) << "half-edge " << h;
+    ASSERT_EQ(rm.half_transfer[h], rm.transfer[rm.edge_of[h]]) << "half-edge " << h;
+  }
 
   std::vector<int> seen(m, 0);
   for (int v = 0; v < n; ++v)

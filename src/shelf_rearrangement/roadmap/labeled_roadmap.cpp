@@ -308,7 +308,17 @@ LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel
     rm.edge_of[fill[b]++] = e;
   }
   rm.home_node = 0;
+  rm.indexHalfEdges();
   return rm;
+}
+
+void LabeledRoadmap::indexHalfEdges() {
+  half_transit.resize(edge_of.size());
+  half_transfer.resize(edge_of.size());
+  for (std::size_t h = 0; h < edge_of.size(); ++h) {
+    half_transit[h] = transit[static_cast<std::size_t>(edge_of[h])];
+    half_transfer[h] = transfer[static_cast<std::size_t>(edge_of[h])];
+  }
 }
 
 void saveRoadmap(const LabeledRoadmap& rm, uint64_t source_hash, const std::string& path) {
@@ -450,6 +460,9 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
       throw std::runtime_error("inconsistent sizes");
     for (int t : rm.targets)
       if (t < 0 || t >= n) throw std::runtime_error("edge to a missing node");
+    for (int e : rm.edge_of)
+      if (e < 0 || e >= rm.edgeCount()) throw std::runtime_error("half-edge of a missing edge");
+    rm.indexHalfEdges();
     out = std::move(rm);
     return true;
   } catch (const std::exception& e) {

@@ -23,6 +23,10 @@ struct LabeledRoadmap {
   std::vector<int> offsets, targets, edge_of;
   std::vector<float> edge_length;  // joint-space Euclidean, per undirected edge
   std::vector<CellMask> transit, transfer;
+  // The same labels per half-edge h, in CSR order (half_transit[h] = transit[edge_of[h]]): A*
+  // reads a node's edges -- 81 on average -- from contiguous memory instead of scattered places.
+  // Derived, not cached: indexHalfEdges() sets them (buildRoadmap and loadRoadmap call it).
+  std::vector<CellMask> half_transit, half_transfer;
   std::vector<uint8_t> holdable;  // per edge: the held object touches neither shelf nor arm
   std::vector<std::pair<int, int>> edges;  // endpoints per undirected edge
   std::vector<PositionGrasps> cell_grasps;  // per grid cell (its pre-grasps are nodes)
@@ -35,6 +39,7 @@ struct LabeledRoadmap {
     return Eigen::Map<const Eigen::VectorXd>(configs.data() + static_cast<std::size_t>(v) * dof, dof);
   }
   JointVector nodeConfig(int v) const { return JointVector(node(v)); }
+  void indexHalfEdges();
 };
 
 struct RoadmapBuildInfo {

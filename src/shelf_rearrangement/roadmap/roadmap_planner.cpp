@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace shelf {
 namespace {
@@ -45,6 +46,8 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
       world_(world),
       held_(HeldObject::standard(world.scene())),
       statics_(statics ? std::move(statics) : std::make_shared<StaticEdgeVerdicts>(roadmap.edgeCount())) {
+  if (roadmap_.half_transit.size() != roadmap_.targets.size() || roadmap_.half_transfer.size() != roadmap_.targets.size())
+    throw std::invalid_argument("RoadmapPlanner: the roadmap's half-edge labels are not set (indexHalfEdges)");
   const int n = roadmap_.nodeCount();
   nn_.setDistanceFunction([this](const int& a, const int& b) {
     const auto qa = a < 0 ? Eigen::Map<const Eigen::VectorXd>(probe_.data(), probe_.size()) : roadmap_.node(a);
@@ -63,9 +66,8 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
   sink_of_.assign(n + 1, 0);
   flooded_.assign(n, 0);
   flood_queue_.reserve(n);
-  setOffGridObjects({});
-  edge_checked_.assign(roadmap_.edgeCount(), 0);
-  edge_ok_.assign(roadmap_.edgeCount(), 0);
+  edge_state_.assign(roadmap_.edgeCount(), EdgeState());
+  for (int e = 0; e < roadmap_.edgeCount(); ++e) noteStaticVerdicts(e);
   heap_.reserve(4 * static_cast<std::size_t>(roadmap_.targets.size()) + 16);
 }
 
@@ -79,15 +81,15 @@ void RoadmapPlanner::setOffGridObjects(const std::vector<Eigen::Vector2d>& posit
       if ((grid.center(c) - p).squaredNorm() < (grid.center(nearest) - p).squaredNorm()) nearest = c;
     off_grid_cell_.push_back(nearest);
   }
-  off_grid_swept_.assign(2 * static_cast<std::size_t>(roadmap_.edgeCount()), 0);
-  off_grid_touched_.assign(2 * static_cast<std::size_t>(roadmap_.edgeCount()), 0);
+  for (EdgeState& st : edge_state_) st.swept = st.touched[0] = st.touched[1] = 0;
   joins_.clear();  // their verdicts name the off-grid objects
   join_index_.clear();
 }
 
 bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
-  const std::size_t row = offGridRow(e, mode);
-  if (!off_grid_swept_[row]) {
+  EdgeState& st = edge_state_[static_cast<std::size_t>(e)];
+  const int m = mode == MotionMode::Transfer;
+  if (!(st.swept >> m & 1)) {
     // The verdicts of every off-grid object at once: one pass along the edge, the arm posed once
     // per step, costs little more than the check of one object.
     const auto [a, b] = roadmap_.edges[e];
@@ -101,10 +103,10 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
       ++counters_.collision_checks;
       addTouchedOffGrid(touched);
     }
-    off_grid_swept_[row] = 1;
-    off_grid_touched_[row] = touched;
+    st.swept |= 1 << m;
+    st.touched[m] = touched;
   }
-  return !(off_grid_touched_[row] >> k & 1u);
+  return !(st.touched[m] >> k & 1u);
 }
 
 void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
@@ -219,8 +221,15 @@ bool RoadmapPlanner::fineValid(int e, bool holding) {
     ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), none, holding,
                             holding ? Statics::HeldOnly : Statics::All);
     verdict[e] = ok ? 1 : 2;
+    noteStaticVerdicts(e);
   }
   return verdict[e] == 1;
+}
+
+void RoadmapPlanner::noteStaticVerdicts(int e) {
+  EdgeState& st = edge_state_[static_cast<std::size_t>(e)];
+  if (statics_->robot[e] == 2) st.blocked = 3;
+  if (statics_->held[e] == 2 || !roadmap_.holdable[e]) st.blocked |= 2;
 }
 
 void RoadmapPlanner::sortObjects(const SceneObjects& objects) {
@@ -253,7 +262,8 @@ void RoadmapPlanner::sortObjects(const SceneObjects& objects) {
 }
 
 bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, MotionMode mode) {
-  if (edge_checked_[e] == query_id_) return edge_ok_[e];
+  EdgeState& st = edge_state_[static_cast<std::size_t>(e)];
+  if (st.checked == query_id_) return st.ok;
   const auto [a, b] = roadmap_.edges[e];
   const bool holding = mode == MotionMode::Transfer;
   bool ok = fineValid(e, holding);
@@ -266,23 +276,25 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
   } else {
     ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
   }
-  edge_checked_[e] = query_id_;
-  edge_ok_[e] = ok;
+  st.checked = query_id_;
+  st.ok = ok;
   return ok;
 }
 
-bool RoadmapPlanner::edgeUsable(int e, const SceneObjects& objects, MotionMode mode) {
+bool RoadmapPlanner::edgeUsable(int h, const SceneObjects& objects, MotionMode mode) {
+  const int e = roadmap_.edge_of[h];
   if (!labeled_) return edgeExactlyValid(e, objects, mode);
-  if (edge_checked_[e] == query_id_ && !edge_ok_[e]) return false;  // failed the exact check
-  if (staticallyInvalid(e, mode)) return false;
-  if (mode == MotionMode::Transfer && !roadmap_.holdable[e]) return false;
-  const CellMask& label = mode == MotionMode::Transit ? roadmap_.transit[e] : roadmap_.transfer[e];
-  return !intersects(label, blocked_cells_) && !(off_grid_touched_[offGridRow(e, mode)] & objects.off_grid);
+  // The label first: it is read in CSR order; the edge's state is one record elsewhere.
+  const CellMask& label = mode == MotionMode::Transit ? roadmap_.half_transit[h] : roadmap_.half_transfer[h];
+  if (intersects(label, blocked_cells_)) return false;
+  const EdgeState& st = edge_state_[static_cast<std::size_t>(e)];
+  const int m = mode == MotionMode::Transfer;
+  return !(st.blocked >> m & 1) && !(st.checked == query_id_ && !st.ok) && !(st.touched[m] & objects.off_grid);
 }
 
 bool RoadmapPlanner::anyEdgeUsable(int v, const SceneObjects& objects, MotionMode mode) {
   for (int h = roadmap_.offsets[v]; h < roadmap_.offsets[v + 1]; ++h)
-    if (edgeUsable(roadmap_.edge_of[h], objects, mode)) return true;
+    if (edgeUsable(h, objects, mode)) return true;
   return false;
 }
 
@@ -329,7 +341,7 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
       ++counters_.search_steps;
       for (int h = roadmap_.offsets[w]; h < roadmap_.offsets[w + 1] && flooding; ++h) {
         const int u = roadmap_.targets[h];
-        if (flooded_[u] == search_id_ || !edgeUsable(roadmap_.edge_of[h], objects, mode)) continue;
+        if (flooded_[u] == search_id_ || !edgeUsable(h, objects, mode)) continue;
         flooded_[u] = search_id_;
         flood_queue_.push_back(u);
         flooding = seen_[u] != search_id_;  // met A*: the sides may join, A* alone decides
@@ -363,9 +375,9 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
     };
     if (sink_of_[v] == search_id_) relax(n, g_[v] + sink_cost_[v], -1);
     for (int h = roadmap_.offsets[v]; h < roadmap_.offsets[v + 1]; ++h) {
-      const int u = roadmap_.targets[h], e = roadmap_.edge_of[h];
-      if (closed_[u] == search_id_) continue;
-      if (!edgeUsable(e, objects, mode)) continue;
+      const int u = roadmap_.targets[h];
+      if (closed_[u] == search_id_ || !edgeUsable(h, objects, mode)) continue;
+      const int e = roadmap_.edge_of[h];
       relax(u, g_[v] + roadmap_.edge_length[e], e);
     }
   }

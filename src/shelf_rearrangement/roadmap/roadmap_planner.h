@@ -140,7 +140,8 @@ class RoadmapPlanner {
   bool astar(const std::vector<std::pair<int, double>>& sources, const std::vector<std::pair<int, double>>& sinks,
              const JointVector& goal, const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
              std::vector<int>& nodes, std::vector<int>& edges);
-  bool edgeUsable(int edge, const SceneObjects& objects, MotionMode mode);
+  // Whether A* may take half-edge h (an index into targets and edge_of).
+  bool edgeUsable(int half_edge, const SceneObjects& objects, MotionMode mode);
   bool anyEdgeUsable(int node, const SceneObjects& objects, MotionMode mode);
   // The exact check of a roadmap edge against the query's objects (memoized for the query).
   // Labelled: the edge's label clear of the occupied cells, the kept verdicts of the off-grid
@@ -159,10 +160,6 @@ class RoadmapPlanner {
   bool staticallyInvalid(int edge, MotionMode mode) const {
     return statics_->robot[edge] == 2 || (mode == MotionMode::Transfer && statics_->held[edge] == 2);
   }
-  // Index of the off-grid verdicts of (edge, mode).
-  std::size_t offGridRow(int edge, MotionMode mode) const {
-    return (mode == MotionMode::Transfer ? roadmap_.edgeCount() : 0) + static_cast<std::size_t>(edge);
-  }
 
   const LabeledRoadmap& roadmap_;
   CollisionWorld& world_;
@@ -178,14 +175,25 @@ class RoadmapPlanner {
   std::vector<int> parent_, parent_edge_, seen_, closed_, sink_of_;
   std::vector<int> flooded_, flood_queue_;  // the flood from the sinks: stamps, and its FIFO
   std::vector<double> sink_cost_;
-  std::vector<int> edge_checked_, edge_ok_;
+  // What A* asks of an edge beside its label, in one record so that a test costs one cache miss
+  // (a node has 81 edges on average, scattered over the edge arrays). Per mode m (bit m, index m:
+  // 0 transit, 1 transfer): `blocked` -- known to fail against shelf or arm (statics_, copied
+  // here when found; an edge the held object cannot pass is blocked in transfer), `swept` and
+  // `touched` -- the off-grid objects the edge touches (bit k: object k), once swept.
+  struct EdgeState {
+    uint32_t touched[2] = {0, 0};
+    int checked = 0;  // query_id_ of the last edgeExactlyValid
+    uint8_t ok = 0;   // its verdict
+    uint8_t blocked = 0, swept = 0;
+  };
+  static_assert(sizeof(EdgeState) == 16, "one record per edge, four to a cache line");
+  std::vector<EdgeState> edge_state_;
+  // Marks the edge blocked in the modes its static verdicts fail.
+  void noteStaticVerdicts(int edge);
   std::shared_ptr<StaticEdgeVerdicts> statics_;
-  // Off-grid objects: positions, nearest cells, and per (mode, edge) (index offGridRow) whether
-  // the edge was swept against them and, if so, the objects it touches (bit k: object k).
+  // Off-grid objects: positions and nearest cells (their verdicts are in edge_state_).
   std::vector<Eigen::Vector2d> off_grid_xy_;
   std::vector<int> off_grid_cell_;
-  std::vector<uint8_t> off_grid_swept_;
-  std::vector<uint32_t> off_grid_touched_;
   // The query's objects sorted (sortObjects): on occupied cells, off-grid ones it names, the rest;
   // and the cells A* keeps its edges' labels clear of (the occupied ones and those the off-grid
   // objects it names stand for).
