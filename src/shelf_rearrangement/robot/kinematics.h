@@ -22,8 +22,8 @@ class Kinematics {
   const RobotModel& robot() const { return *robot_; }
   // Pose of every link of the chain (index as RobotModel::links()) in the base frame.
   void linkPoses(const JointVector& q, std::vector<Eigen::Isometry3d>& poses);
-  // The same poses from KDL's recursive solver: independent of linkPoses' product, and several
-  // times slower (an axis-angle rotation and a frame product per segment, then a copy).
+  // The same poses from KDL's recursive solver: independent of linkPoses' product, and about
+  // twice as slow (an axis-angle rotation and a frame product per segment, then a copy).
   void linkPosesReference(const JointVector& q, std::vector<Eigen::Isometry3d>& poses);
   Eigen::Isometry3d toolPose(const JointVector& q);
   // 6 x dof geometric Jacobian of the tool point (linear rows first), in the base frame.
