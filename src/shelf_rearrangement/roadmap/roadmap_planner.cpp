@@ -288,8 +288,8 @@ bool RoadmapPlanner::edgeUsable(int h, const SceneObjects& objects, MotionMode m
   const CellMask& label = mode == MotionMode::Transit ? roadmap_.half_transit[h] : roadmap_.half_transfer[h];
   if (intersects(label, blocked_cells_)) return false;
   const EdgeState& st = edge_state_[static_cast<std::size_t>(e)];
-  const int m = mode == MotionMode::Transfer;
-  return !(st.blocked >> m & 1) && !(st.checked == query_id_ && !st.ok) && !(st.touched[m] & objects.off_grid);
+  return !staticallyInvalid(e, mode) && !(st.checked == query_id_ && !st.ok) &&
+         !(st.touched[mode == MotionMode::Transfer] & objects.off_grid);
 }
 
 bool RoadmapPlanner::anyEdgeUsable(int v, const SceneObjects& objects, MotionMode mode) {

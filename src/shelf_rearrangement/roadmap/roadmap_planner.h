@@ -156,9 +156,10 @@ class RoadmapPlanner {
   // Adds to `touched` (bit k: off-grid object k) the off-grid objects the robot, as last posed
   // (with the held object, if any), touches.
   void addTouchedOffGrid(uint32_t& touched) const;
-  // The edge is known to fail against the shelf or the arm (with the object in hand in transfer).
+  // The edge is known to fail against the shelf or the arm (with the object in hand in transfer,
+  // where an edge the held object cannot pass fails too): the EdgeState's copy of statics_.
   bool staticallyInvalid(int edge, MotionMode mode) const {
-    return statics_->robot[edge] == 2 || (mode == MotionMode::Transfer && statics_->held[edge] == 2);
+    return edge_state_[static_cast<std::size_t>(edge)].blocked >> (mode == MotionMode::Transfer) & 1;
   }
 
   const LabeledRoadmap& roadmap_;
