@@ -82,6 +82,7 @@ int plan(int argc, char** argv) {
                      .add("first_plan_buffers", r.first_plan_buffers)
                      .add("model_plan_buffers", r.model_plan_buffers)
                      .add("model_conflicts", r.model_conflicts)
+                     .add("model_buffer_bound", r.model_buffer_bound)
                      .add("planning_seconds", r.planning_seconds)
                      .add("motion_queries", r.stats.motion_queries)
                      .add("motion_queries_per_action", r.actions ? double(r.stats.motion_queries) / r.actions : 0.0)

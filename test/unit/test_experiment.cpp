@@ -12,7 +12,7 @@ using namespace shelf;
 namespace {
 
 RunRecord run(const std::string& kind, int objects, unsigned seed, const std::string& method, bool labeled,
-              bool solved, double seconds, int buffers = 0, int dropped = 0, int bound = -1) {
+              bool solved, double seconds, int buffers = 0, int dropped = 0, int bound = -1, int model_bound = -1) {
   RunRecord r;
   r.experiment = kind;
   r.objects = objects;
@@ -25,6 +25,7 @@ RunRecord run(const std::string& kind, int objects, unsigned seed, const std::st
   r.buffers = buffers;
   r.buffers_dropped = dropped;
   r.buffer_lower_bound = bound;
+  r.model_buffer_bound = model_bound;
   return r;
 }
 
@@ -69,7 +70,7 @@ TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
   config.kind = "nonmonotone";
   config.objects = {9};
   const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1, 1),
-                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, 1),
+                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, 1, 2),
                                     run("nonmonotone", 9, 3, "PERTS(CIRS)", true, false, 360.0, 0, 0, 2),
                                     run("nonmonotone", 9, 1, "PERTS(mRS)", true, false, 360.0)};
   const std::string md = summaryMarkdown(runs, config);
@@ -79,6 +80,8 @@ TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
   EXPECT_NE(md.find("as few buffers as the lower bound allows: PERTS(CIRS) 1 of 2; PERTS(mRS) 0 of 0;"),
             std::string::npos)
       << md;
+  // The grasp model ruled out one buffer on the second run: both plans are as short as it allows.
+  EXPECT_NE(md.find("the larger of the two bounds, averaged): PERTS(CIRS) 2 of 2 (1.50);"), std::string::npos) << md;
 }
 
 TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
@@ -93,7 +96,7 @@ TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
 
 TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   const std::string path = testing::TempDir() + "experiment_results.csv";
-  writeCsv({run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1)}, path);
+  writeCsv({run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1, 1)}, path);
   std::ifstream in(path);
   std::string header, row, extra;
   ASSERT_TRUE(std::getline(in, header));
@@ -101,7 +104,7 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,"
-            "buffer_lower_bound,motion_queries,moves_tried");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,1,0,0");
+            "buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,1,1,0,0");
   std::remove(path.c_str());
 }

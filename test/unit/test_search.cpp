@@ -658,6 +658,39 @@ TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
   EXPECT_GE(tried, 15);
 }
 
+// PERTS reports the fewest buffers the grasp model leaves possible (model_buffer_bound). With
+// the synthetic oracle the model is exact, so that is the optimum of PERTS's moves: never above
+// the plan's buffers, and above the relaxed bound where buffers get in the way.
+TEST(PertsTest, ReportsTheGraspModelsFewestBuffers) {
+  Scene scene = test::syntheticScene();
+  int tried = 0, above_bound = 0;
+  for (unsigned seed = 1000; seed < 1400 && tried < 20; ++seed) {
+    ModelCase mc(scene, seed);
+    if (mc.bound.remaining(mc.start) == BufferBound::kUnreachable) continue;
+    GraspModelSearch model(scene, mc.inst, mc.oracle, mc.start, mc.goal, mc.bound);
+    std::vector<GraspModelSearch::Action> plan;
+    int optimum = std::max(1, mc.bound.remaining(mc.start));
+    if (fewestBuffers(model, mc.inst.size(), optimum, plan) != GraspModelSearch::Outcome::Found) continue;
+    CirsSolver cirs(mc.oracle);
+    PertsOptions opt;
+    opt.seed = seed;
+    opt.model_move_budget = 100000;
+    Perts perts(scene, mc.inst, mc.oracle, cirs, opt);
+    const PertsResult r = perts.solve(mc.start, mc.goal, mc.oracle.home(), Deadline::in(10.0));
+    ASSERT_TRUE(r.solved) << "seed " << seed;
+    if (r.model_buffer_bound < 0) continue;  // monotone: the model was not asked
+    ++tried;
+    EXPECT_EQ(r.model_buffer_bound, optimum) << "seed " << seed;
+    EXPECT_LE(r.model_buffer_bound, r.buffers) << "seed " << seed;
+    EXPECT_GE(r.model_buffer_bound, r.buffer_lower_bound) << "seed " << seed;
+    above_bound += r.model_buffer_bound > std::max(1, r.buffer_lower_bound);
+  }
+  std::printf("[ synthetic ] grasp model's fewest buffers above the relaxed bound on %d of %d instances\n", above_bound,
+              tried);
+  EXPECT_GE(tried, 15);
+  EXPECT_GT(above_bound, 0);
+}
+
 // The memo a search keeps for the next with as many buffers: the arrangements off the plan it
 // found led nowhere, and the next search skips them, so it finds the same plan with fewer checks
 // where the first had to back up.
@@ -749,6 +782,7 @@ TEST(PertsTest, GraspModelCandidatesComeBeforePerturbations) {
   EXPECT_GE(r.model_plan_buffers, 1);
   EXPECT_LE(r.buffers, r.model_plan_buffers);
   EXPECT_EQ(r.model_conflicts, 1);
+  EXPECT_EQ(r.model_buffer_bound, 1);  // the hidden block leaves a plan with one buffer
   EXPECT_EQ(r.moves_tried, static_cast<long>(hb.oracle.stats().moves_planned));
   EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
 }

@@ -94,7 +94,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
     RunRecord& rec = records[i];
     rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
-           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.stats.motion_queries, r.moves_tried};
+           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.model_buffer_bound, r.stats.motion_queries, r.moves_tried};
     bar.tick();
   });
   bar.finish();
@@ -104,12 +104,12 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,buffer_lower_bound,motion_queries,moves_tried\n";
+  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried\n";
   out << std::setprecision(6);
   for (const RunRecord& r : records)
     out << r.experiment << ',' << r.objects << ',' << r.seed << ',' << r.method << ',' << r.labeled << ','
         << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.actions << ',' << r.buffers << ','
-        << r.buffers_dropped << ',' << r.buffer_lower_bound << ',' << r.motion_queries << ',' << r.moves_tried << '\n';
+        << r.buffers_dropped << ',' << r.buffer_lower_bound << ',' << r.model_buffer_bound << ',' << r.motion_queries << ',' << r.moves_tried << '\n';
 }
 
 std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
@@ -250,6 +250,22 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
           tight += r.buffers == r.buffer_lower_bound;
         }
       md << ' ' << m << ' ' << tight << " of " << bounded << ';';
+    }
+    // The grasp model's count holds for PERTS's moves on this motion layer: with the moves it
+    // planned and saw fail left out, no plan with fewer buffers was left in the model.
+    md << "\nSolved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
+          "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged):";
+    for (const auto& m : methods) {
+      int tight = 0, bounded = 0;
+      std::vector<double> best;
+      for (const RunRecord& r : records)
+        if (r.method == m && r.solved && r.buffer_lower_bound >= 0) {
+          const int bound = std::max(r.buffer_lower_bound, r.model_buffer_bound);
+          ++bounded;
+          tight += r.buffers == bound;
+          best.push_back(bound);
+        }
+      md << ' ' << m << ' ' << tight << " of " << bounded << " (" << mean(best) << ");";
     }
     md << "\n";
   }

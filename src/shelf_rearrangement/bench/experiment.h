@@ -42,6 +42,7 @@ struct RunRecord {
   int buffers = 0;
   int buffers_dropped = 0;
   int buffer_lower_bound = -1;  // -1: not computed
+  int model_buffer_bound = -1;  // fewest buffers the grasp model leaves possible (-1: not searched)
   long motion_queries = 0;
   long moves_tried = 0;
 };

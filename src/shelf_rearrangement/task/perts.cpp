@@ -306,11 +306,14 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   std::vector<Action> actions;
   Solution trial;  // the motions of the last candidate, up to the move that failed
   bool found = false;
+  res.model_buffer_bound = min_buffers;
   for (int buffers = min_buffers;
        !found && buffers <= to_move && checks_left > 0 && res.moves_tried < end && !deadline.expired();) {
     const GraspModelSearch::Outcome outcome = model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions);
     checks_left -= model.checksMade();
     if (outcome != GraspModelSearch::Outcome::Found) {
+      // None with this many buffers: a bound as long as no search before ran out of budget.
+      if (outcome == GraspModelSearch::Outcome::NoPlan && res.model_buffer_bound == buffers) ++res.model_buffer_bound;
       ++buffers;  // none left with this many (or too many to look through): one more
       continue;
     }

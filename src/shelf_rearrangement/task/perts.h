@@ -57,6 +57,8 @@ struct PertsResult {
   int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
   int model_plan_buffers = -1;     // buffers of the plan planWithModel found (-1: none)
   long model_conflicts = 0;        // failed moves GraspModelSearch learnt from
+  int model_buffer_bound = -1;     // the grasp model had no plan with fewer buffers (with the
+                                   // moves learnt to fail left out; -1: not searched)
   double seconds = 0.0;
 };
 

@@ -82,6 +82,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     if (p.solved) r.first_plan_buffers = p.first_plan_buffers;
     r.model_plan_buffers = p.model_plan_buffers;
     r.model_conflicts = p.model_conflicts;
+    r.model_buffer_bound = p.model_buffer_bound;
     r.unsolvable = p.buffer_lower_bound == BufferBound::kUnreachable;
     r.message = found          ? "solved"
                 : r.unsolvable ? "no plan exists: in every order of moves some grasp stays blocked (PERTS's buffer bound)"

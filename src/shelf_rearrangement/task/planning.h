@@ -30,10 +30,12 @@ struct PlanResult {
   int buffers_dropped = 0;  // buffer visits PERTS removed from its first plan
   int buffer_lower_bound = -1;  // fewest buffers any plan needs (BufferBound; -1: not computed)
   // How PERTS got there: the buffers of its first plan and of the grasp model's plan (-1: none),
-  // and the failed moves the model learnt from.
+  // the failed moves the model learnt from, and the fewest buffers the model left possible (no
+  // plan with fewer in it once those moves are left out; -1: the model was not searched).
   int first_plan_buffers = -1;
   int model_plan_buffers = -1;
   long model_conflicts = 0;
+  int model_buffer_bound = -1;
   double planning_seconds = 0.0;
   std::vector<int> order;  // object ids, one per action
   std::vector<int> buffer_cells;  // cells used as buffers
