@@ -658,33 +658,45 @@ TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
   EXPECT_GE(tried, 15);
 }
 
+// Calls fn(seed, case, model) on the synthetic model cases from seed 1000 on whose bound allows
+// a plan, until fn has counted `wanted` of them (it returns whether it counted one) or the seeds
+// run out. Returns the count.
+template <class Fn>
+int forModelCases(const Scene& scene, int wanted, Fn fn) {
+  int counted = 0;
+  for (unsigned seed = 1000; seed < 1400 && counted < wanted; ++seed) {
+    ModelCase mc(scene, seed);
+    if (mc.bound.remaining(mc.start) == BufferBound::kUnreachable) continue;
+    GraspModelSearch model(scene, mc.inst, mc.oracle, mc.start, mc.goal, mc.bound);
+    counted += fn(seed, mc, model);
+  }
+  return counted;
+}
+
 // PERTS reports the fewest buffers the grasp model leaves possible (model_buffer_bound). With
 // the synthetic oracle the model is exact, so that is the optimum of PERTS's moves: never above
 // the plan's buffers, and above the relaxed bound where buffers get in the way.
 TEST(PertsTest, ReportsTheGraspModelsFewestBuffers) {
   Scene scene = test::syntheticScene();
-  int tried = 0, above_bound = 0;
-  for (unsigned seed = 1000; seed < 1400 && tried < 20; ++seed) {
-    ModelCase mc(scene, seed);
-    if (mc.bound.remaining(mc.start) == BufferBound::kUnreachable) continue;
-    GraspModelSearch model(scene, mc.inst, mc.oracle, mc.start, mc.goal, mc.bound);
+  int above_bound = 0;
+  const int tried = forModelCases(scene, 20, [&](unsigned seed, ModelCase& mc, GraspModelSearch& model) {
     std::vector<GraspModelSearch::Action> plan;
     int optimum = std::max(1, mc.bound.remaining(mc.start));
-    if (fewestBuffers(model, mc.inst.size(), optimum, plan) != GraspModelSearch::Outcome::Found) continue;
+    if (fewestBuffers(model, mc.inst.size(), optimum, plan) != GraspModelSearch::Outcome::Found) return false;
     CirsSolver cirs(mc.oracle);
     PertsOptions opt;
     opt.seed = seed;
     opt.model_move_budget = 100000;
     Perts perts(scene, mc.inst, mc.oracle, cirs, opt);
     const PertsResult r = perts.solve(mc.start, mc.goal, mc.oracle.home(), Deadline::in(10.0));
-    ASSERT_TRUE(r.solved) << "seed " << seed;
-    if (r.model_buffer_bound < 0) continue;  // monotone: the model was not asked
-    ++tried;
+    EXPECT_TRUE(r.solved) << "seed " << seed;
+    if (!r.solved || r.model_buffer_bound < 0) return false;  // monotone: the model was not asked
     EXPECT_EQ(r.model_buffer_bound, optimum) << "seed " << seed;
     EXPECT_LE(r.model_buffer_bound, r.buffers) << "seed " << seed;
     EXPECT_GE(r.model_buffer_bound, r.buffer_lower_bound) << "seed " << seed;
     above_bound += r.model_buffer_bound > std::max(1, r.buffer_lower_bound);
-  }
+    return true;
+  });
   std::printf("[ synthetic ] grasp model's fewest buffers above the relaxed bound on %d of %d instances\n", above_bound,
               tried);
   EXPECT_GE(tried, 15);
@@ -696,25 +708,23 @@ TEST(PertsTest, ReportsTheGraspModelsFewestBuffers) {
 // where the first had to back up.
 TEST(GraspModelTest, ASecondSearchSkipsWhatTheFirstShowedLeadsNowhere) {
   Scene scene = test::syntheticScene();
-  int compared = 0, cheaper = 0;
-  for (unsigned seed = 1000; seed < 1400 && compared < 15; ++seed) {
-    ModelCase mc(scene, seed);
-    if (mc.bound.remaining(mc.start) == BufferBound::kUnreachable) continue;
-    GraspModelSearch model(scene, mc.inst, mc.oracle, mc.start, mc.goal, mc.bound);
+  int cheaper = 0;
+  const int compared = forModelCases(scene, 15, [&](unsigned seed, ModelCase& mc, GraspModelSearch& model) {
     std::vector<GraspModelSearch::Action> first, second;
     int buffers = std::max(1, mc.bound.remaining(mc.start));
-    if (fewestBuffers(model, mc.inst.size(), buffers, first) != GraspModelSearch::Outcome::Found) continue;
+    if (fewestBuffers(model, mc.inst.size(), buffers, first) != GraspModelSearch::Outcome::Found) return false;
     const long first_checks = model.checksMade();
-    ASSERT_EQ(model.find(buffers, 100000000, Deadline::never(), second), GraspModelSearch::Outcome::Found) << "seed " << seed;
-    ++compared;
-    ASSERT_EQ(first.size(), second.size()) << "seed " << seed;
-    for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(model.find(buffers, 100000000, Deadline::never(), second), GraspModelSearch::Outcome::Found)
+        << "seed " << seed;
+    EXPECT_EQ(first.size(), second.size()) << "seed " << seed;
+    for (std::size_t i = 0; i < std::min(first.size(), second.size()); ++i) {
       EXPECT_EQ(first[i].object, second[i].object) << "seed " << seed;
       EXPECT_EQ(first[i].to, second[i].to) << "seed " << seed;
     }
     EXPECT_LE(model.checksMade(), first_checks) << "seed " << seed;
     cheaper += model.checksMade() < first_checks;
-  }
+    return true;
+  });
   EXPECT_EQ(compared, 15);
   EXPECT_GT(cheaper, 0);
 }
