@@ -306,7 +306,9 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   std::vector<Action> actions;
   Solution trial;  // the motions of the last candidate, up to the move that failed
   bool found = false;
-  res.model_buffer_bound = min_buffers;
+  // What is proven before the model: the bound (1 when a complete monotone search failed; a
+  // monotone search cut short by the deadline proves nothing, so then the model cannot raise it).
+  res.model_buffer_bound = std::max(0, res.buffer_lower_bound);
   for (int buffers = min_buffers;
        !found && buffers <= to_move && checks_left > 0 && res.moves_tried < end && !deadline.expired();) {
     const GraspModelSearch::Outcome outcome = model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions);
