@@ -241,32 +241,30 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
     };
     meansOverSolved("Mean buffers over all solved runs", &RunRecord::buffers);
     meansOverSolved("Mean buffer visits removed from PERTS's first plan (solved runs)", &RunRecord::buffers_dropped);
-    md << "\nSolved runs whose plan has as few buffers as the lower bound allows:";
-    for (const auto& m : methods) {
-      int tight = 0, bounded = 0;
-      for (const RunRecord& r : records)
-        if (r.method == m && r.solved && r.buffer_lower_bound >= 0) {
-          ++bounded;
-          tight += r.buffers == r.buffer_lower_bound;
-        }
-      md << ' ' << m << ' ' << tight << " of " << bounded << ';';
-    }
+    // Solved runs whose plan has as many buffers as a bound on the same run (runs with the
+    // relaxation's bound), and optionally the bound's mean over them.
+    const auto atBound = [&](const char* title, int (*bound_of)(const RunRecord&), bool with_mean) {
+      md << '\n' << title << ':';
+      for (const auto& m : methods) {
+        int tight = 0;
+        std::vector<double> bounds;
+        for (const RunRecord& r : records)
+          if (r.method == m && r.solved && r.buffer_lower_bound >= 0) {
+            bounds.push_back(bound_of(r));
+            tight += r.buffers == bound_of(r);
+          }
+        md << ' ' << m << ' ' << tight << " of " << bounds.size();
+        if (with_mean) md << " (" << mean(bounds) << ")";
+        md << ';';
+      }
+    };
+    atBound("Solved runs whose plan has as few buffers as the lower bound allows",
+            [](const RunRecord& r) { return r.buffer_lower_bound; }, false);
     // The grasp model's count holds for PERTS's moves on this motion layer: with the moves it
     // planned and saw fail left out, no plan with fewer buffers was left in the model.
-    md << "\nSolved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
-          "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged):";
-    for (const auto& m : methods) {
-      int tight = 0, bounded = 0;
-      std::vector<double> best;
-      for (const RunRecord& r : records)
-        if (r.method == m && r.solved && r.buffer_lower_bound >= 0) {
-          const int bound = std::max(r.buffer_lower_bound, r.model_buffer_bound);
-          ++bounded;
-          tight += r.buffers == bound;
-          best.push_back(bound);
-        }
-      md << ' ' << m << ' ' << tight << " of " << bounded << " (" << mean(best) << ");";
-    }
+    atBound("Solved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
+            "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged)",
+            [](const RunRecord& r) { return std::max(r.buffer_lower_bound, r.model_buffer_bound); }, true);
     md << "\n";
   }
   md << "\nMotion queries per object moved (solved runs):";
