@@ -83,9 +83,10 @@ grasp:
   tool_up_axis: [1.0, 0.0, 0.0]
 
 roadmap:
-  # The paper used 2000 samples. With as few, many moves PERTS needed failed for want of a
-  # transit path the roadmap lacked (README, Results). Built once, in minutes, and cached.
-  nodes: 8000
+  # The paper used 2000 samples. With fewer than 16000, moves PERTS needed failed for want of
+  # a path the roadmap lacked: more buffers (README, Roadmap size). Built once (about 7 minutes
+  # on 2 cores) and cached.
+  nodes: 16000
   biased_fraction: 0.5   # share of nodes whose tool lies in the shelf above the objects
   biased_region_min: [0.84, -0.605, 1.285]
   biased_region_max: [1.255, 0.605, 1.525]

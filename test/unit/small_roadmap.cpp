@@ -9,7 +9,7 @@ namespace shelf::test {
 
 const Scene& smallScene() {
   static const Scene s = loadScene(
-      sceneVariant("small_roadmap_scene.yaml", "nodes: 8000", "nodes: " + std::to_string(kSmallRoadmapNodes)));
+      sceneVariant("small_roadmap_scene.yaml", "nodes: 16000", "nodes: " + std::to_string(kSmallRoadmapNodes)));
   return s;
 }
 

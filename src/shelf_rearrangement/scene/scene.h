@@ -39,7 +39,7 @@ struct GraspSettings {
 };
 
 struct RoadmapSettings {
-  int nodes = 8000;
+  int nodes = 16000;
   double biased_fraction = 0.5;
   Eigen::Vector3d biased_region_min, biased_region_max;
   bool include_pregrasps = true;
