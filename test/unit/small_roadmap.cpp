@@ -7,9 +7,14 @@
 
 namespace shelf::test {
 
+// The default scene with its sample count replaced after loading, so that the tests do not
+// depend on the value the scene file gives.
 const Scene& smallScene() {
-  static const Scene s = loadScene(
-      sceneVariant("small_roadmap_scene.yaml", "nodes: 16000", "nodes: " + std::to_string(kSmallRoadmapNodes)));
+  static const Scene s = [] {
+    Scene small = scene();
+    small.roadmap.nodes = kSmallRoadmapNodes;
+    return small;
+  }();
   return s;
 }
 
