@@ -84,7 +84,7 @@ grasp:
 
 roadmap:
   # The paper used 2000 samples. With fewer than 16000, moves PERTS needed failed for want of
-  # a path the roadmap lacked: more buffers (README, Roadmap size). Built once (about 7 minutes
+  # a path the roadmap lacked: more buffers (README, Roadmap size). Built once (about 400 s
   # on 2 cores) and cached.
   nodes: 16000
   biased_fraction: 0.5   # share of nodes whose tool lies in the shelf above the objects

@@ -1,7 +1,7 @@
 #pragma once
 // A small labeled roadmap shared by the roadmap and planner tests: the default scene with
 // `roadmap.nodes` 300 and its cache in the run's temporary folder, built once per test-binary
-// run (~15-20 s, dominated by the 147 cells' grasps). Never the full 16000-sample one.
+// run (~15-20 s, dominated by the 147 cells' grasps). Never the default, full-size one.
 #include <string>
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"

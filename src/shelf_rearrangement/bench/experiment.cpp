@@ -251,7 +251,7 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
         for (const RunRecord& r : records)
           if (r.method == m && r.solved && r.buffer_lower_bound >= 0) {
             bounds.push_back(bound_of(r));
-            tight += r.buffers == bound_of(r);
+            tight += r.buffers == bounds.back();
           }
         md << ' ' << m << ' ' << tight << " of " << bounds.size();
         if (with_mean) md << " (" << mean(bounds) << ")";
