@@ -104,6 +104,10 @@ motion:
   max_lazy_repairs: 30         # A* reruns after an edge fails the exact check
   shortcut_iterations: 40
   velocity_scale: 0.5          # fraction of the URDF velocity limits used by trajectories
+  # Where a failed move is costly (the candidate plans PERTS takes from the grasp model), a
+  # roadmap query that fails is asked again of a sampling planner (RRT-Connect, exact checks):
+  sampling_samples: 20000      # samples per such query
+  sampling_queries_per_move: 4 # such queries per move at most (0: never)
 
 planner:
   method: CIRS

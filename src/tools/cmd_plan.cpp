@@ -87,6 +87,8 @@ int plan(int argc, char** argv) {
                      .add("motion_queries", r.stats.motion_queries)
                      .add("motion_queries_per_action", r.actions ? double(r.stats.motion_queries) / r.actions : 0.0)
                      .add("collision_checks", r.stats.collision_checks)
+                     .add("sampling_queries", r.stats.sampling_queries)
+                     .add("sampling_solved", r.stats.sampling_solved)
                      .add("moves_tried", r.moves_tried)
                      .add("pruned_moves", r.pruned_moves)
                      .addRaw("ordering", orderJson(r.order))

@@ -24,6 +24,7 @@ ManipulationPlanner::ManipulationPlanner(const LabeledRoadmap& roadmap, Collisio
       instance_(instance),
       seed_(seed),
       roadmap_planner_(roadmap, world, std::move(statics)),
+      sampling_planner_(roadmap_planner_, seed),
       grasp_generator_(world),
       start_grasps_(instance.size()),
       start_grasps_ready_(instance.size(), 0),
@@ -36,6 +37,8 @@ ManipulationPlanner::ManipulationPlanner(const LabeledRoadmap& roadmap, Collisio
 const MotionStats& ManipulationPlanner::stats() const {
   stats_.motion_queries = roadmap_planner_.counters().queries;
   stats_.collision_checks = roadmap_planner_.counters().collision_checks;
+  stats_.sampling_queries = sampling_planner_.queries();
+  stats_.sampling_solved = sampling_planner_.solved();
   return stats_;
 }
 
@@ -100,6 +103,13 @@ bool ManipulationPlanner::transit(const Arrangement& before, const JointVector& 
   return true;
 }
 
+bool ManipulationPlanner::sampledPath(const JointVector& from, const JointVector& to, const SceneObjects& objects,
+                                      bool holding, const Deadline& deadline, std::vector<JointVector>& path) {
+  if (!thorough_ || sampling_left_ <= 0 || deadline.expired()) return false;
+  --sampling_left_;
+  return sampling_planner_.plan(from, to, objects, holding, world_.scene().motion.sampling_samples, deadline, path);
+}
+
 ManipulationPlanner::MoveScene::MoveScene(const Scene& scene, const Instance& instance, const Arrangement& before,
                                           int object, int16_t target) {
   // Objects on cells are seen by the labels through their cells; objects still at their
@@ -150,6 +160,7 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
     if (why) *why = stage;
     return false;
   };
+  sampling_left_ = scene.motion.sampling_queries_per_move;
   const MoveScene ms(scene, instance_, before, object, target);
   const SceneObjects &with_self = ms.with_self, &without_self = ms.without_self, &after = ms.after;
   const CellMask& occupied = ms.occupied;
@@ -183,7 +194,8 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
     const Grasp& g = picks.grasps[k];
     if (intersects(g.allCells() | g.holding_cells, occupied)) continue;
     if (!exact(g.q_pregrasp, g.q_grasp, with_self, false) || !exact(g.q_grasp, g.q_pregrasp, without_self, true)) continue;
-    if (!transit(before, q_start, g.q_pregrasp, with_self, deadline, transit_path_)) {
+    if (!transit(before, q_start, g.q_pregrasp, with_self, deadline, transit_path_) &&
+        !sampledPath(q_start, g.q_pregrasp, with_self, false, deadline, transit_path_)) {
       stage = "no transit path to a pre-grasp";
       continue;
     }
@@ -195,7 +207,8 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
       if (deadline.expired()) return fail("time limit");
       const Grasp& p = places.grasps[h];
       if (!roadmap_planner_.query(g.q_pregrasp, p.q_pregrasp, without_self, MotionMode::Transfer, deadline,
-                                  transfer_path_)) {
+                                  transfer_path_) &&
+          !sampledPath(g.q_pregrasp, p.q_pregrasp, without_self, true, deadline, transfer_path_)) {
         stage = "no transfer path to the target";
         continue;
       }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/motion/motion_types.h"
+#include "shelf_rearrangement/motion/sampling_path_planner.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
 
 namespace shelf {
@@ -13,7 +14,8 @@ namespace shelf {
 // approach, the retreat with the object in hand, the transfer to a pre-grasp at the target,
 // the straight placing motion and the retreat without it. Every segment is checked exactly
 // against the objects at their true positions; the roadmap paths of a finished plan are
-// shortcut by smooth(). A move never leaves the robot where the roadmap does not lead home (see
+// shortcut by smooth(). Thorough moves (setThorough) ask the sampling planner for the transit
+// and transfer paths the roadmap has not got, a few per move (motion.sampling_*). A move never leaves the robot where the roadmap does not lead home (see
 // move()), so whether a move succeeds does not depend on the moves before it.
 class ManipulationPlanner : public MoveOracle {
  public:
@@ -22,6 +24,7 @@ class ManipulationPlanner : public MoveOracle {
                       std::shared_ptr<StaticEdgeVerdicts> statics = nullptr);
 
   void setLabeled(bool labeled) { roadmap_planner_.setLabeled(labeled); }
+  void setThorough(bool thorough) override { thorough_ = thorough; }
 
   std::vector<CellMask> graspCells(int object, int16_t where) override;
   std::vector<uint32_t> graspStartBlockers(int object, int16_t where) override;
@@ -54,12 +57,18 @@ class ManipulationPlanner : public MoveOracle {
   // for the next call from the same q and arrangement: the solvers try several moves from a node).
   bool transit(const Arrangement& before, const JointVector& q, const JointVector& to, const SceneObjects& objects,
                const Deadline& deadline, std::vector<JointVector>& path);
+  // In a thorough move, while its allowance lasts: the sampling planner's path from -> to.
+  bool sampledPath(const JointVector& from, const JointVector& to, const SceneObjects& objects, bool holding,
+                   const Deadline& deadline, std::vector<JointVector>& path);
 
   const LabeledRoadmap& roadmap_;
   CollisionWorld& world_;
   const Instance& instance_;
   unsigned seed_;
   RoadmapPlanner roadmap_planner_;
+  SamplingPathPlanner sampling_planner_;
+  bool thorough_ = false;
+  int sampling_left_ = 0;  // sampling queries the move in progress may still make
   GraspGenerator grasp_generator_;
   std::vector<PositionGrasps> start_grasps_;
   std::vector<uint8_t> start_grasps_ready_;

@@ -39,6 +39,8 @@ struct MotionStats {
   long collision_checks = 0; // exact configuration checks
   long moves_planned = 0;    // move() calls
   long moves_failed = 0;
+  long sampling_queries = 0; // queries the roadmap failed, asked of the sampling planner (thorough moves)
+  long sampling_solved = 0;  // of those, the ones it found a path for
 };
 
 // What the rearrangement search asks of the motion layer. The real implementation plans on the
@@ -61,6 +63,9 @@ class MoveOracle {
                     const Deadline& deadline, Motion& out, std::string* why = nullptr) = 0;
   virtual JointVector home() const = 0;
   virtual const MotionStats& stats() const = 0;
+  // Thorough moves try harder where the motion layer's fast method finds no path, at a far
+  // higher cost per failure: for the moves whose failure costs the search more than that.
+  virtual void setThorough(bool thorough) {}
 };
 
 }  // namespace shelf

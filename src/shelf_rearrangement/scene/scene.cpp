@@ -172,6 +172,10 @@ void readPlanning(const YamlReader& root, Scene& s) {
   s.motion.max_lazy_repairs = m.integer("max_lazy_repairs");
   s.motion.shortcut_iterations = m.integer("shortcut_iterations");
   s.motion.velocity_scale = m.number("velocity_scale");
+  s.motion.sampling_samples = m.integer("sampling_samples");
+  s.motion.sampling_queries_per_move = m.integer("sampling_queries_per_move");
+  if (s.motion.sampling_samples < 0) m.fail("sampling_samples", "must be 0 (off) or positive");
+  if (s.motion.sampling_queries_per_move < 0) m.fail("sampling_queries_per_move", "must be 0 (off) or positive");
   if (s.motion.connect_neighbours <= 0) m.fail("connect_neighbours", "must be positive");
   if (!(s.motion.velocity_scale > 0.0 && s.motion.velocity_scale <= 1.0))
     m.fail("velocity_scale", "must lie in (0, 1]");

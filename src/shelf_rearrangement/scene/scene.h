@@ -55,6 +55,10 @@ struct MotionSettings {
   int max_lazy_repairs = 30;
   int shortcut_iterations = 40;
   double velocity_scale = 0.5;
+  // Thorough moves (ManipulationPlanner::setThorough): a roadmap query that fails is asked
+  // again of the sampling planner, with this many samples, at most this many times a move.
+  long sampling_samples = 20000;
+  int sampling_queries_per_move = 4;
 };
 
 struct PlannerSettings {

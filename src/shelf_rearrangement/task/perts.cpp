@@ -325,7 +325,12 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
            trial.motions[same].to == actions[same].to)
       ++same;
     trial.motions.resize(same);
-    if (replan(actions, trial, start, q_start, deadline, res.moves_tried)) {
+    // A candidate's move that fails is learnt and shapes every later candidate: worth a
+    // thorough try (the reduction learnFailure makes is not: it looks for the objects in the way).
+    oracle_.setThorough(true);
+    const bool planned = replan(actions, trial, start, q_start, deadline, res.moves_tried);
+    oracle_.setThorough(false);
+    if (planned) {
       found = true;
       break;
     }

@@ -53,7 +53,8 @@ struct PertsResult {
   long pruned_moves = 0;
   int first_plan_buffers = 0;      // buffers of the first plan found
   int buffer_lower_bound = -1;     // BufferBound::remaining(start), at least 1 when the first
-                                   // subtree proved no monotone plan (-1: not computed)
+                                   // subtree proved no monotone plan on the roadmap's paths (the
+                                   // thorough moves of planWithModel may beat that; -1: not computed)
   int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
   int model_plan_buffers = -1;     // buffers of the plan planWithModel found (-1: none)
   long model_conflicts = 0;        // failed moves GraspModelSearch learnt from
@@ -93,7 +94,8 @@ class Perts {
                   const Deadline& deadline, long& moves_tried);
 
   // A plan with as few buffer visits as the grasp model allows: GraspModelSearch proposes a plan
-  // with min_buffers visits and its moves are planned; a move that fails is learnt by the model,
+  // with min_buffers visits (or fewer) and its moves are planned, thoroughly (MoveOracle::
+  // setThorough: a learnt failure costs every later candidate); a move that fails is learnt by the model,
   // which proposes again; when it has none left with that many, one more visit is allowed. Ends
   // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
   // planned (all counted in res.moves_tried), or at the deadline.
