@@ -104,7 +104,7 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,"
-            "buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,1,1,0,0");
+            "buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,1,1,0,0,0,0");
   std::remove(path.c_str());
 }

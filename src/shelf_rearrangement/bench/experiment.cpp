@@ -94,7 +94,8 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
     RunRecord& rec = records[i];
     rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
-           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.model_buffer_bound, r.stats.motion_queries, r.moves_tried};
+           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.model_buffer_bound, r.stats.motion_queries, r.moves_tried,
+           r.stats.sampling_queries, r.stats.sampling_solved};
     bar.tick();
   });
   bar.finish();
@@ -104,12 +105,13 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried\n";
+  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved\n";
   out << std::setprecision(6);
   for (const RunRecord& r : records)
     out << r.experiment << ',' << r.objects << ',' << r.seed << ',' << r.method << ',' << r.labeled << ','
         << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.actions << ',' << r.buffers << ','
-        << r.buffers_dropped << ',' << r.buffer_lower_bound << ',' << r.model_buffer_bound << ',' << r.motion_queries << ',' << r.moves_tried << '\n';
+        << r.buffers_dropped << ',' << r.buffer_lower_bound << ',' << r.model_buffer_bound << ',' << r.motion_queries << ',' << r.moves_tried << ','
+        << r.sampling_queries << ',' << r.sampling_solved << '\n';
 }
 
 std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
@@ -130,7 +132,8 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
         "success rate; every solved run passed the independent validator.";
   if (config.kind == "nonmonotone")
     md << " Buffers: mean over the solved runs (in brackets the mean lower bound on the buffers these "
-          "instances need, from the relaxation PERTS computes).";
+          "instances need on the roadmap's paths: the relaxation PERTS computes, at least 1 where the complete "
+          "monotone search found no plan; the sampling planner of the thorough moves may do with fewer).";
   md << "\n\n";
   if (!counts.empty()) {
     md << "Seeds classified per object count: monotone / non-monotone / an object ungraspable where it stands "
@@ -278,6 +281,19 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
     md << ' ' << m << ' ' << (a > 0 ? q / a : 0.0) << ';';
   }
   md << "\n";
+  if (config.kind == "nonmonotone") {
+    md << "\nSampling-planner queries of the thorough moves, all runs (paths found):";
+    for (const auto& m : methods) {
+      long asked = 0, found = 0;
+      for (const RunRecord& r : records)
+        if (r.method == m) {
+          asked += r.sampling_queries;
+          found += r.sampling_solved;
+        }
+      md << ' ' << m << ' ' << asked << " (" << found << ");";
+    }
+    md << "\n";
+  }
   return md.str();
 }
 

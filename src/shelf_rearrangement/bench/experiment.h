@@ -45,6 +45,8 @@ struct RunRecord {
   int model_buffer_bound = -1;  // fewest buffers the grasp model leaves possible (-1: not searched)
   long motion_queries = 0;
   long moves_tried = 0;
+  long sampling_queries = 0;  // asked of the sampling planner by thorough moves
+  long sampling_solved = 0;
 };
 
 struct ClassifiedInstance {
