@@ -415,3 +415,51 @@ TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
   EXPECT_GE(plans, 2);
   EXPECT_GT(shortened, 0);
 }
+
+// Thorough moves (ManipulationPlanner::setThorough) ask the sampling planner for the paths the
+// roadmap has not got. On the small roadmap they make every move the roadmap makes and more, and
+// each such move replays clean against the validator's own collision check: every piece at the
+// validator's step, the other objects where they stand, the moved one in hand while held.
+TEST_F(Planner, ThoroughMovesReachWhatTheRoadmapMisses) {
+  CollisionWorld world(s, test::robot());
+  IndependentCollisionCheck check(s, test::robot(), kMaxObjects);
+  int plain_moves = 0, thorough_only = 0, pieces = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Instance inst = generateInstance(s, 10, seed);
+    ManipulationPlanner plain(test::smallRoadmap(), world, inst, seed), thorough(test::smallRoadmap(), world, inst, seed);
+    thorough.setThorough(true);
+    const Arrangement start = Arrangement::start(inst);
+    for (int object = 0; object < inst.size(); ++object) {
+      const int16_t goal = static_cast<int16_t>(inst.objects[object].goal_cell);
+      Motion by_roadmap, by_sampling;
+      const bool ok = plain.move(start, object, goal, plain.home(), Deadline::in(60), by_roadmap);
+      const bool thorough_ok = thorough.move(start, object, goal, thorough.home(), Deadline::in(120), by_sampling);
+      plain_moves += ok;
+      EXPECT_TRUE(thorough_ok || !ok) << inst.source << ": object " << object << " moves on the roadmap only";
+      if (!thorough_ok || ok) continue;
+      ++thorough_only;
+      EXPECT_EQ(by_sampling.start(), thorough.home());
+      for (int k = 0; k < inst.size(); ++k) check.setObject(k, inst.objects[k].start, k != object);
+      JointVector at = by_sampling.start();
+      for (const TrajectorySegment& seg : by_sampling.segments) {
+        check.setHolding(seg.holding);
+        EXPECT_EQ(seg.waypoints.front(), at) << "segments do not join";
+        for (std::size_t i = 0; i + 1 < seg.waypoints.size(); ++i) {
+          const JointVector &a = seg.waypoints[i], &b = seg.waypoints[i + 1];
+          const int n = interpolationSegments(a, b, s.validator_step);
+          for (int j = 0; j <= n; ++j) {
+            const std::string hit = check.collision(a + (b - a) * (static_cast<double>(j) / n));
+            EXPECT_TRUE(hit.empty()) << inst.source << ", object " << object << ", " << kindName(seg.kind) << ": " << hit;
+          }
+          ++pieces;
+        }
+        at = seg.waypoints.back();
+      }
+    }
+    EXPECT_GT(thorough.stats().sampling_queries, 0);
+    EXPECT_EQ(plain.stats().sampling_queries, 0);
+  }
+  std::cout << "[thorough] start-to-goal moves from home, 3 instances of 10 objects: roadmap " << plain_moves
+            << ", thorough only " << thorough_only << " (" << pieces << " pieces replayed)\n";
+  EXPECT_GT(thorough_only, 0);  // the test exercises the sampling planner's paths
+}
