@@ -72,6 +72,12 @@ TEST(BadInput, NegativeModelBudget) {
   expectInputError([&] { loadScene(p); }, {p, "planner.perts_model_move_budget", "0 or positive"});
 }
 
+TEST(BadInput, NegativeSamplingBudget) {
+  const std::string p = test::sceneVariant("negative_sampling.yaml", "  sampling_samples: 20000",
+                                           "  sampling_samples: -5");
+  expectInputError([&] { loadScene(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
+}
+
 TEST(BadInput, MistypedInstanceValue) {
   const std::string p = test::writeTemp("inst_mistyped.yaml",
                                         instanceText("  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n"));
