@@ -15,8 +15,9 @@ namespace shelf {
 // the straight placing motion and the retreat without it. Every segment is checked exactly
 // against the objects at their true positions; the roadmap paths of a finished plan are
 // shortcut by smooth(). Thorough moves (setThorough) ask the sampling planner for the transit
-// and transfer paths the roadmap has not got, a few per move (motion.sampling_*). A move never leaves the robot where the roadmap does not lead home (see
-// move()), so whether a move succeeds does not depend on the moves before it.
+// and transfer paths the roadmap has not got, a few per move (motion.sampling_*). A move never
+// leaves the robot where the roadmap does not lead home (see move()), so whether a move
+// succeeds does not depend on the moves before it.
 class ManipulationPlanner : public MoveOracle {
  public:
   // `statics`: fine-check verdicts of the roadmap's edges kept from earlier plans (null: none).
