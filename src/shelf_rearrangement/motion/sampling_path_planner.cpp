@@ -88,7 +88,6 @@ class ExactMotionCheck : public ob::MotionValidator {
 }  // namespace
 
 struct SamplingPathPlanner::Ompl {
-  RoadmapPlanner* checker = nullptr;
   int dof = 0;
   QueryScene query;
   std::shared_ptr<ob::RealVectorStateSpace> space;
@@ -101,7 +100,6 @@ SamplingPathPlanner::SamplingPathPlanner(RoadmapPlanner& checker, unsigned seed)
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // a query that fails is expected, not news
   const RobotModel& robot = checker.world().kinematics().robot();
   Ompl& o = *ompl_;
-  o.checker = &checker;
   o.dof = robot.dof();
   o.space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(o.dof));
   ob::RealVectorBounds bounds(static_cast<unsigned>(o.dof));
@@ -129,17 +127,13 @@ bool SamplingPathPlanner::plan(const JointVector& from, const JointVector& to, c
   o.query = {&objects, holding, 0};
   o.next_seed = static_cast<std::uint_fast32_t>(seed_) * 2654435761u + static_cast<std::uint_fast32_t>(queries_);
   ++queries_;
-  // RRT-Connect given an invalid goal would wait for a valid one until the deadline.
-  const auto valid = [&](const JointVector& q) {
-    return o.checker->configurationValid(q, objects, holding, RoadmapPlanner::Statics::All);
-  };
-  if (!valid(from) || !valid(to)) return false;
-
   ob::ScopedState<ob::RealVectorStateSpace> start(o.space), goal(o.space);
   for (int i = 0; i < o.dof; ++i) {
     start[static_cast<unsigned>(i)] = from[i];
     goal[static_cast<unsigned>(i)] = to[i];
   }
+  // RRT-Connect given an invalid goal would wait for a valid one until the deadline.
+  if (!o.si->isValid(start.get()) || !o.si->isValid(goal.get())) return false;
   auto problem = std::make_shared<ob::ProblemDefinition>(o.si);
   problem->setStartAndGoalStates(start, goal);
   og::RRTConnect rrt(o.si);
