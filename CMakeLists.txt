@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp tf2 tf2_ros visualization_msgs trajectory_msgs sensor_msgs geometry_msgs std_msgs std_srvs
+  roscpp visualization_msgs trajectory_msgs sensor_msgs geometry_msgs std_msgs std_srvs
   message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(Bullet REQUIRED)
@@ -19,30 +19,68 @@ find_package(orocos_kdl REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
+# catkin_package(DEPENDS) exports <NAME>_INCLUDE_DIRS and <NAME>_LIBRARIES to other packages. A
+# library given by bare name there (OMPL's "ode", the imported targets of orocos-kdl and yaml-cpp)
+# is looked for in this workspace only, so each is replaced by its file.
+set(YAML_CPP_INCLUDE_DIRS ${YAML_CPP_INCLUDE_DIR})
+foreach(VAR OMPL_LIBRARIES orocos_kdl_LIBRARIES YAML_CPP_LIBRARIES)
+  set(FILES "")
+  foreach(LIB ${${VAR}})
+    if(TARGET ${LIB})
+      get_target_property(LIB ${LIB} LOCATION)
+    elseif(NOT IS_ABSOLUTE ${LIB} AND NOT LIB MATCHES "^-")
+      find_library(${LIB}_FILE ${LIB} REQUIRED)
+      set(LIB ${${LIB}_FILE})
+    endif()
+    list(APPEND FILES ${LIB})
+  endforeach()
+  set(${VAR} ${FILES})
+endforeach()
 
-add_service_files(DIRECTORY src/ros/srv FILES Plan.srv LoadInstance.srv GenerateInstance.srv)
+set(SERVICE_FILES Plan.srv LoadInstance.srv GenerateInstance.srv)
+add_service_files(DIRECTORY src/ros/srv FILES ${SERVICE_FILES} NOINSTALL)
 generate_messages(DEPENDENCIES std_msgs trajectory_msgs)
 
+# The core library's headers sit beside its sources (src/shelf_rearrangement/<layer>/). Other
+# packages see them, and only them, through an include folder in the devel space where each layer
+# is a link to its source folder; the install space gets copies in include/shelf_rearrangement/
+# beside the generated service headers (devel/include, exported too).
+file(GLOB CORE_LAYERS LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/src/shelf_rearrangement/*)
+set(CORE_INCLUDE_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}/shelf_rearrangement_core)
+set(MESSAGE_INCLUDE_DIR ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+file(MAKE_DIRECTORY ${CORE_INCLUDE_DIR}/${PROJECT_NAME} ${MESSAGE_INCLUDE_DIR})
+foreach(LAYER ${CORE_LAYERS})
+  if(IS_DIRECTORY ${LAYER})
+    get_filename_component(LAYER_NAME ${LAYER} NAME)
+    file(CREATE_LINK ${LAYER} ${CORE_INCLUDE_DIR}/${PROJECT_NAME}/${LAYER_NAME} SYMBOLIC)
+  endif()
+endforeach()
+
 catkin_package(
-  INCLUDE_DIRS src
+  INCLUDE_DIRS ${CORE_INCLUDE_DIR} ${MESSAGE_INCLUDE_DIR}
   LIBRARIES shelf_rearrangement_core
-  CATKIN_DEPENDS roscpp visualization_msgs trajectory_msgs sensor_msgs geometry_msgs std_msgs std_srvs
-                 message_runtime)
+  CATKIN_DEPENDS message_runtime std_msgs trajectory_msgs
+  DEPENDS orocos_kdl EIGEN3 BULLET OMPL urdfdom YAML_CPP)
 
 # ---- The ROS-free core library: one folder per layer under src/shelf_rearrangement/ ----
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/shelf_rearrangement/*.cpp)
 add_library(shelf_rearrangement_core ${CORE_SOURCES})
 target_include_directories(shelf_rearrangement_core PUBLIC
-  ${PROJECT_SOURCE_DIR}/src ${EIGEN3_INCLUDE_DIR} ${BULLET_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
+  ${CORE_INCLUDE_DIR} ${EIGEN3_INCLUDE_DIR} ${BULLET_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
   ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+# The package's folder (config/, urdf/) is found at run time beside the installed library; the
+# source folder is the fallback for the devel space.
 target_compile_definitions(shelf_rearrangement_core PRIVATE
   SHELF_REARRANGEMENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # A shared library's own functions may be inlined and called directly: the collision checks'
 # small helpers (bounding-box tests) otherwise go through the PLT, a call each.
 target_compile_options(shelf_rearrangement_core PRIVATE -fno-semantic-interposition)
+# orocos-kdl before OMPL, here and in DEPENDS: both export Eigen's JacobiSVD<MatrixXd> as weak
+# symbols, built differently, and KDL's IK binds to whichever library is loaded first. OMPL's
+# breaks it (an Eigen assertion in ChainIkSolverPos_LMA, wrong IK where asserts are off).
 target_link_libraries(shelf_rearrangement_core PUBLIC
-  BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES}
-  yaml-cpp Threads::Threads)
+  ${orocos_kdl_LIBRARIES} BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES}
+  ${YAML_CPP_LIBRARIES} Threads::Threads)
 
 # ---- Command-line tool ----
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
@@ -51,18 +89,33 @@ target_link_libraries(rearrange shelf_rearrangement_core)
 
 # ---- ROS node ----
 file(GLOB NODE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)
-if(NODE_SOURCES)
-  add_executable(planner_node ${NODE_SOURCES})
-  target_include_directories(planner_node PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(planner_node shelf_rearrangement_core ${catkin_LIBRARIES})
-  add_dependencies(planner_node ${PROJECT_NAME}_generate_messages_cpp)
-endif()
+add_executable(planner_node ${NODE_SOURCES})
+target_include_directories(planner_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(planner_node shelf_rearrangement_core ${catkin_LIBRARIES})
+add_dependencies(planner_node ${PROJECT_NAME}_generate_messages_cpp)
 
-install(TARGETS shelf_rearrangement_core rearrange
+# ---- Install space ----
+# The workspace holds this package as links to the checkout's entries (see the Makefile), and
+# install() copies a link as a link: everything is installed from the checkout's real paths, and
+# the package.xml catkin_package() installed (a link) is replaced by the file.
+get_filename_component(PACKAGE_ROOT ${PROJECT_SOURCE_DIR}/package.xml REALPATH)
+get_filename_component(PACKAGE_ROOT ${PACKAGE_ROOT} DIRECTORY)
+install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/package.xml\")")
+install(FILES ${PACKAGE_ROOT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(TARGETS shelf_rearrangement_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY config launch_files urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS rearrange planner_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY ${PACKAGE_ROOT}/src/shelf_rearrangement/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}
+  FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY ${PACKAGE_ROOT}/config ${PACKAGE_ROOT}/launch_files ${PACKAGE_ROOT}/urdf
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# srv/ where rossrv and other packages' tools look for them.
+list(TRANSFORM SERVICE_FILES PREPEND ${PACKAGE_ROOT}/src/ros/srv/ OUTPUT_VARIABLE SERVICE_PATHS)
+install(FILES ${SERVICE_PATHS} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/srv)
+catkin_install_python(PROGRAMS ${PACKAGE_ROOT}/src/tools/plot_results.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- Tests ----
 if(CATKIN_ENABLE_TESTING)
@@ -72,12 +125,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(unit_tests PRIVATE SHELF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data")
 
   find_package(rostest REQUIRED)
+  find_package(tf2_ros REQUIRED)
   file(GLOB ROSTEST_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/integration/*.test)
   foreach(T ${ROSTEST_FILES})
     get_filename_component(NAME ${T} NAME_WE)
     add_rostest_gtest(${NAME} ${T} ${PROJECT_SOURCE_DIR}/test/integration/${NAME}.cpp)
-    target_include_directories(${NAME} PRIVATE ${catkin_INCLUDE_DIRS})
-    target_link_libraries(${NAME} shelf_rearrangement_core ${catkin_LIBRARIES})
+    target_include_directories(${NAME} PRIVATE ${catkin_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS})
+    target_link_libraries(${NAME} shelf_rearrangement_core ${catkin_LIBRARIES} ${tf2_ros_LIBRARIES})
     add_dependencies(${NAME} ${PROJECT_NAME}_generate_messages_cpp planner_node)
   endforeach()
 endif()

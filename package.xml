@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>shelf_rearrangement</name>
   <version>0.1.0</version>
   <description>
@@ -13,15 +13,8 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
-  <depend>roscpp</depend>
-  <depend>tf2</depend>
-  <depend>tf2_ros</depend>
-  <depend>visualization_msgs</depend>
-  <depend>trajectory_msgs</depend>
-  <depend>sensor_msgs</depend>
-  <depend>geometry_msgs</depend>
-  <depend>std_msgs</depend>
-  <depend>std_srvs</depend>
+  <!-- The core library's dependencies: its public headers include them, so packages that use
+       the library need them to build too. -->
   <depend>eigen</depend>
   <depend>bullet</depend>
   <depend>ompl</depend>
@@ -29,11 +22,31 @@
   <depend>orocos_kdl</depend>
   <depend>yaml-cpp</depend>
 
+  <!-- The service definitions: their generated headers are exported. -->
   <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
+  <depend>std_msgs</depend>
+  <depend>trajectory_msgs</depend>
+
+  <!-- The node (not exported). -->
+  <build_depend>roscpp</build_depend>
+  <exec_depend>roscpp</exec_depend>
+  <build_depend>visualization_msgs</build_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+  <build_depend>sensor_msgs</build_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <build_depend>geometry_msgs</build_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <build_depend>std_srvs</build_depend>
+  <exec_depend>std_srvs</exec_depend>
+
+  <!-- The launch files. -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>tf2_ros</test_depend>
 </package>

@@ -1,5 +1,6 @@
 // `rearrange bench`: micro-benchmarks of the motion layer, and the paper's experiments.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -26,7 +27,18 @@ const char* kUsage =
     "  400) per object count are classified until N instances of the wanted kind are found.\n"
     "  Common: [--scene FILE] [--cache FILE].";
 
-std::string plotScript() { return packageDirectory() + "/src/tools/plot_results.py"; }
+// The plot script is installed beside this executable (catkin_install_python; the devel space
+// holds a relay to the source file there too).
+std::string plotScript() {
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    std::string path(exe, std::size_t(n));
+    path = path.substr(0, path.find_last_of('/')) + "/plot_results.py";
+    if (access(path.c_str(), R_OK) == 0) return path;
+  }
+  return packageDirectory() + "/src/tools/plot_results.py";
+}
 
 int run(int argc, char** argv) {
   const Args args(argc, argv,

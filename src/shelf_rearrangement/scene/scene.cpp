@@ -1,5 +1,8 @@
 #include "shelf_rearrangement/scene/scene.h"
 
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -264,9 +267,24 @@ Scene loadScene(const std::string& path) {
   return s;
 }
 
+namespace {
+
+// PREFIX/share/shelf_rearrangement when this library was installed as PREFIX/lib/lib*.so and
+// the install holds the scene; empty otherwise (the devel space keeps no share copy of config/).
+std::string installedShareDirectory() {
+  Dl_info info;
+  if (!dladdr(reinterpret_cast<void*>(&installedShareDirectory), &info) || !info.dli_fname) return "";
+  const std::string lib_dir = folderOf(info.dli_fname);
+  const std::string share = folderOf(lib_dir) + "/share/shelf_rearrangement";
+  return access((share + "/config/shelf_scene.yaml").c_str(), R_OK) == 0 ? share : "";
+}
+
+}  // namespace
+
 std::string packageDirectory() {
   if (const char* dir = std::getenv("SHELF_REARRANGEMENT_DIR")) return dir;
-  return SHELF_REARRANGEMENT_SOURCE_DIR;
+  static const std::string installed = installedShareDirectory();
+  return installed.empty() ? SHELF_REARRANGEMENT_SOURCE_DIR : installed;
 }
 
 std::string defaultScenePath() { return packageDirectory() + "/config/shelf_scene.yaml"; }

@@ -138,8 +138,9 @@ struct Scene {
 // Loads and validates a scene file; throws InputError naming the file and key on bad input.
 Scene loadScene(const std::string& path);
 
-// The package's default scene file (config/shelf_scene.yaml), found next to the executable's
-// package through SHELF_REARRANGEMENT_DIR or the source folder compiled in.
+// The package's folder (config/, urdf/): $SHELF_REARRANGEMENT_DIR when set, else the share folder
+// of the install prefix this library was loaded from, else the source folder it was built from.
+// defaultScenePath() is its config/shelf_scene.yaml.
 std::string defaultScenePath();
 std::string packageDirectory();
 
