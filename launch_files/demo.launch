@@ -10,6 +10,9 @@
   <arg name="method" default="CIRS"/>
   <arg name="time_limit" default="0"/>
   <arg name="loop_playback" default="true"/>
+  <arg name="playback_rate" default="1.0"/>
+  <arg name="roadmap_nodes" default="0"/>
+  <arg name="roadmap_cache" default=""/>
 
   <include file="$(find shelf_rearrangement)/launch_files/planner.launch">
     <arg name="scene_file" value="$(arg scene_file)"/>
@@ -20,6 +23,9 @@
     <arg name="time_limit" value="$(arg time_limit)"/>
     <arg name="plan_on_start" value="true"/>
     <arg name="loop_playback" value="$(arg loop_playback)"/>
+    <arg name="playback_rate" value="$(arg playback_rate)"/>
+    <arg name="roadmap_nodes" value="$(arg roadmap_nodes)"/>
+    <arg name="roadmap_cache" value="$(arg roadmap_cache)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

@@ -122,6 +122,10 @@ bool wantsHelp(int argc, char** argv, const std::string& usage) {
 Context loadContext(const Args& args) {
   Context c;
   c.scene = loadScene(args.text("scene", defaultScenePath()));
+  if (args.has("nodes")) {
+    c.scene.roadmap.nodes = args.integer("nodes", c.scene.roadmap.nodes);
+    if (c.scene.roadmap.nodes < 10) throw UsageError("--nodes must be at least 10");
+  }
   c.robot = RobotModel::load(c.scene);
   return c;
 }

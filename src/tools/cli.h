@@ -71,7 +71,8 @@ struct Register {
 // True when --help was asked for: prints the usage and the caller returns 0.
 bool wantsHelp(int argc, char** argv, const std::string& usage);
 
-// --scene (default: the package's config/shelf_scene.yaml), loaded with its robot.
+// --scene (default: the package's config/shelf_scene.yaml) with --nodes where the command takes it
+// (roadmap.nodes), loaded with its robot.
 struct Context {
   Scene scene;
   std::shared_ptr<const RobotModel> robot;

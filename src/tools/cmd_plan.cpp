@@ -45,14 +45,15 @@ void printSummary(const PlanResult& r, const Instance& inst) {
 const char* kPlanUsage =
     "rearrange plan (--instance FILE | --objects N [--seed K]) [--method CIRS|DFSDP|mRS] [--local-only]\n"
     "               [--non-labeled] [--time-limit S] [--planner-seed K] [--scene FILE] [--cache FILE]\n"
-    "               [--json] [--out PLAN.yaml]\n"
+    "               [--nodes N] [--json] [--out PLAN.yaml]\n"
     "  Plans the rearrangement with PERTS over the chosen monotone solver (default CIRS), or the\n"
     "  monotone solver alone with --local-only. Every plan reported solved passed the validator.\n"
+    "  --nodes overrides the scene's roadmap.nodes (a smaller roadmap builds in seconds).\n"
     "  Exit 0 when solved, 3 when not.";
 
 int plan(int argc, char** argv) {
   const Args args(argc, argv,
-                  {"instance", "objects", "seed", "method", "time-limit", "planner-seed", "scene", "cache", "out"},
+                  {"instance", "objects", "seed", "method", "time-limit", "planner-seed", "scene", "cache", "nodes", "out"},
                   {"local-only", "non-labeled", "json"});
   const Context ctx = loadContext(args);
   const Instance inst = instanceFrom(args, ctx.scene);

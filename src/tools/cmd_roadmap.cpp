@@ -15,11 +15,7 @@ const char* kUsage =
 
 int run(int argc, char** argv) {
   const Args args(argc, argv, {"scene", "cache", "nodes", "threads"}, {"rebuild", "json"});
-  Context ctx = loadContext(args);
-  if (args.has("nodes")) {
-    ctx.scene.roadmap.nodes = args.integer("nodes", ctx.scene.roadmap.nodes);
-    if (ctx.scene.roadmap.nodes < 10) throw UsageError("--nodes must be at least 10");
-  }
+  const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
   const LabeledRoadmap rm =
       loadOrBuildRoadmap(ctx.scene, ctx.robot, args.text("cache", defaultCachePath(ctx.scene)), args.flag("rebuild"),
