@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.10)
+project(shelf_rearrangement_consumer)
+set(CMAKE_CXX_STANDARD 17)
+find_package(catkin REQUIRED COMPONENTS shelf_rearrangement)
+catkin_package()
+add_executable(plan_one plan_one.cpp)
+target_include_directories(plan_one PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(plan_one ${catkin_LIBRARIES})
