@@ -10,10 +10,12 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/scene/instance.h"
+#include "shelf_rearrangement/task/solution_io.h"
 #include "test_support.h"
 
 using namespace shelf;
@@ -76,6 +78,16 @@ TEST(BadInput, NegativeSamplingBudget) {
   const std::string p = test::sceneVariant("negative_sampling.yaml", "  sampling_samples: 20000",
                                            "  sampling_samples: -5");
   expectInputError([&] { loadScene(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
+}
+
+// A misspelt optional key used to leave its default in place unnoticed; every key no reader asks
+// for is an error naming it, and the others are listed.
+TEST(BadInput, UnknownSceneKey) {
+  const std::string p = test::sceneVariant("typo.yaml", "  max_redraws: 10000", "  max_redraw: 10000\n  tries: 3");
+  expectInputError([&] { loadScene(p); },
+                   {p, "start_sampling.max_redraw: unknown key (also unknown: start_sampling.tries)"});
+  const std::string q = test::sceneVariant("extra.yaml", "center: [1.09, 0.0, 0.42]}", "center: [1.09, 0.0, 0.42], colour: grey}");
+  expectInputError([&] { loadScene(q); }, {q, "shelf.obstacles[0].colour: unknown key"});
 }
 
 TEST(BadInput, MistypedInstanceValue) {
@@ -157,6 +169,61 @@ TEST(BadInput, PlanningJointsNotMatchingTheUrdf) {
   expectInputError([&] { loadSceneAndRobot(q); }, {q, "robot."});
 }
 
+namespace {
+
+// One object and a one-motion plan for it, as files (the plan as `rearrange plan --out` writes it).
+struct PlanFiles {
+  Instance instance;
+  std::string instance_file, plan_file;
+};
+
+PlanFiles planFiles() {
+  PlanFiles f;
+  f.instance_file = test::writeTemp("plan_inst.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"));
+  f.instance = loadInstance(f.instance_file, test::scene());
+  const JointVector home = test::robot()->home();
+  Motion m;
+  m.object = 0;
+  m.to = static_cast<int16_t>(f.instance.objects[0].goal_cell);
+  for (const bool holding : {false, true}) {
+    TrajectorySegment seg;
+    seg.kind = holding ? TrajectorySegment::Kind::Transfer : TrajectorySegment::Kind::Transit;
+    seg.holding = holding;
+    seg.waypoints = {home, home};
+    m.segments.push_back(seg);
+  }
+  Solution sol;
+  sol.motions.push_back(m);
+  f.plan_file = test::tempPath("plan.yaml");
+  saveSolution(sol, "CIRS", f.plan_file);
+  return f;
+}
+
+// The same plan with `hodling` for `holding` (optional, false by default).
+std::string misspeltPlan(const PlanFiles& f) {
+  std::string text = readFile(f.plan_file);
+  const std::string from = "holding: true";
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("no held segment in " + f.plan_file);
+  text.replace(at, from.size(), "hodling: true");
+  return test::writeTemp("plan_typo.yaml", text);
+}
+
+}  // namespace
+
+// A saved plan loads back (its `method` key included); `hodling` for `holding` would have
+// replayed the transfer with an empty gripper.
+TEST(BadInput, UnknownPlanKey) {
+  const PlanFiles f = planFiles();
+  const Solution back = loadSolution(f.plan_file, f.instance, test::robot()->dof());
+  ASSERT_EQ(back.motions.size(), 1u);
+  ASSERT_EQ(back.motions[0].segments.size(), 2u);
+  EXPECT_TRUE(back.motions[0].segments[1].holding);
+  const std::string typo = misspeltPlan(f);
+  expectInputError([&] { loadSolution(typo, f.instance, test::robot()->dof()); },
+                   {typo, "motions[0].segments[1].hodling: unknown key"});
+}
+
 // ---- The executable ----
 
 namespace {
@@ -230,6 +297,16 @@ TEST(BadInput, RearrangeCheckExitsNonZeroNamingTheFile) {
   const RunResult ok = run("check --instance '" + good + "'");
   EXPECT_TRUE(ok.exited);
   EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
+TEST(BadInput, RearrangeValidateRejectsAnUnknownPlanKey) {
+  const PlanFiles f = planFiles();
+  const std::string typo = misspeltPlan(f);
+  const RunResult r = run("validate --instance '" + f.instance_file + "' --plan '" + typo + "'");
+  EXPECT_TRUE(r.exited) << "killed by signal " << r.signal;
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(fileName(typo)), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("motions[0].segments[1].hodling: unknown key"), std::string::npos) << r.err;
 }
 
 // ---- The files in test/data/bad_instances: each names what its error must mention ----

@@ -57,6 +57,7 @@ Instance loadInstance(const std::string& path, const Scene& scene) {
     spec.goal_cell = scene.grid.cellAt(spec.goal, kGoalTolerance);
     inst.objects.push_back(spec);
   }
+  root.rejectUnknownKeys();
   validateInstance(inst, scene);
   return inst;
 }

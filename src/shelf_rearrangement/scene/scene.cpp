@@ -261,6 +261,7 @@ Scene loadScene(const std::string& path) {
   readGrasp(root, s);
   readRoadmap(root, s);
   readPlanning(root, s);
+  root.rejectUnknownKeys();
   return s;
 }
 

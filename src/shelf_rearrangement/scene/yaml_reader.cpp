@@ -14,28 +14,68 @@ YamlReader YamlReader::parseFile(const std::string& path) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }
   if (!root.IsMap()) throw InputError(path, "", "expected a mapping at the top level");
-  return YamlReader(root, path, "");
+  return YamlReader(root, path, "", std::make_shared<KeysRead>());
 }
 
-std::string YamlReader::keyOf(const std::string& name) const {
-  if (key_.empty()) return name;
-  if (!name.empty() && name[0] == '[') return key_ + name;
-  return key_ + "." + name;
+namespace {
+
+std::string joinKey(const std::string& parent, const std::string& name) {
+  if (parent.empty()) return name;
+  if (!name.empty() && name[0] == '[') return parent + name;
+  return parent + "." + name;
 }
+
+}  // namespace
+
+std::string YamlReader::keyOf(const std::string& name) const { return joinKey(key_, name); }
 
 void YamlReader::fail(const std::string& name, const std::string& what) const {
   throw InputError(file_, name.empty() ? key_ : keyOf(name), what);
 }
 
 bool YamlReader::has(const std::string& name) const {
-  return node_.IsMap() && node_[name] && !node_[name].IsNull();
+  if (!node_.IsMap()) return false;
+  (*read_)[key_].insert(name);  // a known key, even when its value is null
+  return node_[name] && !node_[name].IsNull();
 }
 
 YamlReader YamlReader::child(const std::string& name) const {
   if (!node_.IsMap()) fail("", "expected a mapping");
+  (*read_)[key_].insert(name);
   YAML::Node c = node_[name];
-  if (!c || c.IsNull()) fail(name, "missing key");
-  return YamlReader(c, file_, keyOf(name));
+  if (!c || c.IsNull()) {
+    // The keys that are there: a misspelt one ("strat" for "start") shows beside the name.
+    std::string present;
+    for (const auto& entry : node_)
+      if (entry.first.IsScalar()) present += (present.empty() ? " (present: " : ", ") + entry.first.Scalar();
+    fail(name, "missing key" + (present.empty() ? present : present + ")"));
+  }
+  return YamlReader(c, file_, keyOf(name), read_);
+}
+
+void YamlReader::collectUnknown(const YAML::Node& node, const std::string& key, std::vector<std::string>& out) const {
+  if (node.IsSequence())
+    for (std::size_t i = 0; i < node.size(); ++i) collectUnknown(node[i], key + "[" + std::to_string(i) + "]", out);
+  if (!node.IsMap()) return;
+  const auto read = read_->find(key);
+  for (const auto& entry : node) {
+    const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : "(a key that is not a string)";
+    const std::string path = joinKey(key, name);
+    if (read == read_->end() || read->second.count(name) == 0)
+      out.push_back(path);
+    else
+      collectUnknown(entry.second, path, out);
+  }
+}
+
+void YamlReader::rejectUnknownKeys() const {
+  std::vector<std::string> unknown;
+  collectUnknown(node_, key_, unknown);
+  if (unknown.empty()) return;
+  std::string what = "unknown key";
+  for (std::size_t i = 1; i < unknown.size(); ++i) what += (i == 1 ? " (also unknown: " : ", ") + unknown[i];
+  if (unknown.size() > 1) what += ")";
+  throw InputError(file_, unknown.front(), what);
 }
 
 std::size_t YamlReader::size() const {
@@ -45,7 +85,7 @@ std::size_t YamlReader::size() const {
 
 YamlReader YamlReader::at(std::size_t index) const {
   if (!node_.IsSequence() || index >= node_.size()) fail("", "expected a sequence element");
-  return YamlReader(node_[index], file_, key_ + "[" + std::to_string(index) + "]");
+  return YamlReader(node_[index], file_, key_ + "[" + std::to_string(index) + "]", read_);
 }
 
 double YamlReader::asNumber() const {

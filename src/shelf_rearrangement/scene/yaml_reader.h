@@ -2,6 +2,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <map>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -11,11 +14,12 @@ namespace shelf {
 
 // A YAML node that remembers which file and which key path it came from, so that every lookup
 // failure becomes an InputError naming both ("scene.yaml: grid.step: expected a number").
+// Every reader of one file records the keys looked up in each mapping (has, child and the
+// value getters), so that rejectUnknownKeys() can name a key no lookup asked for: a typo of an
+// optional key would otherwise fall back to its default unnoticed.
 class YamlReader {
  public:
   static YamlReader parseFile(const std::string& path);
-  YamlReader(YAML::Node node, std::string file, std::string key)
-      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
 
   bool has(const std::string& name) const;
   YamlReader child(const std::string& name) const;  // required
@@ -46,15 +50,26 @@ class YamlReader {
   std::vector<double> asNumbers() const;
   std::vector<std::string> asTexts() const;
 
+  // After everything has been read: fails naming the first key, under this node, of a mapping
+  // that no lookup asked for (and listing any others).
+  void rejectUnknownKeys() const;
+
   [[noreturn]] void fail(const std::string& name, const std::string& what) const;
   const std::string& file() const { return file_; }
   std::string keyOf(const std::string& name) const;
   const std::string& key() const { return key_; }
 
  private:
+  // Per mapping, by its key path: the names looked up in it.
+  using KeysRead = std::map<std::string, std::set<std::string>>;
+  YamlReader(YAML::Node node, std::string file, std::string key, std::shared_ptr<KeysRead> read)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), read_(std::move(read)) {}
+  void collectUnknown(const YAML::Node& node, const std::string& key, std::vector<std::string>& out) const;
+
   YAML::Node node_;
   std::string file_;
   std::string key_;
+  std::shared_ptr<KeysRead> read_;
 };
 
 }  // namespace shelf

@@ -43,6 +43,7 @@ void saveSolution(const Solution& solution, const std::string& method, const std
 
 Solution loadSolution(const std::string& path, const Instance& instance, int dof) {
   const YamlReader root = YamlReader::parseFile(path);
+  root.textOr("method", "");  // which planner wrote the plan (saveSolution): a known key, not needed to replay it
   const YamlReader motions = root.child("motions");
   Solution s;
   for (std::size_t i = 0; i < motions.size(); ++i) {
@@ -71,6 +72,7 @@ Solution loadSolution(const std::string& path, const Instance& instance, int dof
     }
     s.motions.push_back(std::move(motion));
   }
+  root.rejectUnknownKeys();
   return s;
 }
 
