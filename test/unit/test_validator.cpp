@@ -1,9 +1,11 @@
 // The independent SolutionValidator on plans built by hand from grasps (no motion planner): one
-// object picked at its cell and put back, with straight transits from home.
+// object picked at its cell and put back, with straight transits from home; and on real plans
+// of the small roadmap broken by hand where the arm meets the object being moved.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <tuple>
 #include <iostream>
@@ -13,7 +15,10 @@
 
 #include "shelf_rearrangement/collision/collision_world.h"
 #include "shelf_rearrangement/grasps/grasp_set.h"
+#include "shelf_rearrangement/motion/manipulation_planner.h"
+#include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/solution_validator.h"
+#include "small_roadmap.h"
 #include "test_support.h"
 
 using namespace shelf;
@@ -317,6 +322,210 @@ TEST_F(Validator, HeldObjectIsCheckedAgainstTheShelf) {
   EXPECT_EQ(r.segment, 2);
   EXPECT_NE(r.message.find("held object"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("support"), std::string::npos) << r.message;
+}
+
+namespace {
+
+// A real plan: CIRS on the small roadmap, shortcut as the pipeline does, not yet validated.
+struct RealPlan {
+  Instance instance;
+  Solution solution;
+};
+
+// Where the validator must report the first failure of a broken segment: the first state at the
+// validator's step where CollisionWorld (the planner's own check, exact with no margin for link
+// boxes against an upright cylinder) finds the arm touching an object standing at `xy`.
+struct FirstContact {
+  int waypoint = -1;  // as ValidationReport::waypoint; -1: no contact
+  std::string where;  // the part of the report's message that locates the state
+};
+
+FirstContact firstContact(CollisionWorld& world, const TrajectorySegment& seg, const Eigen::Vector2d& xy) {
+  const double step = world.scene().validator_step;
+  const auto touches = [&](const JointVector& q) {
+    world.setConfiguration(q);
+    return !world.clearOfObjects(&xy, 1, 0.0);
+  };
+  if (touches(seg.waypoints.front())) return {0, "waypoint 0:"};
+  for (int w = 0; w + 1 < static_cast<int>(seg.waypoints.size()); ++w) {
+    const JointVector &a = seg.waypoints[w], &b = seg.waypoints[w + 1];
+    const int pieces = interpolationSegments(a, b, step);
+    for (int i = 1; i <= pieces; ++i) {
+      if (!touches(a + (b - a) * (static_cast<double>(i) / pieces))) continue;
+      if (i == pieces) return {w + 1, "waypoint " + std::to_string(w + 1) + ":"};
+      return {w, "between waypoints " + std::to_string(w) + " and " + std::to_string(w + 1) + " (step " +
+                     std::to_string(i) + " of " + std::to_string(pieces) + ")"};
+    }
+  }
+  return {};
+}
+
+class ValidatorMovedObject : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Scene& s = test::smallScene();
+    world_ = new CollisionWorld(s, test::robot());
+    for (const auto& [n, seed] : std::vector<std::pair<int, unsigned>>{{4, 1}, {4, 3}, {5, 2}, {5, 3}, {3, 1}}) {
+      const Instance inst = generateInstance(s, n, seed);
+      ManipulationPlanner oracle(test::smallRoadmap(), *world_, inst, 1);
+      CirsSolver cirs(oracle);
+      SearchTree tree;
+      const Arrangement start = Arrangement::start(inst);
+      const SolveResult r =
+          cirs.solve(tree, tree.addRoot(start, oracle.home()), Arrangement::goal(inst), Deadline::in(30));
+      if (!r.solved) continue;
+      Solution sol = tree.traceBack(r.goal_node);
+      oracle.smooth(sol, start);
+      plans_.push_back({inst, sol});
+      if (plans_.size() == 2) break;
+    }
+  }
+  static void TearDownTestSuite() {
+    delete world_;
+    world_ = nullptr;
+    plans_.clear();
+  }
+  void SetUp() override { ASSERT_FALSE(plans_.empty()) << "CIRS solved none of the candidate instances"; }
+
+  static ValidationReport validate(const RealPlan& p, const Solution& sol) {
+    return validateSolution(test::smallScene(), test::robot(), p.instance, sol);
+  }
+  static Arrangement before(const RealPlan& p, int m) {
+    Arrangement a = Arrangement::start(p.instance);
+    for (int i = 0; i < m; ++i) a.where[p.solution.motions[i].object] = p.solution.motions[i].to;
+    return a;
+  }
+  // Whether `seg` keeps to the joint limits and is clear of the shelf, the arm itself and every
+  // other object of motion m (the validator's own check, the moved object left out): then the
+  // moved object is the only thing it can hit.
+  static bool clearButForTheMovedObject(const RealPlan& p, int m, const TrajectorySegment& seg) {
+    const Scene& s = test::smallScene();
+    const auto robot = test::robot();
+    const Arrangement a = before(p, m);
+    IndependentCollisionCheck check(s, robot, p.instance.size());
+    for (int k = 0; k < p.instance.size(); ++k)
+      check.setObject(k, positionOf(s, p.instance, a, k), k != p.solution.motions[m].object);
+    check.setHolding(seg.holding);
+    for (const JointVector& q : seg.waypoints)
+      if ((q.array() < robot->lower().array()).any() || (q.array() > robot->upper().array()).any()) return false;
+    for (std::size_t w = 0; w + 1 < seg.waypoints.size(); ++w) {
+      const JointVector &a0 = seg.waypoints[w], &b0 = seg.waypoints[w + 1];
+      const int pieces = interpolationSegments(a0, b0, s.validator_step);
+      for (int i = 0; i <= pieces; ++i)
+        if (!check.collision(a0 + (b0 - a0) * (static_cast<double>(i) / pieces)).empty()) return false;
+    }
+    return true;
+  }
+  // The configuration with the tool `depth` further along the straight grasp motion `straight`
+  // (pre-grasp -> grasp) than its grasp: the palm inside the object there.
+  static std::optional<JointVector> deeper(const TrajectorySegment& straight, double depth) {
+    Kinematics& kin = world_->kinematics();
+    const JointVector& q = straight.waypoints.back();
+    const Eigen::Isometry3d at = kin.toolPose(q);
+    Eigen::Isometry3d target = at;
+    target.translation() += depth * (at.translation() - kin.toolPose(straight.waypoints.front()).translation()).normalized();
+    std::mt19937_64 rng(7);
+    JointVector out;
+    if (!kin.solve(target, q, rng, out)) return std::nullopt;
+    return out;
+  }
+
+  // Over the motions of the plans: `breakMotion` returns the index of the segment it replaced
+  // (or -1 to skip the motion) and where the moved object stands during it. The first broken
+  // plan in which only the moved object is in the way must be reported invalid at the first
+  // state where the arm enters it, naming it.
+  using Breaker = std::function<int(const RealPlan&, int m, TrajectorySegment& seg, Eigen::Vector2d& object_xy)>;
+  static void expectRejectedWhereTheArmEntersTheMovedObject(const Breaker& breakMotion) {
+    int tried = 0;
+    for (const RealPlan& p : plans_)
+      for (int m = 0; m < static_cast<int>(p.solution.motions.size()); ++m) {
+        TrajectorySegment seg;
+        Eigen::Vector2d xy;
+        const int s = breakMotion(p, m, seg, xy);
+        if (s < 0) continue;
+        ++tried;
+        const FirstContact contact = firstContact(*world_, seg, xy);
+        if (contact.waypoint < 0 || !clearButForTheMovedObject(p, m, seg)) continue;
+        Solution broken = p.solution;
+        broken.motions[m].segments[s] = seg;
+        const int k = p.solution.motions[m].object;
+        const ValidationReport r = validate(p, broken);
+        std::cout << "[moved object] " << p.instance.source << " motion " << m << ": " << r.message << "\n";
+        EXPECT_FALSE(r.valid);
+        EXPECT_EQ(r.motion, m) << r.message;
+        EXPECT_EQ(r.segment, s) << r.message;
+        EXPECT_EQ(r.waypoint, contact.waypoint) << r.message;
+        EXPECT_NE(r.message.find(contact.where), std::string::npos) << "expected '" << contact.where << "': " << r.message;
+        EXPECT_NE(r.message.find("penetrates object " + std::to_string(k) + " "), std::string::npos) << r.message;
+        return;
+      }
+    ADD_FAILURE() << "no motion of " << plans_.size() << " plans could be broken so (" << tried << " tried)";
+  }
+
+  static CollisionWorld* world_;
+  static std::vector<RealPlan> plans_;
+};
+CollisionWorld* ValidatorMovedObject::world_ = nullptr;
+std::vector<RealPlan> ValidatorMovedObject::plans_;
+
+using Kind = TrajectorySegment::Kind;
+
+}  // namespace
+
+// The real plans themselves are valid with the moved object checked in every segment where it
+// is not held, the grasp and release configurations included.
+TEST_F(ValidatorMovedObject, RealPlansAreValid) {
+  for (const RealPlan& p : plans_) {
+    const ValidationReport r = validate(p, p.solution);
+    EXPECT_TRUE(r.valid) << p.instance.source << ": " << r.message;
+  }
+}
+
+// The approach turns the wrist (the last joint by pi/2) on its way in and back at the grasp: the
+// fingers, now above and below the grasp point, sweep through the object to be picked.
+TEST_F(ValidatorMovedObject, ApproachWithTheWristTurnedIsRejected) {
+  expectRejectedWhereTheArmEntersTheMovedObject([](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
+    const Motion& mo = p.solution.motions[m];
+    EXPECT_EQ(mo.segments[1].kind, Kind::Approach);
+    seg = mo.segments[1];
+    JointVector turned = seg.waypoints.back();
+    const int last = static_cast<int>(turned.size()) - 1;
+    turned[last] += turned[last] + M_PI / 2 <= test::robot()->upper()[last] ? M_PI / 2 : -M_PI / 2;
+    seg.waypoints.insert(seg.waypoints.end() - 1, turned);
+    xy = positionOf(test::smallScene(), p.instance, before(p, m), mo.object);
+    return 1;
+  });
+}
+
+// After placing, the retreat first pushes the tool 3 cm further in than the grasp (the palm
+// through the object just placed), then backs out as planned.
+TEST_F(ValidatorMovedObject, RetreatThroughThePlacedObjectIsRejected) {
+  expectRejectedWhereTheArmEntersTheMovedObject([](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
+    const Motion& mo = p.solution.motions[m];
+    EXPECT_EQ(mo.segments[3].kind, Kind::Place);
+    EXPECT_EQ(mo.segments[4].kind, Kind::Retreat);
+    const std::optional<JointVector> in = deeper(mo.segments[3], 0.03);
+    if (!in) return -1;
+    seg = mo.segments[4];
+    seg.waypoints.insert(seg.waypoints.begin() + 1, {*in, seg.waypoints.front()});
+    xy = test::smallScene().grid.center(mo.to);
+    return 4;
+  });
+}
+
+// The transit reaches the pre-grasp, dips 3 cm beyond the grasp (the palm through the object to
+// be picked) and comes back to the pre-grasp, where the approach starts as planned.
+TEST_F(ValidatorMovedObject, TransitThroughTheObjectToPickIsRejected) {
+  expectRejectedWhereTheArmEntersTheMovedObject([](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
+    const Motion& mo = p.solution.motions[m];
+    EXPECT_EQ(mo.segments[0].kind, Kind::Transit);
+    const std::optional<JointVector> in = deeper(mo.segments[1], 0.03);
+    if (!in) return -1;
+    seg = mo.segments[0];
+    seg.waypoints.insert(seg.waypoints.end(), {*in, seg.waypoints.back()});
+    xy = positionOf(test::smallScene(), p.instance, before(p, m), mo.object);
+    return 0;
+  });
 }
 
 namespace {

@@ -219,8 +219,8 @@ class ReplayWorld {
     e.pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene_.objectCenterZ());
     e.object->setWorldTransform(toBt(e.pose));
   }
-  void placeObjects(const Instance& inst, const Arrangement& a, int except) {
-    for (int k = 0; k < objects(); ++k) setObject(k, positionOf(scene_, inst, a, k), k != except);
+  void placeObjects(const Instance& inst, const Arrangement& a) {
+    for (int k = 0; k < objects(); ++k) setObject(k, positionOf(scene_, inst, a, k), true);
   }
   void setHolding(bool holding) { entries_[held_entry_].active = holding; }
   Kinematics& kinematics() { return kin_; }
@@ -482,7 +482,7 @@ ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const Robo
       if (j != k && (positionOf(scene, instance, cur, j) - to_xy).norm() < 2.0 * scene.object_radius - 1e-9)
         return fail(m, -1, -1, mname + ": target cell " + std::to_string(mo.to) + " is occupied by object " +
                                    std::to_string(j));
-    world.placeObjects(instance, cur, k);
+    world.placeObjects(instance, cur);
 
     bool grasped = false, released = false;
     for (int s = 0; s < static_cast<int>(mo.segments.size()); ++s) {
@@ -519,7 +519,12 @@ ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const Robo
           return fail(m, s, 0, sname + ": releases the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
         released = true;
       }
+      // The moved object is in the hand while held; otherwise it stands where it stood up to the
+      // grasp and where it was put from the release on, checked like any other object. No link
+      // pair is exempt, not even at the grasp and release configurations: the open gripper
+      // clears the object there (the knuckles end 5 mm short of it, the pads 13 mm to each side).
       world.setHolding(seg.holding);
+      world.setObject(k, released ? to_xy : from_xy, !seg.holding);
 
       // Replay: the first waypoint, then every piece at the validator step.
       std::string hit = world.collision(seg.waypoints.front());

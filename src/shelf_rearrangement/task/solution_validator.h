@@ -22,8 +22,9 @@ struct ValidationReport {
 
 // Replays a plan against a collision check of its own, independent of CollisionWorld: a Bullet
 // btCollisionWorld with the robot's link primitives (posed by KDL forward kinematics), the shelf
-// boxes, every object at its true position in the arrangement before each motion (the moved one
-// left out while its motion runs, and attached to the tool in `holding` segments), with no
+// boxes, every object at its true position in the arrangement before each motion, the moved one
+// too (standing where it stood up to its grasp, attached to the tool in `holding` segments,
+// standing at its target cell from its release on; no link pair is exempt from it), with no
 // margin: only real penetration (distance < 0) is a collision; touching within 1e-9 m is clear.
 // Narrow phase: the world's contactTest, then a decision on every checked pair whose bounding
 // boxes overlap. Against an object (an upright cylinder) it is exact and Bullet-free (Bullet's
