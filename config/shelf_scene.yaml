@@ -104,6 +104,10 @@ motion:
   max_lazy_repairs: 30         # A* reruns after an edge fails the exact check
   shortcut_iterations: 40
   velocity_scale: 0.5          # fraction of the URDF velocity limits used by trajectories
+  # rad/s^2, one value or one per planning joint: each joint reaches its scaled velocity limit
+  # in 0.5 s (not scaled by velocity_scale)
+  max_joint_acceleration: [2.26, 2.95, 2.95, 2.95, 2.95, 3.48, 3.48, 6.97]
+  trajectory_rate: 50          # Hz: the timed trajectory is sampled at least this often
   # Where a failed move is costly (the candidate plans PERTS takes from the grasp model), a
   # roadmap query that fails is asked again of a sampling planner (RRT-Connect, exact checks):
   sampling_samples: 20000      # samples per such query

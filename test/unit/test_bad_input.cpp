@@ -78,6 +78,20 @@ TEST(BadInput, NegativeSamplingBudget) {
   expectInputError([&] { loadScene(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
 }
 
+TEST(BadInput, JointAccelerationLimits) {
+  const std::string key = "  max_joint_acceleration: [2.26, 2.95, 2.95, 2.95, 2.95, 3.48, 3.48, 6.97]";
+  const std::string zero =
+      test::sceneVariant("zero_accel.yaml", key, "  max_joint_acceleration: [2.26, 2.95, 0, 2.95, 2.95, 3.48, 3.48, 6.97]");
+  expectInputError([&] { loadScene(zero); }, {zero, "motion.max_joint_acceleration", "positive"});
+  const std::string two = test::sceneVariant("short_accel.yaml", key, "  max_joint_acceleration: [2.26, 2.95]");
+  expectInputError([&] { loadScene(two); }, {two, "motion.max_joint_acceleration", "expected 8 numbers"});
+  const std::string rate = test::sceneVariant("zero_rate.yaml", "  trajectory_rate: 50", "  trajectory_rate: 0");
+  expectInputError([&] { loadScene(rate); }, {rate, "motion.trajectory_rate"});
+  // One value stands for every joint.
+  const Scene one = loadScene(test::sceneVariant("one_accel.yaml", key, "  max_joint_acceleration: 4.5"));
+  EXPECT_EQ(one.motion.max_joint_acceleration, std::vector<double>(8, 4.5));
+}
+
 TEST(BadInput, MistypedInstanceValue) {
   const std::string p = test::writeTemp("inst_mistyped.yaml",
                                         instanceText("  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n"));

@@ -179,6 +179,15 @@ void readPlanning(const YamlReader& root, Scene& s) {
   if (s.motion.connect_neighbours <= 0) m.fail("connect_neighbours", "must be positive");
   if (!(s.motion.velocity_scale > 0.0 && s.motion.velocity_scale <= 1.0))
     m.fail("velocity_scale", "must lie in (0, 1]");
+  // One value for every joint, or one per planning joint.
+  const std::size_t dof = s.robot.planning_joints.size();
+  s.motion.max_joint_acceleration = m.child("max_joint_acceleration").isSequence()
+                                        ? m.numbers("max_joint_acceleration", dof)
+                                        : std::vector<double>(dof, m.number("max_joint_acceleration"));
+  for (double a : s.motion.max_joint_acceleration)
+    if (!(a > 0.0)) m.fail("max_joint_acceleration", "must be positive (rad/s^2)");
+  s.motion.trajectory_rate = m.number("trajectory_rate");
+  requirePositive(m, "trajectory_rate", s.motion.trajectory_rate);
 
   const YamlReader p = root.child("planner");
   s.planner.method = p.text("method");

@@ -55,6 +55,10 @@ struct MotionSettings {
   int max_lazy_repairs = 30;
   int shortcut_iterations = 40;
   double velocity_scale = 0.5;
+  // Trajectory timing (motion/time_parameterization): rad/s² per planning joint, not scaled by
+  // velocity_scale, and the rate at which the timed trajectory is sampled.
+  std::vector<double> max_joint_acceleration;
+  double trajectory_rate = 50.0;  // Hz
   // Thorough moves (ManipulationPlanner::setThorough): a roadmap query that fails is asked
   // again of the sampling planner, with this many samples, at most this many times a move.
   long sampling_samples = 20000;
