@@ -366,6 +366,7 @@ class PlannerNode {
     checkCarries(*pb);
 
     res.trajectory = toMessage(pb->points);
+    res.execution_seconds = pb->duration();
     trajectory_pub_.publish(res.trajectory);
     std::vector<int> buffers = result.buffer_cells;
     std::sort(buffers.begin(), buffers.end());
@@ -422,6 +423,8 @@ class PlannerNode {
     for (const auto& p : pts) {
       trajectory_msgs::JointTrajectoryPoint pt;
       pt.positions.assign(p.q.data(), p.q.data() + p.q.size());
+      pt.velocities.assign(p.qd.data(), p.qd.data() + p.qd.size());
+      pt.accelerations.assign(p.qdd.data(), p.qdd.data() + p.qdd.size());
       pt.time_from_start = ros::Duration(p.t);
       traj.points.push_back(pt);
     }

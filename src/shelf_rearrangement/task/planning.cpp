@@ -99,6 +99,10 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     if (!v.valid) r.message = "planner's solution rejected by the validator: " + v.message;
     r.actions = static_cast<int>(r.solution.motions.size());
     r.buffers = r.solution.buffers(instance.size());
+    if (r.solved) {
+      const std::vector<TimedPoint> timed = timeParameterize(r.solution);
+      r.execution_seconds = timed.empty() ? 0.0 : timed.back().t;
+    }
     for (const Motion& m : r.solution.motions) {
       r.order.push_back(instance.objects[m.object].id);
       if (m.to != instance.objects[m.object].goal_cell) r.buffer_cells.push_back(m.to);
@@ -108,19 +112,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
 }
 
 std::vector<RearrangementPlanner::TimedPoint> RearrangementPlanner::timeParameterize(const Solution& s) const {
-  std::vector<TimedPoint> out;
-  const JointVector vmax = robot_->maxVelocity() * scene_.motion.velocity_scale;
-  for (int m = 0; m < static_cast<int>(s.motions.size()); ++m)
-    for (const TrajectorySegment& seg : s.motions[m].segments)
-      for (const JointVector& q : seg.waypoints) {
-        if (!out.empty() && (q - out.back().q).cwiseAbs().maxCoeff() < 1e-12) {
-          out.back().holding = seg.holding;  // a segment boundary: the next piece decides
-          continue;
-        }
-        const double dt = out.empty() ? 0.0 : (q - out.back().q).cwiseAbs().cwiseQuotient(vmax).maxCoeff();
-        out.push_back({q, out.empty() ? 0.0 : out.back().t + dt, seg.holding, m});
-      }
-  return out;
+  return shelf::timeParameterize(s, timingLimits(scene_, *robot_));
 }
 
 }  // namespace shelf

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/motion/motion_types.h"
+#include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
 
@@ -37,6 +38,7 @@ struct PlanResult {
   long model_conflicts = 0;
   int model_buffer_bound = -1;
   double planning_seconds = 0.0;
+  double execution_seconds = 0.0;  // duration of the timed trajectory of a solved plan
   std::vector<int> order;  // object ids, one per action
   std::vector<int> buffer_cells;  // cells used as buffers
   Solution solution;
@@ -59,14 +61,9 @@ class RearrangementPlanner {
   // Throws InputError for an unknown method; otherwise always returns (solved or not).
   PlanResult plan(const Instance& instance, const PlanRequest& request);
 
-  // Timing of a solution within the URDF's velocity limits (scaled by motion.velocity_scale):
-  // every straight joint-space piece takes the time its slowest joint needs.
-  struct TimedPoint {
-    JointVector q;
-    double t = 0.0;
-    bool holding = false;  // the moved object is in the gripper from this point to the next
-    int motion = -1;       // index of the motion this point belongs to
-  };
+  // The solution timed within the scene's joint velocity and acceleration limits
+  // (timingLimits), stopping at its corners; see motion/time_parameterization.h.
+  using TimedPoint = TrajectorySample;
   std::vector<TimedPoint> timeParameterize(const Solution& solution) const;
 
   const Scene& scene() const { return scene_; }
