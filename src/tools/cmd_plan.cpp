@@ -32,7 +32,7 @@ void printSummary(const PlanResult& r, const Instance& inst) {
   std::cout << "  actions " << r.actions << ", buffers " << r.buffers;
   if (r.buffers_dropped > 0) std::cout << " (" << r.buffers_dropped << " fewer than in the first plan found)";
   if (r.buffer_lower_bound >= 0) std::cout << " (at least " << r.buffer_lower_bound << " needed)";
-  std::cout << ", planning " << r.planning_seconds
+  std::cout << ", planning " << r.planning_seconds << " s, execution " << r.execution_seconds
             << " s, motion queries " << r.stats.motion_queries << " ("
             << static_cast<double>(r.stats.motion_queries) / r.actions << " per action)\n  order:";
   for (std::size_t i = 0; i < r.solution.motions.size(); ++i) {
@@ -84,6 +84,7 @@ int plan(int argc, char** argv) {
                      .add("model_conflicts", r.model_conflicts)
                      .add("model_buffer_bound", r.model_buffer_bound)
                      .add("planning_seconds", r.planning_seconds)
+                     .add("execution_seconds", r.execution_seconds)
                      .add("motion_queries", r.stats.motion_queries)
                      .add("motion_queries_per_action", r.actions ? double(r.stats.motion_queries) / r.actions : 0.0)
                      .add("collision_checks", r.stats.collision_checks)

@@ -45,6 +45,25 @@ TEST(Experiment, SummaryGivesMeanMedianAndSuccessOfSolvedRuns) {
   EXPECT_EQ(md.find("| 7 |"), std::string::npos) << "a row for an object count without runs";
 }
 
+TEST(Experiment, SummaryGivesMeanExecutionSecondsPerObjectCount) {
+  ExperimentConfig config;
+  config.kind = "monotone";
+  config.objects = {6, 7, 8};
+  std::vector<RunRecord> runs{run("monotone", 6, 1, "CIRS", true, true, 1.0),
+                              run("monotone", 6, 2, "CIRS", true, true, 1.0),
+                              run("monotone", 6, 3, "CIRS", true, false, 60.0),
+                              run("monotone", 7, 1, "CIRS", true, true, 1.0),
+                              run("monotone", 6, 1, "mRS", true, true, 2.0),
+                              run("monotone", 7, 1, "mRS", true, false, 60.0)};
+  const double execution[] = {40.0, 50.0, 0.0, 70.0, 41.0, 0.0};
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].execution_seconds = execution[i];
+  const std::string md = summaryMarkdown(runs, config);
+  // Solved runs only; a method without a solved run shows none; no entry for a count without runs.
+  EXPECT_NE(md.find("of the solved plans, per object count: 6: CIRS 45.00, mRS 41.00; 7: CIRS 70.00, mRS –;\n"),
+            std::string::npos)
+      << md;
+}
+
 TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
   ExperimentConfig config;
   config.kind = "ablation";
@@ -96,15 +115,18 @@ TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
 
 TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   const std::string path = testing::TempDir() + "experiment_results.csv";
-  writeCsv({run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1, 1)}, path);
+  RunRecord r = run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1, 1);
+  r.execution_seconds = 61.25;
+  writeCsv({r}, path);
   std::ifstream in(path);
   std::string header, row, extra;
   ASSERT_TRUE(std::getline(in, header));
   ASSERT_TRUE(std::getline(in, row));
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header,
-            "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,"
+            "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,actions,buffers,"
+            "buffers_dropped,"
             "buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,1,1,0,0,0,0");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,10,1,2,1,1,0,0,0,0");
   std::remove(path.c_str());
 }

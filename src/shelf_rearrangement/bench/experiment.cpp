@@ -94,7 +94,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
     RunRecord& rec = records[i];
     rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
-           r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.model_buffer_bound, r.stats.motion_queries, r.moves_tried,
+           r.planning_seconds, r.execution_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.model_buffer_bound, r.stats.motion_queries, r.moves_tried,
            r.stats.sampling_queries, r.stats.sampling_solved};
     bar.tick();
   });
@@ -105,11 +105,11 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved\n";
+  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,actions,buffers,buffers_dropped,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved\n";
   out << std::setprecision(6);
   for (const RunRecord& r : records)
     out << r.experiment << ',' << r.objects << ',' << r.seed << ',' << r.method << ',' << r.labeled << ','
-        << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.actions << ',' << r.buffers << ','
+        << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.execution_seconds << ',' << r.actions << ',' << r.buffers << ','
         << r.buffers_dropped << ',' << r.buffer_lower_bound << ',' << r.model_buffer_bound << ',' << r.motion_queries << ',' << r.moves_tried << ','
         << r.sampling_queries << ',' << r.sampling_solved << '\n';
 }
@@ -279,6 +279,25 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
         a += r.actions;
       }
     md << ' ' << m << ' ' << (a > 0 ? q / a : 0.0) << ';';
+  }
+  md << "\n";
+  md << "\nMean execution seconds (the timed trajectory's duration) of the solved plans, per object count:";
+  for (int n : config.objects) {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2);
+    for (const auto& m : methods) {
+      const auto& runs = groups[{n, m, true}];
+      if (runs.empty()) continue;
+      std::vector<double> v;
+      for (const RunRecord* r : runs)
+        if (r->solved) v.push_back(r->execution_seconds);
+      line << (line.tellp() > 0 ? ", " : " ") << m << ' ';
+      if (v.empty())
+        line << "–";  // no solved run
+      else
+        line << mean(v);
+    }
+    if (line.tellp() > 0) md << ' ' << n << ':' << line.str() << ';';
   }
   md << "\n";
   if (config.kind == "nonmonotone") {

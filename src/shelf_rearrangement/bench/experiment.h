@@ -38,6 +38,7 @@ struct RunRecord {
   bool solved = false;
   bool validated = false;
   double seconds = 0.0;
+  double execution_seconds = 0.0;  // the plan's trajectory duration (solved runs)
   int actions = 0;
   int buffers = 0;
   int buffers_dropped = 0;
