@@ -129,6 +129,8 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   for (std::size_t i = 0; i < t.points.size(); ++i) {
     const auto& p = t.points[i];
     ASSERT_EQ(p.positions.size(), t.joint_names.size());
+    ASSERT_EQ(p.velocities.size(), t.joint_names.size());
+    ASSERT_EQ(p.accelerations.size(), t.joint_names.size());
     for (std::size_t j = 0; j < p.positions.size(); ++j) {
       EXPECT_GE(p.positions[j], robot->lower()[j] - 1e-9) << "point " << i << " joint " << t.joint_names[j];
       EXPECT_LE(p.positions[j], robot->upper()[j] + 1e-9) << "point " << i << " joint " << t.joint_names[j];
@@ -138,6 +140,12 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     }
   }
   EXPECT_GE(t.points.front().time_from_start.toSec(), 0.0);
+  // Timed from rest to rest; the response gives the duration.
+  for (std::size_t j = 0; j < t.joint_names.size(); ++j) {
+    EXPECT_EQ(t.points.front().velocities[j], 0.0) << t.joint_names[j];
+    EXPECT_EQ(t.points.back().velocities[j], 0.0) << t.joint_names[j];
+  }
+  EXPECT_NEAR(srv.response.execution_seconds, t.points.back().time_from_start.toSec(), 1e-6);
 
   // The same trajectory is latched on ~trajectory.
   waitFor(listener, 30, [&] { return listener.traj_count > 0 && listener.traj.points.size() == t.points.size(); });
