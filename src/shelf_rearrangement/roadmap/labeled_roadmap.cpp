@@ -401,10 +401,20 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
     why = path + " was built from another scene, robot or parameters (stale)";
     return false;
   }
+  // The size field is checked against the file before anything is allocated for it: a damaged
+  // one could ask for more memory than there is.
+  const std::streamoff payload_at = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff file_end = in.tellg();
+  if (!in || static_cast<uint64_t>(file_end - payload_at) != size) {
+    why = path + " is truncated or has trailing bytes";
+    return false;
+  }
+  in.seekg(payload_at);
   std::vector<char> payload(size);
   in.read(payload.data(), static_cast<std::streamsize>(size));
-  if (static_cast<uint64_t>(in.gcount()) != size || in.peek() != EOF) {
-    why = path + " is truncated or has trailing bytes";
+  if (static_cast<uint64_t>(in.gcount()) != size) {
+    why = path + " is truncated (changed while being read)";
     return false;
   }
   if (fnv1a(payload.data(), payload.size()) != checksum) {
