@@ -1,9 +1,15 @@
 // The labeled roadmap (issue 3) on a small roadmap (300 sampled nodes, built once per run):
 // sound labels, CSR consistency, queries that respect the occupied cells, blocked goals, and
-// the cache file (bit-identical round trip; truncated, altered and stale files rejected).
+// the cache file (bit-identical round trip; truncated, altered and stale files rejected; a
+// writer killed mid-write, concurrent writers, a failed write).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -608,6 +614,167 @@ TEST_F(Roadmap, AlteredCacheHeaderIsRejected) {
       EXPECT_FALSE(loaded) << "byte " << at;
       EXPECT_FALSE(why.empty()) << "byte " << at;
     }
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The writer's temporary files beside `cache` (named cache + ".tmp.<pid>.<random>").
+std::vector<fs::path> tempFilesOf(const fs::path& cache) {
+  std::vector<fs::path> out;
+  const std::string prefix = cache.filename().string() + ".tmp.";
+  for (const auto& e : fs::directory_iterator(cache.parent_path()))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) out.push_back(e.path());
+  return out;
+}
+
+}  // namespace
+
+// A writer killed (SIGKILL) while it writes the cache: the cache's name holds either nothing or
+// a whole, good file, and the part-written temporary file is not one the loader accepts. The
+// child is forked with the small roadmap in memory and saves it over and over; the parent kills
+// it as soon as it sees a temporary file that has grown but is not yet whole. Each attempt starts
+// from an empty folder, so both outcomes (killed in the first write, or in a later one) occur.
+TEST_F(Roadmap, WriterKilledMidWriteLeavesNoTrustedPartialFile) {
+  const uint64_t hash = sourceHash(s);
+  const auto whole = fs::file_size(test::smallRoadmapCachePath());
+  int part_written = 0, no_cache = 0, good_cache = 0;
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    const fs::path dir = test::tempPath("killed_" + std::to_string(attempt));
+    fs::create_directories(dir);
+    const fs::path cache = dir / "roadmap.bin";
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      try {
+        for (;;) saveRoadmap(rm, hash, cache.string());
+      } catch (...) {
+      }
+      _exit(2);
+    }
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    bool growing = false;
+    while (!growing && std::chrono::steady_clock::now() < until)
+      for (const fs::path& t : tempFilesOf(cache)) {
+        std::error_code ec;
+        const auto size = fs::file_size(t, ec);
+        growing = growing || (!ec && size > 0 && size < whole);
+      }
+    kill(child, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the writer stopped by itself";
+
+    LabeledRoadmap loaded;
+    std::string why;
+    if (fs::exists(cache)) {
+      ++good_cache;
+      ASSERT_TRUE(loadRoadmap(cache.string(), hash, rm.dof, loaded, why)) << why;
+      expectSameRoadmap(rm, loaded);
+      RoadmapBuildInfo info;
+      expectSameRoadmap(rm, loadOrBuildRoadmap(s, test::robot(), cache.string(), false, 0, {}, info));
+      EXPECT_TRUE(info.loaded_from_cache) << info.cache_note;
+    } else {
+      ++no_cache;
+      EXPECT_FALSE(loadRoadmap(cache.string(), hash, rm.dof, loaded, why));
+      EXPECT_NE(why.find("no cache file"), std::string::npos) << why;
+    }
+    const std::vector<fs::path> temps = tempFilesOf(cache);
+    EXPECT_LE(temps.size(), 1u) << "only the file being written when killed may be left";
+    for (const fs::path& t : temps)
+      if (fs::file_size(t) < whole) {
+        ++part_written;
+        why.clear();
+        EXPECT_FALSE(loadRoadmap(t.string(), hash, rm.dof, loaded, why)) << t;
+        EXPECT_FALSE(why.empty());
+      }
+    fs::remove_all(dir);
+  }
+  std::cout << "[killed writer] 6 kills: " << part_written << " left a part-written temporary file, " << no_cache
+            << " no cache file, " << good_cache << " a good cache file\n";
+  EXPECT_GE(part_written, 1) << "no kill landed in the middle of a write";
+}
+
+// Two processes saving the same cache at once, as two runs sharing a cache file do: each writes
+// a temporary file of its own, so neither fails, and a reader meanwhile only ever finds a whole,
+// good file under the cache's name.
+TEST_F(Roadmap, ConcurrentWritersNeitherFailNorShowAPartialFile) {
+  const uint64_t hash = sourceHash(s);
+  const fs::path cache = fs::path(test::tempPath("concurrent")) / "roadmap.bin";
+  std::vector<pid_t> writers;
+  for (int w = 0; w < 2; ++w) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      try {
+        for (int i = 0; i < 20; ++i) saveRoadmap(rm, hash, cache.string());
+      } catch (...) {
+        _exit(1);
+      }
+      _exit(0);
+    }
+    writers.push_back(child);
+  }
+  int reads = 0, failed_reads = 0;
+  std::size_t running = writers.size();
+  while (running > 0) {
+    if (fs::exists(cache)) {
+      LabeledRoadmap loaded;
+      std::string why;
+      ++reads;
+      if (!loadRoadmap(cache.string(), hash, rm.dof, loaded, why)) {
+        ++failed_reads;
+        ADD_FAILURE() << "read while writing: " << why;
+      }
+    }
+    for (pid_t& w : writers) {
+      int status = 0;
+      if (w > 0 && waitpid(w, &status, WNOHANG) == w) {
+        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a writer failed";
+        w = -1;
+        --running;
+      }
+    }
+  }
+  std::cout << "[concurrent writers] 2 x 20 saves, " << reads << " reads meanwhile, " << failed_reads
+            << " failed\n";
+  LabeledRoadmap loaded;
+  std::string why;
+  ASSERT_TRUE(loadRoadmap(cache.string(), hash, rm.dof, loaded, why)) << why;
+  expectSameRoadmap(rm, loaded);
+  EXPECT_TRUE(tempFilesOf(cache).empty());
+}
+
+// A write that fails part-way (here the file size limit, like a full disk) throws, removes its
+// temporary file and leaves the cache that was there as it was.
+TEST_F(Roadmap, FailedCacheWriteLeavesTheOldCacheAndNoTemporaryFile) {
+  const uint64_t hash = sourceHash(s);
+  const fs::path dir = test::tempPath("write_fails");
+  const fs::path cache = dir / "roadmap.bin";
+  saveRoadmap(rm, hash, cache.string());
+  const std::vector<char> before = readBytes(cache.string());
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    signal(SIGXFSZ, SIG_IGN);  // write(2) then fails with EFBIG instead of killing the process
+    const rlimit limit{4096, 4096};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    try {
+      saveRoadmap(rm, hash ^ 1u, cache.string());
+    } catch (const std::exception&) {
+      _exit(0);
+    }
+    _exit(1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the write past the size limit did not throw";
+  std::vector<fs::path> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path());
+  EXPECT_EQ(left, std::vector<fs::path>{cache}) << "only the old cache may remain";
+  EXPECT_TRUE(readBytes(cache.string()) == before);
 }
 
 // buildRoadmap promises the same roadmap for a scene whatever the thread count; its cells'

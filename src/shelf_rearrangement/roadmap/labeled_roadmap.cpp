@@ -2,13 +2,19 @@
 
 #include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include "shelf_rearrangement/roadmap/parallel.h"
@@ -190,6 +196,29 @@ class Reader {
   const char* end_;
 };
 
+// write(2) may write fewer bytes than asked.
+void writeAll(int fd, const char* p, std::size_t n, const std::string& path) {
+  while (n > 0) {
+    const ssize_t k = ::write(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) throw std::runtime_error("writing roadmap cache " + path + " failed: " + std::strerror(errno));
+    p += k;
+    n -= static_cast<std::size_t>(k);
+  }
+}
+
+// Removes the temporary cache file unless it was renamed into place, so a failed write leaves
+// nothing behind.
+struct TempFile {
+  std::string path;
+  int fd = -1;
+  bool committed = false;
+  ~TempFile() {
+    if (fd >= 0) ::close(fd);
+    if (!committed) ::unlink(path.c_str());
+  }
+};
+
 }  // namespace
 
 uint64_t sourceHash(const Scene& scene) {
@@ -357,22 +386,37 @@ void saveRoadmap(const LabeledRoadmap& rm, uint64_t source_hash, const std::stri
     w.vec(rm.pregrasp_node[c]);
   }
   const std::vector<char>& payload = w.data();
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write roadmap cache " + tmp);
-    out.write(kMagic, sizeof kMagic);
-    const uint32_t version = kFormatVersion;
-    const uint64_t size = payload.size(), checksum = fnv1a(payload.data(), payload.size());
-    out.write(reinterpret_cast<const char*>(&version), sizeof version);
-    out.write(reinterpret_cast<const char*>(&source_hash), sizeof source_hash);
-    out.write(reinterpret_cast<const char*>(&size), sizeof size);
-    out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    if (!out) throw std::runtime_error("writing roadmap cache " + tmp + " failed");
-  }
-  std::filesystem::rename(tmp, path);  // atomic: a reader never sees half a file
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir);
+  // A name of its own per writer (pid + random), in the cache's folder so that rename() is
+  // atomic: concurrent writers never share a file and a reader sees a whole file or none.
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, ".tmp.%ld.%08x", static_cast<long>(::getpid()), std::random_device()());
+  const std::string tmp_path = path + suffix;
+  const int fd = ::open(tmp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write roadmap cache " + tmp_path + ": " + std::strerror(errno));
+  TempFile tmp{tmp_path, fd};
+  std::vector<char> header(kMagic, kMagic + sizeof kMagic);
+  const auto put = [&header](const auto& v) {
+    const auto* p = reinterpret_cast<const char*>(&v);
+    header.insert(header.end(), p, p + sizeof v);
+  };
+  put(kFormatVersion);
+  put(source_hash);
+  put(static_cast<uint64_t>(payload.size()));
+  put(fnv1a(payload.data(), payload.size()));
+  writeAll(tmp.fd, header.data(), header.size(), tmp.path);
+  writeAll(tmp.fd, payload.data(), payload.size(), tmp.path);
+  // On disk before it gets the cache's name: after a crash the name holds a whole file or none.
+  if (::fsync(tmp.fd) != 0)
+    throw std::runtime_error("writing roadmap cache " + tmp.path + " failed: " + std::strerror(errno));
+  const int written = tmp.fd;
+  tmp.fd = -1;
+  if (::close(written) != 0)
+    throw std::runtime_error("writing roadmap cache " + tmp.path + " failed: " + std::strerror(errno));
+  if (::rename(tmp.path.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + tmp.path + " to " + path + ": " + std::strerror(errno));
+  tmp.committed = true;
 }
 
 bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why) {
