@@ -1,7 +1,7 @@
 // The labeled roadmap (issue 3) on a small roadmap (300 sampled nodes, built once per run):
 // sound labels, CSR consistency, queries that respect the occupied cells, blocked goals, and
 // the cache file (bit-identical round trip; truncated, altered and stale files rejected; a
-// writer killed mid-write, concurrent writers, a failed write).
+// writer killed mid-write, concurrent writers, a failed write, an unwritable folder).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -23,6 +23,7 @@
 #include "shelf_rearrangement/grasps/grasp_set.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
 #include "shelf_rearrangement/scene/arrangement.h"
+#include "shelf_rearrangement/task/planning.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 
@@ -775,6 +776,31 @@ TEST_F(Roadmap, FailedCacheWriteLeavesTheOldCacheAndNoTemporaryFile) {
   for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path());
   EXPECT_EQ(left, std::vector<fs::path>{cache}) << "only the old cache may remain";
   EXPECT_TRUE(readBytes(cache.string()) == before);
+}
+
+// A cache folder that cannot be made (its parent is a regular file, which stops root as well):
+// the planner is built from the roadmap it built in memory, warns once that it is not cached,
+// and plans. One build of the small roadmap.
+TEST_F(Roadmap, UnwritableCacheFolderStillPlans) {
+  const std::string file = test::writeTemp("not_a_folder", "a regular file\n");
+  const std::string cache = file + "/roadmap.bin";
+  EXPECT_THROW(saveRoadmap(rm, sourceHash(s), cache), std::exception);
+  EXPECT_THROW(saveRoadmap(rm, sourceHash(s), "/proc/shelf_rearrangement/roadmap.bin"), std::exception);
+
+  std::string log;
+  RearrangementPlanner planner(s, test::robot(), [&](const std::string& m) { log += m; }, cache);
+  EXPECT_FALSE(planner.roadmapInfo().loaded_from_cache);
+  expectSameRoadmap(rm, planner.roadmap());
+  std::size_t warnings = 0;
+  for (std::size_t at = log.find("not cached"); at != std::string::npos; at = log.find("not cached", at + 1))
+    ++warnings;
+  EXPECT_EQ(warnings, 1u) << log;
+  EXPECT_TRUE(fs::is_regular_file(file));
+
+  PlanRequest req;
+  req.time_limit = 30;
+  const PlanResult r = planner.plan(generateInstance(s, 4, 1), req);
+  EXPECT_TRUE(r.solved && r.validated) << r.message;
 }
 
 // buildRoadmap promises the same roadmap for a scene whatever the thread count; its cells'

@@ -541,7 +541,8 @@ LabeledRoadmap loadOrBuildRoadmap(const Scene& scene, std::shared_ptr<const Robo
     try {
       saveRoadmap(rm, hash, cache_path);
     } catch (const std::exception& e) {
-      if (progress) progress(std::string("warning: roadmap not cached: ") + e.what() + "\n");
+      if (progress)
+        progress(std::string("warning: roadmap not cached (kept in memory only): ") + e.what() + "\n");
     }
   }
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
