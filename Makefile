@@ -1,7 +1,7 @@
 # The commands of the README. Every target works on a fresh Debian 12 machine.
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
-.PHONY: deps build test demo snapshot bench clean
+.PHONY: deps build test demo snapshot bench clean test-sanitize
 
 WS     := $(CURDIR)/build_ws
 PYTHON := /usr/bin/python3
@@ -52,3 +52,32 @@ bench: deps build
 
 clean:
 	rm -rf $(WS)
+
+# ---- Sanitizers: every unit test and rostest built with AddressSanitizer + UndefinedBehavior-
+# Sanitizer (LeakSanitizer comes with ASan) in build_ws/build_sanitize and devel_sanitize, so the
+# Release build is untouched. Each report stops its process and leaves a file in SAN_REPORTS;
+# the run fails when any test fails or any report was written.
+SAN_BUILD    := $(WS)/build_sanitize
+SAN_DEVEL    := $(WS)/devel_sanitize
+SAN_REPORTS  := $(WS)/sanitize_reports
+SAN_CXXFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:exitcode=66:log_path=$(SAN_REPORTS)/asan \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=66:log_path=$(SAN_REPORTS)/ubsan
+SAN_MAKE     := catkin_make --build $(SAN_BUILD) -DCATKIN_DEVEL_PREFIX=$(SAN_DEVEL) \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$(SAN_CXXFLAGS)" -DPYTHON_EXECUTABLE=$(PYTHON)
+
+test-sanitize: deps
+	@mkdir -p $(WS)/src
+	@ln -sfn $(CURDIR) $(WS)/src/shelf_rearrangement
+	@rm -rf $(SAN_BUILD)/test_results $(SAN_REPORTS) && mkdir -p $(SAN_REPORTS)
+	@t0=$$(date +%s); \
+	( cd $(WS) && $(SAN_MAKE) -j$(JOBS) && $(SAN_MAKE) -j$(JOBS) tests ) || exit 1; \
+	t1=$$(date +%s); \
+	( cd $(WS) && source $(SAN_DEVEL)/setup.bash && export SHELF_REARRANGEMENT_DIR=$(CURDIR) && \
+	  export $(SAN_ENV) && $(SAN_MAKE) -j1 run_tests ); \
+	t2=$$(date +%s); \
+	$(PYTHON) test/summarize_results.py $(SAN_BUILD)/test_results; tests=$$?; \
+	reports=$$(find $(SAN_REPORTS) -type f | wc -l); \
+	for f in $$(find $(SAN_REPORTS) -type f); do echo "== $$f"; cat "$$f"; done; \
+	echo "test-sanitize: build $$((t1 - t0)) s, tests $$((t2 - t1)) s, $$reports sanitizer reports"; \
+	[ $$tests = 0 ] && [ $$reports = 0 ]
