@@ -381,6 +381,11 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
     why = "no cache file at " + path;
     return false;
   }
+  return loadRoadmap(in, path, source_hash, dof, out, why);
+}
+
+bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
+                 std::string& why) {
   char magic[8];
   uint32_t version = 0;
   uint64_t hash = 0, size = 0, checksum = 0;

@@ -1,4 +1,5 @@
 #pragma once
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,9 @@ std::string defaultCachePath(const Scene& scene);
 void saveRoadmap(const LabeledRoadmap& roadmap, uint64_t source_hash, const std::string& path);
 // Returns false (with the reason) when the file is missing, truncated, damaged or stale.
 bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why);
+// The same from a stream; `path` names it in the reason.
+bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
+                 std::string& why);
 uint64_t sourceHash(const Scene& scene);
 
 // Load when the cache matches, otherwise build (warning through `progress` why) and save.
