@@ -1,7 +1,7 @@
 # The commands of the README. Every target works on a fresh Debian 12 machine.
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
-.PHONY: deps build test demo snapshot bench clean test-sanitize
+.PHONY: deps build test demo snapshot bench clean test-sanitize fuzz-build fuzz
 
 WS     := $(CURDIR)/build_ws
 PYTHON := /usr/bin/python3
@@ -81,3 +81,29 @@ test-sanitize: deps
 	for f in $$(find $(SAN_REPORTS) -type f); do echo "== $$f"; cat "$$f"; done; \
 	echo "test-sanitize: build $$((t1 - t0)) s, tests $$((t2 - t1)) s, $$reports sanitizer reports"; \
 	[ $$tests = 0 ] && [ $$reports = 0 ]
+
+# ---- Fuzzing: a libFuzzer harness per file reader (test/fuzz/), built with clang, ASan and
+# UBSan in build_ws/fuzz/build. Each runs FUZZ_SECONDS from its seed corpus in
+# test/fuzz/corpus/<harness>/ (new inputs go to build_ws/fuzz/corpus/); a crash, leak, timeout
+# or huge allocation fails the run and its input stays in build_ws/fuzz/crashes/.
+FUZZ_DEBS      := clang libclang-rt-14-dev
+FUZZ_SECONDS   ?= 60
+FUZZ_DIR       := $(WS)/fuzz
+FUZZ_HARNESSES := fuzz_instance fuzz_scene fuzz_solution fuzz_roadmap_cache
+FUZZ_FLAGS     := -timeout=10 -malloc_limit_mb=512 -print_final_stats=1
+
+fuzz-build: deps
+	@$(MAKE) --no-print-directory deps DEBS="$(FUZZ_DEBS)"
+	cmake -S test/fuzz -B $(FUZZ_DIR)/build -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+	cmake --build $(FUZZ_DIR)/build -j$(JOBS)
+
+fuzz: fuzz-build
+	@mkdir -p $(FUZZ_DIR)/crashes; failed=0; \
+	for h in $(FUZZ_HARNESSES); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$h; \
+	  $(FUZZ_DIR)/build/$$h $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(FUZZ_DIR)/crashes/$$h- \
+	    $(FUZZ_DIR)/corpus/$$h test/fuzz/corpus/$$h > $(FUZZ_DIR)/$$h.log 2>&1; rc=$$?; \
+	  execs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_DIR)/$$h.log | tail -1); \
+	  if [ $$rc = 0 ]; then echo "$$h: $${execs:-?} executions in $(FUZZ_SECONDS) s, no crash"; \
+	  else failed=1; echo "$$h: FAILED (exit $$rc), see $(FUZZ_DIR)/$$h.log"; grep -m3 -E "ERROR|SUMMARY|Test unit written" $(FUZZ_DIR)/$$h.log; fi; \
+	done; exit $$failed

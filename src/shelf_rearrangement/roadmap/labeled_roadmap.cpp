@@ -412,10 +412,12 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
     why = path + " is truncated or has trailing bytes";
     return false;
   }
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // so that a fuzzer's mutations reach the parser below
   if (fnv1a(payload.data(), payload.size()) != checksum) {
     why = path + " is damaged (checksum mismatch)";
     return false;
   }
+#endif
   try {
     Reader r(payload.data(), payload.size());
     LabeledRoadmap rm;

@@ -1,0 +1,40 @@
+#pragma once
+// Shared by the libFuzzer harnesses. The YAML readers take a path, so each input is written to
+// a file of this process in /dev/shm (memory, no disk traffic) before it is read.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "shelf_rearrangement/scene/input_error.h"
+#include "shelf_rearrangement/scene/scene.h"
+
+namespace shelf::fuzz {
+
+inline std::string writeInput(const uint8_t* data, std::size_t size, const std::string& name) {
+  static const std::string path = [&] {
+    std::string p = "/dev/shm/shelf_fuzz_" + std::to_string(getpid()) + "_" + name;
+    static std::string removed_at_exit = p;
+    std::atexit([] { std::remove(removed_at_exit.c_str()); });
+    return p;
+  }();
+  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
+  return path;
+}
+
+// Bad input must be refused with an InputError that names the file it came from.
+inline void requireNamesFile(const InputError& e, const std::string& path) {
+  if (e.file() == path && std::string(e.what()).rfind(path, 0) == 0) return;
+  std::fprintf(stderr, "InputError does not name %s: %s\n", path.c_str(), e.what());
+  std::abort();
+}
+
+inline const Scene& defaultScene() {
+  static const Scene scene = loadScene(defaultScenePath());
+  return scene;
+}
+
+}  // namespace shelf::fuzz
