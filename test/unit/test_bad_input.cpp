@@ -11,6 +11,7 @@
 #include <functional>
 #include <sstream>
 
+#include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/scene/instance.h"
@@ -280,4 +281,49 @@ TEST(BadInput, BrokenUrdfFilesFromTestData) {
     const std::string p = test::sceneVariant("data_" + name + ".yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
     expectInputError([&] { loadSceneAndRobot(p); }, {urdf});
   }
+}
+
+// ---- The roadmap cache: a damaged or crafted file is refused with a reason, never trusted ----
+
+namespace {
+
+// The smallest roadmap that loads: two nodes joined by one edge, a cell with one grasp (whose
+// pre-grasp is node 1) and a cell with none.
+LabeledRoadmap tinyRoadmap() {
+  const int dof = test::robot()->dof();
+  LabeledRoadmap rm;
+  rm.dof = dof;
+  rm.configs.assign(2 * static_cast<std::size_t>(dof), 0.5);
+  rm.offsets = {0, 1, 2};
+  rm.targets = {1, 0};
+  rm.edge_of = {0, 0};
+  rm.edge_length = {1.0f};
+  rm.holdable = {1};
+  rm.edges = {{0, 1}};
+  rm.transit.resize(1);
+  rm.transfer.resize(1);
+  Grasp g;
+  g.q_grasp = g.q_pregrasp = JointVector::Constant(dof, 0.5);
+  rm.cell_grasps.resize(2);
+  rm.cell_grasps[0].grasps = {g};
+  rm.pregrasp_node = {{1}, {}};
+  rm.indexHalfEdges();
+  return rm;
+}
+
+// Saves `rm` (a valid header and checksum) and loads it back; `why` says why not.
+bool saveAndLoad(const LabeledRoadmap& rm, std::string& why) {
+  const std::string path = test::tempPath("crafted.bin");
+  saveRoadmap(rm, 7, path);
+  LabeledRoadmap out;
+  return loadRoadmap(path, 7, rm.dof, out, why);
+}
+
+}  // namespace
+
+// An empty list in the payload (the cell without grasps) was copied with memcpy from a null
+// pointer, undefined even for 0 bytes (UBSan, found by fuzzing the cache reader).
+TEST(BadInput, RoadmapCacheWithEmptyListsLoads) {
+  std::string why;
+  EXPECT_TRUE(saveAndLoad(tinyRoadmap(), why)) << why;
 }

@@ -153,7 +153,8 @@ class Reader {
     const uint64_t n = pod<uint64_t>();
     if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T)) throw std::runtime_error("truncated");
     std::vector<T> v(n);
-    std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
+    // An empty vector's data() may be null, which memcpy must not get even for 0 bytes.
+    if (n > 0) std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
     p_ += n * sizeof(T);
     return v;
   }
