@@ -327,3 +327,18 @@ TEST(BadInput, RoadmapCacheWithEmptyListsLoads) {
   std::string why;
   EXPECT_TRUE(saveAndLoad(tinyRoadmap(), why)) << why;
 }
+
+// A payload size in the header far beyond the file's bytes was allocated before reading
+// (AddressSanitizer: requested allocation size exceeds the maximum; found by fuzzing).
+TEST(BadInput, RoadmapCacheWithAHugePayloadSizeIsRefused) {
+  const std::string path = test::tempPath("huge_size.bin");
+  saveRoadmap(tinyRoadmap(), 7, path);
+  std::string bytes = readFile(path);
+  const uint64_t size = 0x2300000000000ull;  // the fuzzer's; the size field follows magic, version and hash
+  bytes.replace(20, sizeof size, reinterpret_cast<const char*>(&size), sizeof size);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  LabeledRoadmap out;
+  std::string why;
+  EXPECT_FALSE(loadRoadmap(path, 7, test::robot()->dof(), out, why));
+  EXPECT_NE(why.find("truncated"), std::string::npos) << why;
+}

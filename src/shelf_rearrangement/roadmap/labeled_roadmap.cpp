@@ -407,9 +407,12 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
     why = path + " was built from another scene, robot or parameters (stale)";
     return false;
   }
-  std::vector<char> payload(size);
-  in.read(payload.data(), static_cast<std::streamsize>(size));
-  if (static_cast<uint64_t>(in.gcount()) != size || in.peek() != EOF) {
+  // The size the header gives is compared with what the stream holds before anything is
+  // allocated: a damaged one must not ask for more memory than the file has bytes.
+  const std::streampos payload_at = in.tellg();
+  const bool sized = in.seekg(0, std::ios::end) && static_cast<uint64_t>(in.tellg() - payload_at) == size;
+  std::vector<char> payload(sized ? size : 0);
+  if (!sized || !in.seekg(payload_at).read(payload.data(), static_cast<std::streamsize>(size))) {
     why = path + " is truncated or has trailing bytes";
     return false;
   }
