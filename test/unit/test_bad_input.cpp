@@ -342,3 +342,14 @@ TEST(BadInput, RoadmapCacheWithAHugePayloadSizeIsRefused) {
   EXPECT_FALSE(loadRoadmap(path, 7, test::robot()->dof(), out, why));
   EXPECT_NE(why.find("truncated"), std::string::npos) << why;
 }
+
+// A cell count read from the payload was used to size the cell lists before any cell was read
+// (out-of-memory and timeouts under the fuzzer): now at most kMaxCells.
+TEST(BadInput, RoadmapCacheWithMoreCellsThanAGridIsRefused) {
+  LabeledRoadmap rm = tinyRoadmap();
+  rm.cell_grasps.resize(kMaxCells + 1);
+  rm.pregrasp_node.resize(kMaxCells + 1);
+  std::string why;
+  EXPECT_FALSE(saveAndLoad(rm, why));
+  EXPECT_NE(why.find("more cells"), std::string::npos) << why;
+}

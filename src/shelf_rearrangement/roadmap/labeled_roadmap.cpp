@@ -442,6 +442,7 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
     }
     rm.home_node = r.pod<int32_t>();
     const uint64_t cells = r.pod<uint64_t>();
+    if (cells > kMaxCells) throw std::runtime_error("more cells than a grid holds");
     rm.cell_grasps.resize(cells);
     rm.pregrasp_node.resize(cells);
     for (uint64_t c = 0; c < cells; ++c) {
