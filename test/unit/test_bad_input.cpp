@@ -353,3 +353,27 @@ TEST(BadInput, RoadmapCacheWithMoreCellsThanAGridIsRefused) {
   EXPECT_FALSE(saveAndLoad(rm, why));
   EXPECT_NE(why.find("more cells"), std::string::npos) << why;
 }
+
+// Indices the search follows without a check were taken from the file as they were; the fuzzer
+// found an edge to a node the roadmap does not have. Each damage below, saved with a valid
+// checksum, is refused with its reason.
+TEST(BadInput, RoadmapCacheWithIndicesOutOfRangeIsRefused) {
+  const std::vector<std::pair<std::string, std::function<void(LabeledRoadmap&)>>> damages = {
+      {"edge to a missing node", [](LabeledRoadmap& rm) { rm.edges[0].second = 2; }},
+      {"edge to a missing node", [](LabeledRoadmap& rm) { rm.targets[1] = -1; }},
+      {"decreasing offsets", [](LabeledRoadmap& rm) { rm.offsets = {0, 3, 2}; }},
+      {"inconsistent sizes", [](LabeledRoadmap& rm) { rm.edge_length.clear(); }},
+      {"inconsistent sizes", [](LabeledRoadmap& rm) { rm.holdable.push_back(1); }},
+      {"home node missing", [](LabeledRoadmap& rm) { rm.home_node = 2; }},
+      {"pre-grasp of a missing node", [](LabeledRoadmap& rm) { rm.pregrasp_node[0] = {5}; }},
+      {"pre-grasp of a missing node", [](LabeledRoadmap& rm) { rm.pregrasp_node[0].clear(); }},
+      {"grasp of another dof", [](LabeledRoadmap& rm) { rm.cell_grasps[0].grasps[0].q_pregrasp = JointVector::Zero(3); }},
+  };
+  for (const auto& [reason, damage] : damages) {
+    LabeledRoadmap rm = tinyRoadmap();
+    damage(rm);
+    std::string why;
+    EXPECT_FALSE(saveAndLoad(rm, why)) << reason;
+    EXPECT_NE(why.find("damaged (" + reason + ")"), std::string::npos) << why;
+  }
+}

@@ -466,14 +466,28 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
       }
       rm.pregrasp_node[c] = r.vec<int>();
     }
+    // Every index the search and the planners follow without a check.
     const int n = rm.nodeCount();
-    if (!r.atEnd() || n <= 0 || rm.configs.size() != static_cast<std::size_t>(n) * dof ||
-        rm.targets.size() != rm.edge_of.size() || rm.offsets.back() != static_cast<int>(rm.targets.size()))
+    const std::size_t edges = rm.edges.size();
+    if (!r.atEnd() || n <= 0 || rm.configs.size() != static_cast<std::size_t>(n) * dof || rm.offsets.front() != 0 ||
+        rm.offsets.back() != static_cast<int>(rm.targets.size()) || rm.targets.size() != rm.edge_of.size() ||
+        rm.edge_length.size() != edges || rm.holdable.size() != edges)
       throw std::runtime_error("inconsistent sizes");
-    for (int t : rm.targets)
-      if (t < 0 || t >= n) throw std::runtime_error("edge to a missing node");
+    if (!std::is_sorted(rm.offsets.begin(), rm.offsets.end())) throw std::runtime_error("decreasing offsets");
+    const auto missing = [n](int v) { return v < 0 || v >= n; };
+    if (std::any_of(rm.targets.begin(), rm.targets.end(), missing) ||
+        std::any_of(rm.edges.begin(), rm.edges.end(), [&](const auto& e) { return missing(e.first) || missing(e.second); }))
+      throw std::runtime_error("edge to a missing node");
+    if (missing(rm.home_node)) throw std::runtime_error("home node missing");
     for (int e : rm.edge_of)
       if (e < 0 || e >= rm.edgeCount()) throw std::runtime_error("half-edge of a missing edge");
+    for (uint64_t c = 0; c < cells; ++c) {
+      const std::vector<int>& nodes = rm.pregrasp_node[c];
+      if (nodes.size() != rm.cell_grasps[c].grasps.size() || std::any_of(nodes.begin(), nodes.end(), missing))
+        throw std::runtime_error("pre-grasp of a missing node");
+      for (const Grasp& g : rm.cell_grasps[c].grasps)
+        if (g.q_grasp.size() != dof || g.q_pregrasp.size() != dof) throw std::runtime_error("grasp of another dof");
+    }
     rm.indexHalfEdges();
     out = std::move(rm);
     return true;
