@@ -79,6 +79,14 @@ TEST(BadInput, NegativeSamplingBudget) {
   expectInputError([&] { loadScene(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
 }
 
+// rows * cols was multiplied in int: 65536 x 65536 overflowed (undefined; 0 in practice) and
+// passed the cell limit.
+TEST(BadInput, SceneGridWhoseCellCountOverflowsAnInt) {
+  const std::string p = test::sceneVariant("huge_grid.yaml", "  rows: 7                # along x\n  cols: 21 ",
+                                           "  rows: 65536\n  cols: 65536 ");
+  expectInputError([&] { loadScene(p); }, {p, "grid.rows", "exceeds"});
+}
+
 TEST(BadInput, MistypedInstanceValue) {
   const std::string p = test::writeTemp("inst_mistyped.yaml",
                                         instanceText("  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n"));

@@ -68,7 +68,7 @@ void readGrid(const YamlReader& root, Scene& s) {
   const int rows = g.integer("rows"), cols = g.integer("cols");
   if (rows <= 0) g.fail("rows", "must be positive");
   if (cols <= 0) g.fail("cols", "must be positive");
-  if (static_cast<std::size_t>(rows * cols) > kMaxCells)
+  if (static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) > kMaxCells)
     g.fail("rows", "rows * cols exceeds the " + std::to_string(kMaxCells) + " cells supported");
   s.grid = CellGrid(Eigen::Vector2d(origin[0], origin[1]), step, rows, cols);
   for (int c = 0; c < s.grid.size(); ++c)
