@@ -87,6 +87,12 @@ TEST(BadInput, SceneGridWhoseCellCountOverflowsAnInt) {
   expectInputError([&] { loadScene(p); }, {p, "grid.rows", "exceeds"});
 }
 
+// A goal cell's row was converted to int before its range was checked: undefined for 1e10.
+TEST(BadInput, SceneGoalCellFarOffTheGrid) {
+  const std::string p = test::sceneVariant("far_goal.yaml", "    - [0, 0]\n", "    - [0, 1e10]\n");
+  expectInputError([&] { loadScene(p); }, {p, "goals.goal_cells[0]", "not a cell of the grid"});
+}
+
 TEST(BadInput, MistypedInstanceValue) {
   const std::string p = test::writeTemp("inst_mistyped.yaml",
                                         instanceText("  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n"));

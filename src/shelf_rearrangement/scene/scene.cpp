@@ -80,10 +80,11 @@ void readGrid(const YamlReader& root, Scene& s) {
     const YamlReader e = goals.at(i);
     const std::vector<double> rc = e.asNumbers();
     if (rc.size() != 2) e.fail("", "expected [row, col]");
-    const int row = static_cast<int>(rc[0]), col = static_cast<int>(rc[1]);
-    if (row != rc[0] || col != rc[1] || row < 0 || row >= rows || col < 0 || col >= cols)
+    // Checked as doubles: converting one outside int's range to int is undefined.
+    if (!(rc[0] >= 0 && rc[0] < rows && rc[1] >= 0 && rc[1] < cols) || std::floor(rc[0]) != rc[0] ||
+        std::floor(rc[1]) != rc[1])
       e.fail("", "not a cell of the grid");
-    const int cell = s.grid.index(row, col);
+    const int cell = s.grid.index(static_cast<int>(rc[0]), static_cast<int>(rc[1]));
     for (int prev : s.goal_cells)
       if (prev == cell) e.fail("", "cell used twice");
     s.goal_cells.push_back(cell);
