@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 
+#include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/scene/yaml_reader.h"
 
 namespace shelf {
@@ -20,6 +21,11 @@ std::string objectKey(std::size_t index, int id) {
 }  // namespace
 
 void validateInstance(const Instance& inst, const Scene& scene) {
+  // An Arrangement holds at most kMaxObjects: the planners would write past its end.
+  if (inst.objects.size() > static_cast<std::size_t>(kMaxObjects))
+    throw InputError(inst.source, "objects",
+                     std::to_string(inst.objects.size()) + " objects, more than the " + std::to_string(kMaxObjects) +
+                         " a plan supports");
   const double min_gap = 2.0 * scene.object_radius - 1e-9;
   std::set<int> ids;
   for (std::size_t i = 0; i < inst.objects.size(); ++i) {
