@@ -15,6 +15,7 @@
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/scene/instance.h"
+#include "shelf_rearrangement/task/solution_io.h"
 #include "test_support.h"
 
 using namespace shelf;
@@ -170,6 +171,16 @@ TEST(BadInput, PlanningJointsNotMatchingTheUrdf) {
   expectInputError([&] { loadSceneAndRobot(p); }, {p, "robot.planning_joints"});
   const std::string q = test::sceneVariant("joints_short.yaml", ", arm_right_joint_7_t]", "]");
   expectInputError([&] { loadSceneAndRobot(q); }, {q, "robot."});
+}
+
+// A move's `to` was narrowed to int16_t unchecked: 65541 became cell 5, a plan silently other
+// than the file's.
+TEST(BadInput, PlanWithATargetBeyondAnyCell) {
+  const std::string p = test::writeTemp(
+      "plan_far_target.yaml", "motions:\n  - {object: 0, from: -1, to: 65541, segments: [{kind: transit, "
+                              "waypoints: [[0, 0, 0, 0, 0, 0, 0, 0]]}]}\n");
+  const Instance inst = generateInstance(test::scene(), 3, 1);
+  expectInputError([&] { loadSolution(p, inst, test::robot()->dof()); }, {p, "motions[0].to", "a cell"});
 }
 
 // ---- The executable ----

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iomanip>
+#include <limits>
 
 #include "shelf_rearrangement/scene/yaml_reader.h"
 
@@ -13,6 +14,13 @@ TrajectorySegment::Kind kindFrom(const YamlReader& r, const std::string& name) {
                  TrajectorySegment::Kind::Place, TrajectorySegment::Kind::Retreat})
     if (name == kindName(k)) return k;
   r.fail("kind", "unknown segment kind '" + name + "'");
+}
+
+// `from` / `to`: the start (-1) or a cell, range-checked before the narrowing to int16_t.
+int16_t whereFrom(const YamlReader& m, const std::string& name) {
+  const int v = m.integer(name);
+  if (v < Arrangement::kAtStart || v > std::numeric_limits<int16_t>::max()) m.fail(name, "neither -1 (the start) nor a cell");
+  return static_cast<int16_t>(v);
 }
 
 }  // namespace
@@ -50,8 +58,8 @@ Solution loadSolution(const std::string& path, const Instance& instance, int dof
     Motion motion;
     motion.object = m.integer("object");
     if (motion.object < 0 || motion.object >= instance.size()) m.fail("object", "not an object of the instance");
-    motion.from = static_cast<int16_t>(m.integer("from"));
-    motion.to = static_cast<int16_t>(m.integer("to"));
+    motion.from = whereFrom(m, "from");
+    motion.to = whereFrom(m, "to");
     const YamlReader segments = m.child("segments");
     if (segments.size() == 0) segments.fail("", "a motion needs segments");
     for (std::size_t j = 0; j < segments.size(); ++j) {
