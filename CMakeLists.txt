@@ -40,8 +40,11 @@ target_compile_definitions(shelf_rearrangement_core PRIVATE
 # A shared library's own functions may be inlined and called directly: the collision checks'
 # small helpers (bounding-box tests) otherwise go through the PLT, a call each.
 target_compile_options(shelf_rearrangement_core PRIVATE -fno-semantic-interposition)
+# orocos-kdl before OMPL: both export their own copy of Eigen's JacobiSVD<MatrixXd>::allocate and
+# the first library loaded serves every caller; with OMPL's, KDL's IK (LMA) finds no U and aborts
+# on its assertion. Release binaries got KDL first only because they reference it directly.
 target_link_libraries(shelf_rearrangement_core PUBLIC
-  BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES}
+  ${orocos_kdl_LIBRARIES} BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES}
   yaml-cpp Threads::Threads)
 
 # ---- Command-line tool ----

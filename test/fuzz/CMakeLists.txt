@@ -32,8 +32,9 @@ target_include_directories(core_fuzz PUBLIC
 target_compile_definitions(core_fuzz PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
   SHELF_REARRANGEMENT_SOURCE_DIR="${PACKAGE_DIR}")
 target_compile_options(core_fuzz PUBLIC -O1 -g ${SANITIZERS} -fsanitize=fuzzer-no-link)
+# orocos-kdl first, as in the package's CMakeLists.txt (which says why).
 target_link_libraries(core_fuzz PUBLIC
-  BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES} ${orocos_kdl_LIBRARIES}
+  ${orocos_kdl_LIBRARIES} BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES}
   yaml-cpp Threads::Threads)
 
 foreach(HARNESS fuzz_instance fuzz_scene fuzz_solution fuzz_roadmap_cache)
