@@ -1,7 +1,7 @@
 # The commands of the README. Every target works on a fresh Debian 12 machine.
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
-.PHONY: deps build install test demo snapshot bench clean
+.PHONY: deps workspace build install test demo snapshot bench clean test-sanitize fuzz-build fuzz
 
 PKG    := shelf_rearrangement
 WS     := $(CURDIR)/build_ws
@@ -22,7 +22,7 @@ DEBS := build-essential cmake catkin python3-catkin python3-catkin-pkg ros-core-
   libstd-msgs-dev libstd-srvs-dev ros-std-srvs ros-robot-state-publisher ros-message-generation \
   ros-message-runtime libompl-dev libbullet-dev liburdfdom-dev liburdfdom-tools \
   liborocos-kdl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev googletest libbenchmark-dev \
-  python3-matplotlib xvfb xauth imagemagick util-linux
+  python3-matplotlib xvfb xauth imagemagick util-linux clang libclang-rt-14-dev
 
 deps:
 	@missing=""; for p in $(DEBS); do \
@@ -37,13 +37,15 @@ deps:
 # all but build_ws itself: a link to the whole checkout would put the workspace inside its own
 # package, and roslaunch, rostest and rosrun would find every file again in an endless
 # build_ws/src/shelf_rearrangement/build_ws/... chain.
-build:
+workspace:
 	@pkg=$(WS)/src/$(PKG); mkdir -p $(WS)/src; \
 	if [ -L $$pkg ]; then rm $$pkg; fi; mkdir -p $$pkg; \
 	find $$pkg -maxdepth 1 -type l ! -exec test -e {} \; -delete; \
 	for f in $(CURDIR)/* $(CURDIR)/.[!.]*; do \
 	  case "$${f##*/}" in build_ws|.git|'.[!.]*') continue;; esac; ln -sfn "$$f" "$$pkg/$${f##*/}"; \
 	done
+
+build: workspace
 	cd $(WS) && $(CATKIN) -DCMAKE_INSTALL_PREFIX=$(WS)/install -j$(JOBS)
 
 # The catkin install space: node, CLI, library and headers, launch files, config, URDF, srv files
@@ -78,3 +80,54 @@ bench: deps build
 
 clean:
 	rm -rf $(WS)
+
+# ---- Sanitizers: every unit test and rostest built with AddressSanitizer + UndefinedBehavior-
+# Sanitizer (LeakSanitizer comes with ASan) in build_ws/build_sanitize and devel_sanitize, so the
+# Release build is untouched. Each report stops its process and leaves a file in SAN_REPORTS;
+# the run fails when any test fails or any report was written.
+SAN_BUILD    := $(WS)/build_sanitize
+SAN_DEVEL    := $(WS)/devel_sanitize
+SAN_REPORTS  := $(WS)/sanitize_reports
+SAN_CXXFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:exitcode=66:log_path=$(SAN_REPORTS)/asan \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=66:log_path=$(SAN_REPORTS)/ubsan
+SAN_MAKE     := catkin_make --build $(SAN_BUILD) -DCATKIN_DEVEL_PREFIX=$(SAN_DEVEL) \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$(SAN_CXXFLAGS)" -DPYTHON_EXECUTABLE=$(PYTHON)
+
+test-sanitize: deps workspace
+	@rm -rf $(SAN_BUILD)/test_results $(SAN_REPORTS) && mkdir -p $(SAN_REPORTS)
+	@t0=$$(date +%s); \
+	( cd $(WS) && $(SAN_MAKE) -j$(JOBS) && $(SAN_MAKE) -j$(JOBS) tests ) || exit 1; \
+	t1=$$(date +%s); \
+	( cd $(WS) && source $(SAN_DEVEL)/setup.bash && \
+	  export $(SAN_ENV) && $(SAN_MAKE) -j1 run_tests ); \
+	t2=$$(date +%s); \
+	$(PYTHON) test/summarize_results.py $(SAN_BUILD)/test_results; tests=$$?; \
+	reports=$$(find $(SAN_REPORTS) -type f | wc -l); \
+	for f in $$(find $(SAN_REPORTS) -type f); do echo "== $$f"; cat "$$f"; done; \
+	echo "test-sanitize: build $$((t1 - t0)) s, tests $$((t2 - t1)) s, $$reports sanitizer reports"; \
+	[ $$tests = 0 ] && [ $$reports = 0 ]
+
+# ---- Fuzzing: a libFuzzer harness per file reader (test/fuzz/), built with clang, ASan and
+# UBSan in build_ws/fuzz/build. Each runs FUZZ_SECONDS from its seed corpus in
+# test/fuzz/corpus/<harness>/ (new inputs go to build_ws/fuzz/corpus/); a crash, leak, timeout
+# or huge allocation fails the run and its input stays in build_ws/fuzz/crashes/.
+FUZZ_SECONDS   ?= 60
+FUZZ_DIR       := $(WS)/fuzz
+FUZZ_HARNESSES := fuzz_instance fuzz_scene fuzz_solution fuzz_roadmap_cache
+FUZZ_FLAGS     := -timeout=10 -malloc_limit_mb=512 -print_final_stats=1
+
+fuzz-build: deps
+	cmake -S test/fuzz -B $(FUZZ_DIR)/build -DCMAKE_CXX_COMPILER=clang++ >/dev/null
+	cmake --build $(FUZZ_DIR)/build -j$(JOBS)
+
+fuzz: fuzz-build
+	@mkdir -p $(FUZZ_DIR)/crashes; failed=0; \
+	for h in $(FUZZ_HARNESSES); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$h; \
+	  $(FUZZ_DIR)/build/$$h $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(FUZZ_DIR)/crashes/$$h- \
+	    $(FUZZ_DIR)/corpus/$$h test/fuzz/corpus/$$h > $(FUZZ_DIR)/$$h.log 2>&1; rc=$$?; \
+	  execs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_DIR)/$$h.log | tail -1); \
+	  if [ $$rc = 0 ]; then echo "$$h: $${execs:-?} executions in $(FUZZ_SECONDS) s, no crash"; \
+	  else failed=1; echo "$$h: FAILED (exit $$rc), see $(FUZZ_DIR)/$$h.log"; grep -m3 -E "ERROR|SUMMARY|Test unit written" $(FUZZ_DIR)/$$h.log; fi; \
+	done; exit $$failed

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/scene/instance.h"
@@ -102,6 +103,20 @@ TEST(BadInput, JointAccelerationLimits) {
   // One value stands for every joint.
   const Scene one = loadScene(test::sceneVariant("one_accel.yaml", key, "  max_joint_acceleration: 4.5"));
   EXPECT_EQ(one.motion.max_joint_acceleration, std::vector<double>(8, 4.5));
+}
+
+// rows * cols was multiplied in int: 65536 x 65536 overflowed (undefined; 0 in practice) and
+// passed the cell limit.
+TEST(BadInput, SceneGridWhoseCellCountOverflowsAnInt) {
+  const std::string p = test::sceneVariant("huge_grid.yaml", "  rows: 7                # along x\n  cols: 21 ",
+                                           "  rows: 65536\n  cols: 65536 ");
+  expectInputError([&] { loadScene(p); }, {p, "grid.rows", "exceeds"});
+}
+
+// A goal cell's row was converted to int before its range was checked: undefined for 1e10.
+TEST(BadInput, SceneGoalCellFarOffTheGrid) {
+  const std::string p = test::sceneVariant("far_goal.yaml", "    - [0, 0]\n", "    - [0, 1e10]\n");
+  expectInputError([&] { loadScene(p); }, {p, "goals.goal_cells[0]", "not a cell of the grid"});
 }
 
 TEST(BadInput, MistypedInstanceValue) {
@@ -238,6 +253,16 @@ TEST(BadInput, UnknownPlanKey) {
                    {typo, "motions[0].segments[1].hodling: unknown key"});
 }
 
+// A move's `to` was narrowed to int16_t unchecked: 65541 became cell 5, a plan silently other
+// than the file's.
+TEST(BadInput, PlanWithATargetBeyondAnyCell) {
+  const std::string p = test::writeTemp(
+      "plan_far_target.yaml", "motions:\n  - {object: 0, from: -1, to: 65541, segments: [{kind: transit, "
+                              "waypoints: [[0, 0, 0, 0, 0, 0, 0, 0]]}]}\n");
+  const Instance inst = generateInstance(test::scene(), 3, 1);
+  expectInputError([&] { loadSolution(p, inst, test::robot()->dof()); }, {p, "motions[0].to", "a cell"});
+}
+
 // ---- The executable ----
 
 namespace {
@@ -370,5 +395,100 @@ TEST(BadInput, BrokenUrdfFilesFromTestData) {
     const std::string urdf = std::string(SHELF_TEST_DATA_DIR) + "/bad_urdf/" + name;
     const std::string p = test::sceneVariant("data_" + name + ".yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
     expectInputError([&] { loadSceneAndRobot(p); }, {urdf});
+  }
+}
+
+// ---- The roadmap cache: a damaged or crafted file is refused with a reason, never trusted ----
+
+namespace {
+
+// The smallest roadmap that loads: two nodes joined by one edge, a cell with one grasp (whose
+// pre-grasp is node 1) and a cell with none.
+LabeledRoadmap tinyRoadmap() {
+  const int dof = test::robot()->dof();
+  LabeledRoadmap rm;
+  rm.dof = dof;
+  rm.configs.assign(2 * static_cast<std::size_t>(dof), 0.5);
+  rm.offsets = {0, 1, 2};
+  rm.targets = {1, 0};
+  rm.edge_of = {0, 0};
+  rm.edge_length = {1.0f};
+  rm.holdable = {1};
+  rm.edges = {{0, 1}};
+  rm.transit.resize(1);
+  rm.transfer.resize(1);
+  Grasp g;
+  g.q_grasp = g.q_pregrasp = JointVector::Constant(dof, 0.5);
+  rm.cell_grasps.resize(2);
+  rm.cell_grasps[0].grasps = {g};
+  rm.pregrasp_node = {{1}, {}};
+  rm.indexHalfEdges();
+  return rm;
+}
+
+// Saves `rm` (a valid header and checksum) and loads it back; `why` says why not.
+bool saveAndLoad(const LabeledRoadmap& rm, std::string& why) {
+  const std::string path = test::tempPath("crafted.bin");
+  saveRoadmap(rm, 7, path);
+  LabeledRoadmap out;
+  return loadRoadmap(path, 7, rm.dof, out, why);
+}
+
+}  // namespace
+
+// An empty list in the payload (the cell without grasps) was copied with memcpy from a null
+// pointer, undefined even for 0 bytes (UBSan, found by fuzzing the cache reader).
+TEST(BadInput, RoadmapCacheWithEmptyListsLoads) {
+  std::string why;
+  EXPECT_TRUE(saveAndLoad(tinyRoadmap(), why)) << why;
+}
+
+// A payload size in the header far beyond the file's bytes was allocated before reading
+// (AddressSanitizer: requested allocation size exceeds the maximum; found by fuzzing).
+TEST(BadInput, RoadmapCacheWithAHugePayloadSizeIsRefused) {
+  const std::string path = test::tempPath("huge_size.bin");
+  saveRoadmap(tinyRoadmap(), 7, path);
+  std::string bytes = readFile(path);
+  const uint64_t size = 0x2300000000000ull;  // the fuzzer's; the size field follows magic, version and hash
+  bytes.replace(20, sizeof size, reinterpret_cast<const char*>(&size), sizeof size);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  LabeledRoadmap out;
+  std::string why;
+  EXPECT_FALSE(loadRoadmap(path, 7, test::robot()->dof(), out, why));
+  EXPECT_NE(why.find("truncated"), std::string::npos) << why;
+}
+
+// A cell count read from the payload was used to size the cell lists before any cell was read
+// (out-of-memory and timeouts under the fuzzer): now at most kMaxCells.
+TEST(BadInput, RoadmapCacheWithMoreCellsThanAGridIsRefused) {
+  LabeledRoadmap rm = tinyRoadmap();
+  rm.cell_grasps.resize(kMaxCells + 1);
+  rm.pregrasp_node.resize(kMaxCells + 1);
+  std::string why;
+  EXPECT_FALSE(saveAndLoad(rm, why));
+  EXPECT_NE(why.find("more cells"), std::string::npos) << why;
+}
+
+// Indices the search follows without a check were taken from the file as they were; the fuzzer
+// found an edge to a node the roadmap does not have. Each damage below, saved with a valid
+// checksum, is refused with its reason.
+TEST(BadInput, RoadmapCacheWithIndicesOutOfRangeIsRefused) {
+  const std::vector<std::pair<std::string, std::function<void(LabeledRoadmap&)>>> damages = {
+      {"edge to a missing node", [](LabeledRoadmap& rm) { rm.edges[0].second = 2; }},
+      {"edge to a missing node", [](LabeledRoadmap& rm) { rm.targets[1] = -1; }},
+      {"decreasing offsets", [](LabeledRoadmap& rm) { rm.offsets = {0, 3, 2}; }},
+      {"inconsistent sizes", [](LabeledRoadmap& rm) { rm.edge_length.clear(); }},
+      {"inconsistent sizes", [](LabeledRoadmap& rm) { rm.holdable.push_back(1); }},
+      {"home node missing", [](LabeledRoadmap& rm) { rm.home_node = 2; }},
+      {"pre-grasp of a missing node", [](LabeledRoadmap& rm) { rm.pregrasp_node[0] = {5}; }},
+      {"pre-grasp of a missing node", [](LabeledRoadmap& rm) { rm.pregrasp_node[0].clear(); }},
+      {"grasp of another dof", [](LabeledRoadmap& rm) { rm.cell_grasps[0].grasps[0].q_pregrasp = JointVector::Zero(3); }},
+  };
+  for (const auto& [reason, damage] : damages) {
+    LabeledRoadmap rm = tinyRoadmap();
+    damage(rm);
+    std::string why;
+    EXPECT_FALSE(saveAndLoad(rm, why)) << reason;
+    EXPECT_NE(why.find("damaged (" + reason + ")"), std::string::npos) << why;
   }
 }

@@ -159,7 +159,8 @@ class Reader {
     const uint64_t n = pod<uint64_t>();
     if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T)) throw std::runtime_error("truncated");
     std::vector<T> v(n);
-    std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
+    // An empty vector's data() may be null, which memcpy must not get even for 0 bytes.
+    if (n > 0) std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
     p_ += n * sizeof(T);
     return v;
   }
@@ -425,6 +426,11 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
     why = "no cache file at " + path;
     return false;
   }
+  return loadRoadmap(in, path, source_hash, dof, out, why);
+}
+
+bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
+                 std::string& why) {
   char magic[8];
   uint32_t version = 0;
   uint64_t hash = 0, size = 0, checksum = 0;
@@ -461,10 +467,12 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
     why = path + " is truncated (changed while being read)";
     return false;
   }
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // so that a fuzzer's mutations reach the parser below
   if (fnv1a(payload.data(), payload.size()) != checksum) {
     why = path + " is damaged (checksum mismatch)";
     return false;
   }
+#endif
   try {
     Reader r(payload.data(), payload.size());
     LabeledRoadmap rm;
@@ -485,6 +493,7 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
     }
     rm.home_node = r.pod<int32_t>();
     const uint64_t cells = r.pod<uint64_t>();
+    if (cells > kMaxCells) throw std::runtime_error("more cells than a grid holds");
     rm.cell_grasps.resize(cells);
     rm.pregrasp_node.resize(cells);
     for (uint64_t c = 0; c < cells; ++c) {
@@ -508,14 +517,28 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
       }
       rm.pregrasp_node[c] = r.vec<int>();
     }
+    // Every index the search and the planners follow without a check.
     const int n = rm.nodeCount();
-    if (!r.atEnd() || n <= 0 || rm.configs.size() != static_cast<std::size_t>(n) * dof ||
-        rm.targets.size() != rm.edge_of.size() || rm.offsets.back() != static_cast<int>(rm.targets.size()))
+    const std::size_t edges = rm.edges.size();
+    if (!r.atEnd() || n <= 0 || rm.configs.size() != static_cast<std::size_t>(n) * dof || rm.offsets.front() != 0 ||
+        rm.offsets.back() != static_cast<int>(rm.targets.size()) || rm.targets.size() != rm.edge_of.size() ||
+        rm.edge_length.size() != edges || rm.holdable.size() != edges)
       throw std::runtime_error("inconsistent sizes");
-    for (int t : rm.targets)
-      if (t < 0 || t >= n) throw std::runtime_error("edge to a missing node");
+    if (!std::is_sorted(rm.offsets.begin(), rm.offsets.end())) throw std::runtime_error("decreasing offsets");
+    const auto missing = [n](int v) { return v < 0 || v >= n; };
+    if (std::any_of(rm.targets.begin(), rm.targets.end(), missing) ||
+        std::any_of(rm.edges.begin(), rm.edges.end(), [&](const auto& e) { return missing(e.first) || missing(e.second); }))
+      throw std::runtime_error("edge to a missing node");
+    if (missing(rm.home_node)) throw std::runtime_error("home node missing");
     for (int e : rm.edge_of)
       if (e < 0 || e >= rm.edgeCount()) throw std::runtime_error("half-edge of a missing edge");
+    for (uint64_t c = 0; c < cells; ++c) {
+      const std::vector<int>& nodes = rm.pregrasp_node[c];
+      if (nodes.size() != rm.cell_grasps[c].grasps.size() || std::any_of(nodes.begin(), nodes.end(), missing))
+        throw std::runtime_error("pre-grasp of a missing node");
+      for (const Grasp& g : rm.cell_grasps[c].grasps)
+        if (g.q_grasp.size() != dof || g.q_pregrasp.size() != dof) throw std::runtime_error("grasp of another dof");
+    }
     rm.indexHalfEdges();
     out = std::move(rm);
     return true;
