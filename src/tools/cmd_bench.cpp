@@ -17,6 +17,8 @@ const char* kUsage =
     "rearrange bench --experiment ablation|monotone|nonmonotone [--objects 6-12] [--instances N]\n"
     "                [--time-limit S] [--methods CIRS,DFSDP,mRS] [--jobs J] [--out DIR]\n"
     "                [--classify-time-limit S] [--max-seeds K] [--json]\n"
+    "rearrange bench --experiment soak [--instances N] [--time-limit S] [--jobs J] [--seed K]\n"
+    "                [--objects 6-12] [--methods CIRS] [--out DIR] [--json]\n"
     "  --micro: medians of labeled and non-labeled A* queries (and of the labeled search alone,\n"
     "  without the exact check of the path), one collision check, one IK solve and one\n"
     "  pick-and-place on random queries in 12-object arrangements (A*: between pre-grasps clear\n"
@@ -24,6 +26,14 @@ const char* kUsage =
     "  --experiment: the paper's protocol; writes DIR/results.csv, DIR/summary.md and PNG plots\n"
     "  (success and time per object count, with Debian's python3-matplotlib). Seeds 1..K (default\n"
     "  400) per object count are classified until N instances of the wanted kind are found.\n"
+    "  --experiment soak: N distinct instances, unclassified, each planned with PERTS and checked\n"
+    "  by the validator. std::mt19937 seeded with K (default 1) draws for each its object count,\n"
+    "  uniform over --objects, and its instance seed, uniform in 100000..999999 (no test and no\n"
+    "  protocol experiment uses these). Default time limit: the scene's planner.time_limit.\n"
+    "  Writes DIR/results.csv (one row per run) and DIR/summary.md: solved, invalid (plans the\n"
+    "  validator rejected), crashes (exceptions escaping a run, with their messages), unsolved,\n"
+    "  worst and 99th-percentile overrun of the limit, peak resident memory. Exit status 3 when a\n"
+    "  plan was invalid or a run crashed.\n"
     "  Common: [--scene FILE] [--cache FILE].";
 
 std::string plotScript() { return packageDirectory() + "/src/tools/plot_results.py"; }
@@ -52,19 +62,22 @@ int run(int argc, char** argv) {
   }
   ExperimentConfig cfg;
   cfg.kind = args.text("experiment");
-  if (cfg.kind != "ablation" && cfg.kind != "monotone" && cfg.kind != "nonmonotone")
-    throw UsageError("--experiment must be ablation, monotone or nonmonotone");
-  const std::string default_objects = cfg.kind == "ablation" ? "7-10" : cfg.kind == "monotone" ? "6-12" : "9-12";
+  const bool soak = cfg.kind == "soak";
+  if (cfg.kind != "ablation" && cfg.kind != "monotone" && cfg.kind != "nonmonotone" && !soak)
+    throw UsageError("--experiment must be ablation, monotone, nonmonotone or soak");
+  const std::string default_objects =
+      cfg.kind == "ablation" ? "7-10" : cfg.kind == "monotone" || soak ? "6-12" : "9-12";
   cfg.objects = args.range("objects", default_objects);
   for (int n : cfg.objects)
     if (n < 1 || n > static_cast<int>(ctx.scene.goal_cells.size()))
       throw UsageError("--objects must lie in 1.." + std::to_string(ctx.scene.goal_cells.size()));
   cfg.instances = args.integer("instances", 20);
-  cfg.time_limit = args.number("time-limit", cfg.kind == "nonmonotone" ? 360 : 180);
+  cfg.time_limit = args.number("time-limit", soak ? ctx.scene.planner.time_limit : cfg.kind == "nonmonotone" ? 360 : 180);
   cfg.classify_time_limit = args.number("classify-time-limit", 60);
-  cfg.methods = args.list("methods", "CIRS,DFSDP,mRS");
+  cfg.methods = args.list("methods", soak ? "CIRS" : "CIRS,DFSDP,mRS");
   cfg.jobs = args.integer("jobs", 2);
   cfg.max_seeds = args.integer("max-seeds", cfg.max_seeds);
+  cfg.seed = static_cast<unsigned>(args.integer("seed", 1));
   if (cfg.max_seeds <= 0) throw UsageError("--max-seeds must be positive");
   if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0) throw UsageError("--instances, --jobs and --time-limit must be positive");
   for (const auto& m : cfg.methods)
@@ -73,29 +86,43 @@ int run(int argc, char** argv) {
   std::system(("mkdir -p '" + out + "'").c_str());
 
   std::map<int, SelectionCounts> counts;
-  const auto instances = selectInstances(ctx.scene, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
+  const auto instances =
+      soak ? soakInstances(cfg) : selectInstances(ctx.scene, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
   const auto records = runExperiment(ctx.scene, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
-  writeCsv(records, out + "/results.csv");
+  if (soak)
+    writeSoakCsv(records, cfg.time_limit, out + "/results.csv");
+  else
+    writeCsv(records, out + "/results.csv");
   const std::string summary = summaryMarkdown(records, cfg, counts);
   std::ofstream(out + "/summary.md") << summary;
+  // The soak's figures are its summary; the plots are of the protocol's tables.
   const std::string plot = "/usr/bin/python3 '" + plotScript() + "' '" + out + "/results.csv' '" + out + "' >&2";
-  const bool plotted = std::system(plot.c_str()) == 0;
+  const bool plotted = !soak && std::system(plot.c_str()) == 0;
   int solved = 0;
   for (const RunRecord& r : records) solved += r.solved;
-  if (args.flag("json"))
-    std::cout << Json()
-                     .add("experiment", cfg.kind)
-                     .add("runs", static_cast<int>(records.size()))
-                     .add("solved", solved)
-                     .add("instances", static_cast<int>(instances.size()))
-                     .add("out", out)
-                     .add("plots", plotted)
-                     .str()
-              << "\n";
-  else
+  const SoakSummary s = summarizeSoak(records, cfg.time_limit);
+  if (args.flag("json")) {
+    Json j;
+    j.add("experiment", cfg.kind)
+        .add("runs", static_cast<int>(records.size()))
+        .add("solved", solved)
+        .add("instances", static_cast<int>(instances.size()))
+        .add("out", out)
+        .add("plots", plotted);
+    if (soak)
+      j.add("invalid", s.invalid)
+          .add("crashes", s.crashes)
+          .add("unsolved", s.unsolved)
+          .add("hit_limit", s.hit_limit)
+          .add("worst_overrun_seconds", s.worst_overrun)
+          .add("p99_overrun_seconds", s.p99_overrun)
+          .add("peak_rss_mb", s.peak_rss_mb);
+    std::cout << j.str() << "\n";
+  } else {
     std::cout << summary << "\nwritten: " << out << "/results.csv, " << out << "/summary.md"
-              << (plotted ? ", plots" : " (plots failed)") << "\n";
-  return 0;
+              << (soak ? "" : plotted ? ", plots" : " (plots failed)") << "\n";
+  }
+  return soak && (s.invalid > 0 || s.crashes > 0) ? 3 : 0;
 }
 
 const Register kBench({"bench", "micro-benchmarks and the paper's experiments", kUsage, run});

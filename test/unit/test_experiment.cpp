@@ -3,9 +3,12 @@
 
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "shelf_rearrangement/bench/experiment.h"
+#include "small_roadmap.h"
+#include "test_support.h"
 
 using namespace shelf;
 
@@ -106,5 +109,128 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
             "experiment,objects,seed,method,labeled,solved,validated,seconds,actions,buffers,buffers_dropped,"
             "buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved");
   EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,10,1,2,1,1,0,0,0,0");
+  std::remove(path.c_str());
+}
+
+TEST(Experiment, SoakSummaryCountsOutcomesAndOverrunsOfTheLimit) {
+  std::vector<RunRecord> runs;
+  for (int i = 0; i < 97; ++i) runs.push_back(run("soak", 8, 100000 + i, "PERTS(CIRS)", true, true, 0.5));
+  runs.push_back(run("soak", 9, 200000, "PERTS(CIRS)", true, false, 2.01));  // at the limit, unsolved
+  runs.push_back(run("soak", 9, 200001, "PERTS(CIRS)", true, false, 2.2));   // 0.2 s over, but found a plan...
+  runs.back().found = true;                                                    // ...the validator rejected
+  runs.push_back(run("soak", 10, 200002, "PERTS(CIRS)", true, false, 0.1));
+  runs.back().unsolvable = true;
+  runs.push_back(run("soak", 11, 200003, "bogus", true, false, 0.0));
+  runs.back().crashed = true;
+  runs.back().error = "boom";
+  runs[3].peak_rss_mb = 250.0;
+  const SoakSummary s = summarizeSoak(runs, 2.0);
+  EXPECT_EQ(s.runs, 101);
+  EXPECT_EQ(s.solved, 97);
+  EXPECT_EQ(s.invalid, 1);
+  EXPECT_EQ(s.crashes, 1);
+  EXPECT_EQ(s.unsolved, 2);
+  EXPECT_EQ(s.unsolvable, 1);
+  EXPECT_EQ(s.hit_limit, 2);
+  EXPECT_NEAR(s.worst_overrun, 0.2, 1e-9);
+  // 100 runs that did not crash: the 99th percentile is the second largest overrun.
+  EXPECT_NEAR(s.p99_overrun, 0.01, 1e-9);
+  EXPECT_NEAR(s.worst_seconds_at_limit, 2.2, 1e-9);
+  EXPECT_EQ(s.peak_rss_mb, 250.0);
+  ASSERT_EQ(s.crash_messages.size(), 1u);
+  EXPECT_EQ(s.crash_messages[0], "11 objects seed 200003: boom");
+}
+
+TEST(Experiment, SoakDrawsDistinctInstancesFromItsSeedOutsideTheProtocolsSeeds) {
+  ExperimentConfig config;
+  config.kind = "soak";
+  config.objects = {6, 7, 8, 9, 10, 11, 12};
+  config.instances = 50;
+  config.seed = 7;
+  const auto a = soakInstances(config), b = soakInstances(config);
+  ASSERT_EQ(a.size(), 50u);
+  std::set<std::pair<int, unsigned>> distinct;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].objects, b[i].objects);
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_GE(a[i].objects, 6);
+    EXPECT_LE(a[i].objects, 12);
+    EXPECT_GE(a[i].seed, kSoakFirstSeed);
+    EXPECT_LE(a[i].seed, kSoakLastSeed);
+    distinct.insert({a[i].objects, a[i].seed});
+  }
+  EXPECT_EQ(distinct.size(), a.size());
+  config.seed = 8;
+  EXPECT_NE(soakInstances(config)[0].seed, a[0].seed);
+}
+
+namespace {
+
+ExperimentConfig tinySoak(std::vector<std::string> methods) {
+  ExperimentConfig config;
+  config.kind = "soak";
+  config.objects = {6, 7, 8};
+  config.instances = methods.size() > 1 ? 2 : 4;
+  config.time_limit = 5.0;
+  config.jobs = 2;
+  config.seed = 3;
+  config.methods = std::move(methods);
+  return config;
+}
+
+}  // namespace
+
+TEST(Experiment, SoakOnTheSmallRoadmapValidatesEveryPlanWithoutCrashes) {
+  const ExperimentConfig config = tinySoak({"CIRS"});
+  const auto records = runExperiment(test::smallScene(), test::robot(), test::smallRoadmap(), config,
+                                     soakInstances(config), {});
+  ASSERT_EQ(records.size(), 4u);
+  for (const RunRecord& r : records) {
+    EXPECT_EQ(r.method, "PERTS(CIRS)");
+    EXPECT_EQ(r.solved, r.found && r.validated) << r.objects << " objects seed " << r.seed;
+  }
+  const SoakSummary s = summarizeSoak(records, config.time_limit);
+  EXPECT_EQ(s.runs, 4);
+  EXPECT_EQ(s.solved + s.invalid + s.crashes + s.unsolved, s.runs);
+  EXPECT_EQ(s.invalid, 0);
+  EXPECT_EQ(s.crashes, 0);
+  EXPECT_GT(s.solved, 0);
+  EXPECT_GT(s.peak_rss_mb, 0.0);
+  const std::string md = summaryMarkdown(records, config);
+  EXPECT_NE(md.find("| 4 | " + std::to_string(s.solved) + " | 0 | 0 |"), std::string::npos) << md;
+}
+
+TEST(Experiment, SoakCountsAnExceptionInARunAsACrashAndGoesOn) {
+  // The planner throws for a method it does not know: from inside the run, as any failure would.
+  const ExperimentConfig config = tinySoak({"NoSuchSolver", "CIRS"});
+  const auto records = runExperiment(test::smallScene(), test::robot(), test::smallRoadmap(), config,
+                                     soakInstances(config), {});
+  ASSERT_EQ(records.size(), 4u);
+  int crashed = 0;
+  for (const RunRecord& r : records) {
+    crashed += r.crashed;
+    EXPECT_EQ(r.crashed, r.method == "NoSuchSolver");
+    if (r.crashed) EXPECT_NE(r.error.find("unknown method 'NoSuchSolver'"), std::string::npos) << r.error;
+  }
+  EXPECT_EQ(crashed, 2);
+  const SoakSummary s = summarizeSoak(records, config.time_limit);
+  EXPECT_EQ(s.crashes, 2);
+  EXPECT_EQ(s.solved + s.invalid + s.crashes + s.unsolved, 4);
+  EXPECT_EQ(s.invalid, 0);
+  ASSERT_EQ(s.crash_messages.size(), 2u);
+  EXPECT_NE(summaryMarkdown(records, config).find("Crashes:\n- "), std::string::npos);
+  const std::string path = testing::TempDir() + "soak_results.csv";
+  writeSoakCsv(records, config.time_limit, path);
+  std::ifstream in(path);
+  std::string line;
+  int rows = 0, crash_rows = 0;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line.rfind("objects,seed,method,solved,found,validated,unsolvable,crashed,", 0), 0u) << line;
+  while (std::getline(in, line)) {
+    ++rows;
+    crash_rows += line.find("NoSuchSolver") != std::string::npos && line.find("\"") != std::string::npos;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(crash_rows, 2);
   std::remove(path.c_str());
 }

@@ -1,11 +1,15 @@
 #include "shelf_rearrangement/bench/experiment.h"
 #include "shelf_rearrangement/bench/statistics.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <map>
 #include <mutex>
+#include <random>
+#include <set>
 #include <sstream>
 
 #include "shelf_rearrangement/roadmap/parallel.h"
@@ -25,6 +29,14 @@ std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Scene& scene, 
   for (int j = 0; j < jobs; ++j) out.push_back(std::make_unique<RearrangementPlanner>(scene, robot, roadmap));
   return out;
 }
+
+double peakResidentMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kilobytes on Linux
+}
+
+std::string soakSummaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config);
 
 }  // namespace
 
@@ -88,14 +100,31 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     const Job& job = jobs[i];
     PlanRequest req;
     req.method = job.method;
-    req.local_only = config.kind != "nonmonotone";
+    req.local_only = config.kind == "monotone" || config.kind == "ablation";
     req.labeled = job.labeled;
     req.time_limit = config.time_limit;
-    const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
+    // An exception escaping one run is recorded as that run's crash; the other runs go on.
+    PlanResult r;
+    std::string error;
+    bool crashed = true;
+    try {
+      r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
+      crashed = false;
+    } catch (const std::exception& e) {
+      error = e.what();
+    } catch (...) {
+      error = "an exception not derived from std::exception";
+    }
+    if (crashed) r.method = job.method;
     RunRecord& rec = records[i];
     rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
            r.planning_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.model_buffer_bound, r.stats.motion_queries, r.moves_tried,
            r.stats.sampling_queries, r.stats.sampling_solved};
+    rec.found = r.found;
+    rec.unsolvable = r.unsolvable;
+    rec.crashed = crashed;
+    rec.error = error;
+    rec.peak_rss_mb = peakResidentMb();
     bar.tick();
   });
   bar.finish();
@@ -116,6 +145,7 @@ void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
 
 std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
                             const std::map<int, SelectionCounts>& counts) {
+  if (config.kind == "soak") return soakSummaryMarkdown(records, config);
   // Group: (objects, method, labeled) -> runs.
   std::map<std::tuple<int, std::string, bool>, std::vector<const RunRecord*>> groups;
   std::vector<std::string> methods;
@@ -296,5 +326,95 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
   }
   return md.str();
 }
+
+std::vector<ClassifiedInstance> soakInstances(const ExperimentConfig& config) {
+  if (config.objects.empty()) return {};
+  std::mt19937 rng(config.seed);
+  std::uniform_int_distribution<std::size_t> count(0, config.objects.size() - 1);
+  std::uniform_int_distribution<unsigned> seed(kSoakFirstSeed, kSoakLastSeed);
+  std::vector<ClassifiedInstance> out;
+  std::set<std::pair<int, unsigned>> drawn;
+  while (static_cast<int>(out.size()) < config.instances) {
+    const int n = config.objects[count(rng)];
+    const unsigned k = seed(rng);
+    if (drawn.insert({n, k}).second) out.push_back({n, k});
+  }
+  return out;
+}
+
+SoakSummary summarizeSoak(const std::vector<RunRecord>& records, double time_limit) {
+  SoakSummary s;
+  std::vector<double> overruns;
+  for (const RunRecord& r : records) {
+    ++s.runs;
+    s.peak_rss_mb = std::max(s.peak_rss_mb, r.peak_rss_mb);
+    if (r.crashed) {
+      ++s.crashes;
+      s.crash_messages.push_back(std::to_string(r.objects) + " objects seed " + std::to_string(r.seed) + ": " + r.error);
+      continue;
+    }
+    if (r.solved)
+      ++s.solved;
+    else if (r.found)
+      ++s.invalid;
+    else {
+      ++s.unsolved;
+      s.unsolvable += r.unsolvable;
+    }
+    overruns.push_back(std::max(0.0, r.seconds - time_limit));
+    if (r.seconds >= time_limit) {
+      ++s.hit_limit;
+      s.worst_seconds_at_limit = std::max(s.worst_seconds_at_limit, r.seconds);
+    }
+  }
+  s.worst_overrun = overruns.empty() ? 0.0 : *std::max_element(overruns.begin(), overruns.end());
+  s.p99_overrun = percentile(overruns, 99.0);
+  return s;
+}
+
+void writeSoakCsv(const std::vector<RunRecord>& records, double time_limit, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "objects,seed,method,solved,found,validated,unsolvable,crashed,planning_seconds,overrun_seconds,actions,"
+         "buffers,motion_queries,peak_rss_mb,error\n";
+  out << std::setprecision(6);
+  for (const RunRecord& r : records) {
+    std::string error;  // one CSV field: quoted, inner quotes doubled, on one line
+    for (char c : r.error) error += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+    out << r.objects << ',' << r.seed << ',' << r.method << ',' << r.solved << ',' << r.found << ',' << r.validated
+        << ',' << r.unsolvable << ',' << r.crashed << ',' << r.seconds << ',' << std::max(0.0, r.seconds - time_limit)
+        << ',' << r.actions << ',' << r.buffers << ',' << r.motion_queries << ',' << r.peak_rss_mb << ",\"" << error
+        << "\"\n";
+  }
+}
+
+namespace {
+
+std::string soakSummaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config) {
+  const SoakSummary s = summarizeSoak(records, config.time_limit);
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(3);
+  md << "# soak\n\n"
+     << s.runs << " runs of PERTS over";
+  for (const std::string& m : config.methods) md << ' ' << m;
+  md << " on " << config.instances << " instances drawn with seed " << config.seed
+     << " (object counts uniform over " << config.objects.front() << "-" << config.objects.back()
+     << ", instance seeds in " << kSoakFirstSeed << ".." << kSoakLastSeed << "), time limit " << config.time_limit
+     << " s, " << config.jobs << " runs in parallel. Every plan goes through the independent validator; "
+        "planning_seconds runs from the request to the smoothed plan, the validation after it excluded.\n\n"
+     << "| runs | solved | invalid | crashes | unsolved (proved no plan) | hit the limit | worst overrun s | p99 "
+        "overrun s | longest run at the limit s | peak memory MB |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n"
+     << "| " << s.runs << " | " << s.solved << " | " << s.invalid << " | " << s.crashes << " | " << s.unsolved << " ("
+     << s.unsolvable << ") | " << s.hit_limit << " | " << s.worst_overrun << " | " << s.p99_overrun << " | "
+     << s.worst_seconds_at_limit << " | " << std::setprecision(0) << s.peak_rss_mb << " |\n";
+  if (!s.crash_messages.empty()) {
+    md << "\nCrashes:\n";
+    for (const std::string& m : s.crash_messages) md << "- " << m << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace
 
 }  // namespace shelf

@@ -92,6 +92,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   if (found) oracle.smooth(r.solution, start);
   r.stats = oracle.stats();
   r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.found = found;
   if (found) {
     const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution);
     r.validated = v.valid;

@@ -20,6 +20,7 @@ struct PlanRequest {
 
 struct PlanResult {
   bool solved = false;     // a plan was found AND it passed the independent validator
+  bool found = false;      // the planner returned a plan, valid or not
   bool validated = false;
   bool unsolvable = false;  // proved: an object no grasp reaches (message says which), or by PERTS's buffer bound
   std::string message;
