@@ -51,11 +51,11 @@ bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, const
 }
 
 PositionGrasps GraspGenerator::generate(const Eigen::Vector2d& xy, unsigned seed) {
-  return generateSeeded(xy, seed, nullptr);
+  return generateSeeded(xy, seed, nullptr, Deadline::never());
 }
 
 PositionGrasps GraspGenerator::generateAmong(const Eigen::Vector2d& xy, unsigned seed,
-                                             const std::vector<PositionGrasps>& cells) {
+                                             const std::vector<PositionGrasps>& cells, const Deadline& deadline) {
   const CellGrid& grid = world_.scene().grid;
   // The 2 x 2 block of cells whose centres surround xy (fewer at the grid's edge).
   std::vector<const PositionGrasps*> around;
@@ -64,13 +64,14 @@ PositionGrasps GraspGenerator::generateAmong(const Eigen::Vector2d& xy, unsigned
   for (int r = r0; r <= r0 + 1; ++r)
     for (int c = c0; c <= c0 + 1; ++c)
       if (r >= 0 && r < grid.rows() && c >= 0 && c < grid.cols()) around.push_back(&cells[grid.index(r, c)]);
-  PositionGrasps out = generateSeeded(xy, seed, &around);
+  PositionGrasps out = generateSeeded(xy, seed, &around, deadline);
   // No grasp at all would make the instance unsolvable: that answer only from the full search.
-  return out.grasps.empty() ? generateSeeded(xy, seed, nullptr) : out;
+  return out.grasps.empty() ? generateSeeded(xy, seed, nullptr, deadline) : out;
 }
 
 PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigned seed,
-                                              const std::vector<const PositionGrasps*>* around) {
+                                              const std::vector<const PositionGrasps*>* around,
+                                              const Deadline& deadline) {
   const Scene& s = world_.scene();
   PositionGrasps out;
   out.xy = xy;
@@ -94,7 +95,8 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
     if (seeds.empty()) seeds.push_back(hint);
     const int attempts = static_cast<int>(seeds.size()) + (around ? 0 : s.ik.restarts);
     bool reached = false, found = false;
-    for (int attempt = 0; attempt < attempts && !found; ++attempt) {
+    // The full search's random restarts take up to a second where no grasp exists.
+    for (int attempt = 0; attempt < attempts && !found && !deadline.expired(); ++attempt) {
       Grasp g;
       g.yaw = yaw;
       const JointVector seed_q = attempt < static_cast<int>(seeds.size())

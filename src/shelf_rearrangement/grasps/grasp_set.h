@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/scene/deadline.h"
 
 namespace shelf {
 
@@ -42,7 +43,9 @@ class GraspGenerator {
   // grid cells around xy (`cells`: the grasps of every cell, index = cell), with no random
   // restarts; a yaw none of those cells has gets one attempt. Where that finds no grasp at all,
   // the full search decides. test_grasps compares it with the full search at start positions.
-  PositionGrasps generateAmong(const Eigen::Vector2d& xy, unsigned seed, const std::vector<PositionGrasps>& cells);
+  // Once `deadline` has expired no IK attempt starts: the grasps found so far are returned.
+  PositionGrasps generateAmong(const Eigen::Vector2d& xy, unsigned seed, const std::vector<PositionGrasps>& cells,
+                               const Deadline& deadline = Deadline::never());
   // Grasps of every grid cell, index = cell.
   std::vector<PositionGrasps> forAllCells(unsigned seed);
   // The tool pose of a grasp (pre-grasp when `back` is the pre-grasp distance).
@@ -55,7 +58,7 @@ class GraspGenerator {
  private:
   // `around`: the cells whose grasps seed IK (null: the last success and random seeds).
   PositionGrasps generateSeeded(const Eigen::Vector2d& xy, unsigned seed,
-                                const std::vector<const PositionGrasps*>* around);
+                                const std::vector<const PositionGrasps*>* around, const Deadline& deadline);
   bool solveIk(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng, int restarts,
                JointVector& out);
   // Cells the arm (and optionally a held object) touches along q_from -> q_to at the label

@@ -42,12 +42,12 @@ const MotionStats& ManipulationPlanner::stats() const {
   return stats_;
 }
 
-const PositionGrasps& ManipulationPlanner::graspsAt(int object, int16_t where) {
+const PositionGrasps& ManipulationPlanner::graspsAt(int object, int16_t where, const Deadline& deadline) {
   if (where >= 0) return roadmap_.cell_grasps[where];
   if (!start_grasps_ready_[object]) {
-    start_grasps_[object] =
-        grasp_generator_.generateAmong(instance_.objects[object].start, seed_ * 104729u + object, roadmap_.cell_grasps);
-    start_grasps_ready_[object] = 1;
+    start_grasps_[object] = grasp_generator_.generateAmong(instance_.objects[object].start, seed_ * 104729u + object,
+                                                           roadmap_.cell_grasps, deadline);
+    start_grasps_ready_[object] = !deadline.expired();
   }
   return start_grasps_[object];
 }

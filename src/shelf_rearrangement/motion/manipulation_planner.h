@@ -38,9 +38,9 @@ class ManipulationPlanner : public MoveOracle {
   void smooth(Solution& s, const Arrangement& start);
   const MotionStats& stats() const override;
 
-  // Grasps of `object` standing at `where` (its start: generated on first use; a cell: the
-  // roadmap's).
-  const PositionGrasps& graspsAt(int object, int16_t where);
+  // Grasps of `object` standing at `where` (its start: generated on first use, and kept unless
+  // `deadline` cut the generation short; a cell: the roadmap's).
+  const PositionGrasps& graspsAt(int object, int16_t where, const Deadline& deadline = Deadline::never());
 
  private:
   // The objects around one move, as the roadmap planner sees them (positions point into the

@@ -45,7 +45,12 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   for (int k = 0; k < instance.size(); ++k) {
     if (start.where[k] == goal.where[k]) continue;
     const ObjectSpec& o = instance.objects[k];
-    const bool at_start = oracle.graspsAt(k, start.where[k]).grasps.empty();
+    const bool at_start = oracle.graspsAt(k, start.where[k], deadline).grasps.empty();
+    if (deadline.expired()) {  // grasps cut short prove nothing
+      r.message = "time limit reached";
+      r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    }
     if (at_start || oracle.graspsAt(k, goal.where[k]).grasps.empty()) {
       const Eigen::Vector2d p = at_start ? o.start : o.goal;
       r.unsolvable = true;
