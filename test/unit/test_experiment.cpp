@@ -210,7 +210,9 @@ TEST(Experiment, SoakCountsAnExceptionInARunAsACrashAndGoesOn) {
   for (const RunRecord& r : records) {
     crashed += r.crashed;
     EXPECT_EQ(r.crashed, r.method == "NoSuchSolver");
-    if (r.crashed) EXPECT_NE(r.error.find("unknown method 'NoSuchSolver'"), std::string::npos) << r.error;
+    if (r.crashed) {
+      EXPECT_NE(r.error.find("unknown method 'NoSuchSolver'"), std::string::npos) << r.error;
+    }
   }
   EXPECT_EQ(crashed, 2);
   const SoakSummary s = summarizeSoak(records, config.time_limit);
