@@ -382,8 +382,13 @@ TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
     if (!r.solved) continue;
     ++plans;
     const Solution raw = tree.traceBack(r.goal_node);
-    Solution smoothed = raw;
-    oracle.smooth(smoothed, start);
+    Solution smoothed = raw, past_deadline = raw;
+    oracle.smooth(smoothed, start, Deadline::never());
+    // Past the deadline the plan is returned as found.
+    oracle.smooth(past_deadline, start, Deadline::in(0.0));
+    for (std::size_t m = 0; m < raw.motions.size(); ++m)
+      for (std::size_t g = 0; g < raw.motions[m].segments.size(); ++g)
+        EXPECT_EQ(past_deadline.motions[m].segments[g].waypoints, raw.motions[m].segments[g].waypoints);
     const ValidationReport before = validateSolution(s, test::robot(), inst, raw);
     const ValidationReport after = validateSolution(s, test::robot(), inst, smoothed);
     EXPECT_TRUE(before.valid) << inst.source << ": " << before.message;

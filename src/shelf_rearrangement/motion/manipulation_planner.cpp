@@ -131,12 +131,13 @@ ManipulationPlanner::MoveScene::MoveScene(const Scene& scene, const Instance& in
   after = {xy_after.data(), n + 1, occupied | CellMask().set(target), off_grid};
 }
 
-void ManipulationPlanner::smooth(Solution& s, const Arrangement& start) {
+void ManipulationPlanner::smooth(Solution& s, const Arrangement& start, const Deadline& deadline) {
   const int iterations = world_.scene().motion.shortcut_iterations;
   Arrangement a = start;
   for (Motion& m : s.motions) {
     const MoveScene ms(world_.scene(), instance_, a, m.object, m.to);
     for (TrajectorySegment& seg : m.segments) {
+      if (deadline.expired()) return;
       if (seg.kind == TrajectorySegment::Kind::Transit) {
         roadmap_planner_.shortcut(seg.waypoints, ms.with_self, false, iterations, rng_);
       } else if (seg.kind == TrajectorySegment::Kind::Transfer && seg.waypoints.size() > 3) {

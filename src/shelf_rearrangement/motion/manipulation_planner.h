@@ -34,8 +34,9 @@ class ManipulationPlanner : public MoveOracle {
   JointVector home() const override { return roadmap_.nodeConfig(roadmap_.home_node); }
   // Shortcuts the roadmap paths of a finished plan (transit, and transfer from its pre-grasp on)
   // among the objects as they stand at each move; the moves' ends stay where they are. Done
-  // once on the plan returned, not on every move the search tries.
-  void smooth(Solution& s, const Arrangement& start);
+  // once on the plan returned, not on every move the search tries. Stops at `deadline`: the
+  // plan is valid at every stage, shortcut or not.
+  void smooth(Solution& s, const Arrangement& start, const Deadline& deadline);
   const MotionStats& stats() const override;
 
   // Grasps of `object` standing at `where` (its start: generated on first use, and kept unless

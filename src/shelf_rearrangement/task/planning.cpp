@@ -94,7 +94,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
                 : p.timed_out  ? "time limit reached"
                                : "search exhausted without a solution";
   }
-  if (found) oracle.smooth(r.solution, start);
+  if (found) oracle.smooth(r.solution, start, deadline);
   r.stats = oracle.stats();
   r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.found = found;
