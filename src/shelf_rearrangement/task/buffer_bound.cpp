@@ -52,8 +52,11 @@ void BufferBound::build(MoveOracle& oracle, const Arrangement& start, const Arra
   };
   at_start_.assign(static_cast<std::size_t>(n_), {});
   at_goal_.assign(static_cast<std::size_t>(n_), {});
+  // The start blockers take exact checks: tens of milliseconds an object.
   for (int k = 0; k < n_; ++k) {
+    if (deadline.expired()) return;
     at_start_[static_cast<std::size_t>(k)] = blockers(k, start.where[k]);
+    if (deadline.expired()) return;
     at_goal_[static_cast<std::size_t>(k)] = blockers(k, goal.where[k]);
   }
 
