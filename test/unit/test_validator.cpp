@@ -375,7 +375,7 @@ class ValidatorMovedObject : public ::testing::Test {
           cirs.solve(tree, tree.addRoot(start, oracle.home()), Arrangement::goal(inst), Deadline::in(30));
       if (!r.solved) continue;
       Solution sol = tree.traceBack(r.goal_node);
-      oracle.smooth(sol, start);
+      oracle.smooth(sol, start, Deadline::never());
       plans_.push_back({inst, sol});
       if (plans_.size() == 2) break;
     }
