@@ -183,7 +183,12 @@ TEST_F(PlanLoad, TwentyAtOnceAreAllAnsweredAndMemoryStaysFlat) {
   // two plans in between, or 150 kB for each of the 20 requests, would add.
   ASSERT_GT(after_first, 0);
   ASSERT_GT(after_second, 0) << "planner_node is gone";
+#ifndef __SANITIZE_ADDRESS__
   EXPECT_LT(after_second - after_first, 3 * 1024) << "kB of growth from batch 1 to batch 2";
+#else
+  // AddressSanitizer holds freed memory in its quarantine (the node grew 105 MB from batch 1 to
+  // batch 2 there): RSS says nothing about leaks, which LeakSanitizer checks at the node's exit.
+#endif
 
   // The node is still up, answers its services and keeps publishing joint states.
   EXPECT_EQ(nodePid("/planner_node"), pid);
