@@ -1,4 +1,4 @@
-// The rearrangement planners (issue 4) through RearrangementPlanner on the small roadmap:
+// The rearrangement planners through RearrangementPlanner on the small roadmap:
 // monotone solvers agreeing, CIRS never pruning a solution, PERTS with one buffer, budgets,
 // the validator catching a colliding waypoint, and reproducibility.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The labeled roadmap (issue 3) on a small roadmap (300 sampled nodes, built once per run):
+// The labeled roadmap on a small roadmap (300 sampled nodes, built once per run):
 // sound labels, CSR consistency, queries that respect the occupied cells, blocked goals, and
 // the cache file (bit-identical round trip; truncated, altered and stale files rejected; a
 // writer killed mid-write, concurrent writers, a failed write, an unwritable folder).
@@ -105,7 +105,7 @@ class Roadmap : public ::testing::Test {
 
 }  // namespace
 
-// Issue 3: an edge not labelled with a cell is collision-free, replayed at 0.5 deg, with an
+// An edge not labelled with a cell is collision-free, replayed at 0.5 deg, with an
 // object standing at that cell; the same for transfer labels with the standard held object.
 TEST_F(Roadmap, LabelsAreSound) {
   CollisionWorld world(s, test::robot());
