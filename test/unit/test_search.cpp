@@ -510,6 +510,12 @@ TEST(SearchTest, SolverFactory) {
   EXPECT_STREQ(makeMonotoneSolver("DFS_DP", o)->name(), "DFSDP");
   EXPECT_STREQ(makeMonotoneSolver("mRS", o)->name(), "mRS");
   EXPECT_EQ(makeMonotoneSolver("astar", o), nullptr);
+  // The names the front ends show are the solvers' own.
+  EXPECT_EQ(monotoneSolverName("cirs"), "CIRS");
+  EXPECT_EQ(monotoneSolverName("dfs-dp"), "DFSDP");
+  EXPECT_EQ(monotoneSolverName("MRS"), "mRS");
+  EXPECT_EQ(monotoneSolverName(""), "");
+  EXPECT_EQ(monotoneSolverName("astar"), "");
 }
 
 // The search after the first plan is bounded by moves planned, not by seconds: the same seed

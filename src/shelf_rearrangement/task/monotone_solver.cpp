@@ -118,13 +118,21 @@ SolveResult CirsSolver::solve(SearchTree& tree, int root_node, const Arrangement
   return r;
 }
 
-std::unique_ptr<MonotoneSolver> makeMonotoneSolver(const std::string& method, MoveOracle& oracle) {
+std::string monotoneSolverName(const std::string& method) {
   std::string m;
   for (char c : method)
     if (c != '_' && c != '-') m.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
-  if (m == "CIRS") return std::make_unique<CirsSolver>(oracle);
-  if (m == "DFSDP") return std::make_unique<DfsDpSolver>(oracle);
-  if (m == "MRS") return std::make_unique<MrsSolver>(oracle);
+  if (m == "CIRS") return "CIRS";
+  if (m == "DFSDP") return "DFSDP";
+  if (m == "MRS") return "mRS";
+  return "";
+}
+
+std::unique_ptr<MonotoneSolver> makeMonotoneSolver(const std::string& method, MoveOracle& oracle) {
+  const std::string name = monotoneSolverName(method);
+  if (name == "CIRS") return std::make_unique<CirsSolver>(oracle);
+  if (name == "DFSDP") return std::make_unique<DfsDpSolver>(oracle);
+  if (name == "mRS") return std::make_unique<MrsSolver>(oracle);
   return nullptr;
 }
 

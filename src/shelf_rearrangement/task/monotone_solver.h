@@ -86,8 +86,10 @@ class CirsSolver : public DfsDpSolver {
   InvalidityDetector detector_;
 };
 
-// The solver named `method`: "CIRS", "DFSDP" (or "DFS_DP"), "mRS" (case-insensitive); null for
-// an unknown name.
+// The solver's own spelling ("CIRS", "DFSDP", "mRS") of a method name given in any case, with or
+// without '_' and '-' ("dfs_dp"); empty for an unknown name.
+std::string monotoneSolverName(const std::string& method);
+// The solver named `method` (as monotoneSolverName reads it); null for an unknown name.
 std::unique_ptr<MonotoneSolver> makeMonotoneSolver(const std::string& method, MoveOracle& oracle);
 
 }  // namespace shelf
