@@ -88,11 +88,15 @@ add_executable(rearrange ${TOOL_SOURCES})
 target_link_libraries(rearrange shelf_rearrangement_core)
 
 # ---- ROS node ----
-file(GLOB NODE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)
-add_executable(planner_node ${NODE_SOURCES})
-target_include_directories(planner_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(planner_node shelf_rearrangement_core ${catkin_LIBRARIES})
-add_dependencies(planner_node ${PROJECT_NAME}_generate_messages_cpp)
+# The messages made from the library's results (markers, trajectory, ~plan response) use message
+# types only: a library of their own, which the unit tests link without a master. Static, so the
+# node carries it and nothing more is installed.
+add_library(planner_node_messages STATIC src/ros/plan_messages.cpp src/ros/scene_markers.cpp)
+target_include_directories(planner_node_messages PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(planner_node_messages PUBLIC shelf_rearrangement_core ${catkin_LIBRARIES})
+add_dependencies(planner_node_messages ${PROJECT_NAME}_generate_messages_cpp)
+add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_node_main.cpp)
+target_link_libraries(planner_node planner_node_messages)
 
 # ---- Install space ----
 # The workspace holds this package as links to the checkout's entries (see the Makefile), and
@@ -123,6 +127,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(unit_tests ${UNIT_TEST_SOURCES} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_link_libraries(unit_tests shelf_rearrangement_core)
   target_compile_definitions(unit_tests PRIVATE SHELF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data")
+  # The node's message building: message types, no master.
+  file(GLOB MESSAGE_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/ros/*.cpp)
+  catkin_add_gtest(message_tests ${MESSAGE_TEST_SOURCES} test/unit/test_support.cpp
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_include_directories(message_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/ros ${PROJECT_SOURCE_DIR}/test/unit)
+  target_link_libraries(message_tests planner_node_messages)
 
   find_package(rostest REQUIRED)
   find_package(tf2_ros REQUIRED)

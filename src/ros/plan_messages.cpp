@@ -1,0 +1,65 @@
+#include "plan_messages.h"
+
+#include <cstdio>
+
+namespace shelf_ros {
+
+trajectory_msgs::JointTrajectory toJointTrajectory(const std::vector<shelf::TrajectorySample>& samples,
+                                                   const RobotNames& names) {
+  trajectory_msgs::JointTrajectory traj;
+  traj.header.stamp = ros::Time(0);  // start when received
+  traj.header.frame_id = names.base_link;
+  traj.joint_names = names.joints;
+  traj.points.reserve(samples.size());
+  for (const shelf::TrajectorySample& s : samples) {
+    trajectory_msgs::JointTrajectoryPoint p;
+    p.positions.assign(s.q.data(), s.q.data() + s.q.size());
+    p.velocities.assign(s.qd.data(), s.qd.data() + s.qd.size());
+    p.accelerations.assign(s.qdd.data(), s.qdd.data() + s.qdd.size());
+    p.time_from_start = ros::Duration(s.t);
+    traj.points.push_back(std::move(p));
+  }
+  return traj;
+}
+
+void fillJointState(const shelf::JointVector& q, const ros::Time& stamp, const RobotNames& names,
+                    sensor_msgs::JointState& js) {
+  js.header.stamp = stamp;
+  js.name = names.joints;
+  js.position.assign(q.data(), q.data() + q.size());
+}
+
+std::string planSummary(const shelf::PlanResult& result, const std::string& method) {
+  char text[256];
+  std::snprintf(text, sizeof text, "%s: %d objects, %d actions, %d buffers, %.2f s",
+                (result.method.empty() ? method : result.method).c_str(), result.objects, result.actions,
+                result.buffers, result.planning_seconds);
+  return text;
+}
+
+void fillPlanResponse(const shelf::PlanResult& result, const std::string& method,
+                      const std::vector<shelf::TrajectorySample>& timed, const std::string& timing_error,
+                      const RobotNames& names, shelf_rearrangement::Plan::Response& res) {
+  res.success = false;
+  res.objects = result.objects;
+  res.actions = result.actions;
+  res.buffers = result.buffers;
+  res.planning_time = result.planning_seconds;
+  res.order.assign(result.order.begin(), result.order.end());
+  if (!result.solved || !result.validated) {
+    res.message = result.message.empty() ? std::string(result.solved ? "the plan failed validation" : "no plan found")
+                                         : result.message;
+    if (result.solved && !result.validated) res.message = "the plan failed validation: " + res.message;
+    return;
+  }
+  if (timed.empty()) {
+    res.message = timing_error;
+    return;
+  }
+  res.trajectory = toJointTrajectory(timed, names);
+  res.execution_seconds = timed.back().t;
+  res.success = true;
+  res.message = "solved: " + planSummary(result, method);
+}
+
+}  // namespace shelf_ros
