@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "planner_client.h"
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/Plan.h"
 
@@ -54,14 +55,8 @@ long residentKb(int pid) {
   return -1;
 }
 
-shelf_rearrangement::Plan::Request drawn(int objects, int seed, double limit) {
-  shelf_rearrangement::Plan::Request r;
-  r.objects = objects;
-  r.seed = seed;
-  r.method = "CIRS";
-  r.time_limit = limit;
-  return r;
-}
+using shelf_test::callPlan;
+using shelf_test::drawnRequest;
 
 struct Answer {
   bool called = false;
@@ -74,26 +69,14 @@ class PlanLoad : public ::testing::Test {
   void SetUp() override {
     ASSERT_TRUE(ros::service::waitForService("/planner_node/plan", ros::Duration(30)));
     ASSERT_TRUE(ros::service::waitForService("/planner_node/execute", ros::Duration(5)));
+    ASSERT_TRUE(shelf_test::waitForPlannerReady(300)) << "planner_node never said it is ready to plan";
     joint_sub = nh.subscribe("/joint_states", 100, &PlanLoad::onJoints, this);
   }
   void onJoints(const sensor_msgs::JointState&) { ++joint_states; }
 
-  // Calls ~plan, retrying while the node is still loading its roadmap.
-  static shelf_rearrangement::Plan plan(const shelf_rearrangement::Plan::Request& req) {
-    shelf_rearrangement::Plan srv;
-    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(300);
-    while (true) {
-      srv.request = req;
-      EXPECT_TRUE(ros::service::call("/planner_node/plan", srv));
-      if (srv.response.message.find("still loading") == std::string::npos || ros::WallTime::now() > until) break;
-      ros::WallDuration(0.5).sleep();
-    }
-    return srv;
-  }
-
   // Plans and starts its playback: the state the node is in when a batch arrives.
   void startPlayback() {
-    const auto srv = plan(drawn(4, 1, 20));
+    const auto srv = callPlan(drawnRequest(4, 1, 20));
     ASSERT_TRUE(srv.response.success) << srv.response.message;
     std_srvs::Trigger exec;
     ASSERT_TRUE(ros::service::call("/planner_node/execute", exec));
@@ -112,7 +95,7 @@ class PlanLoad : public ::testing::Test {
       threads.emplace_back([&, i] {
         ros::ServiceClient client = nh.serviceClient<shelf_rearrangement::Plan>("/planner_node/plan");
         shelf_rearrangement::Plan srv;
-        srv.request = drawn(3 + i % 2, first_seed + i, 5);
+        srv.request = drawnRequest(3 + i % 2, first_seed + i, 5);
         {
           std::unique_lock<std::mutex> lock(m);
           ++ready;
@@ -197,7 +180,7 @@ TEST_F(PlanLoad, TwentyAtOnceAreAllAnsweredAndMemoryStaysFlat) {
   gen.request.seed = 2;
   ASSERT_TRUE(ros::service::call("/planner_node/generate_instance", gen));
   EXPECT_TRUE(gen.response.success) << gen.response.message;
-  const auto last = plan(drawn(3, 2, 10));
+  const auto last = callPlan(drawnRequest(3, 2, 10));
   EXPECT_TRUE(last.response.success) << last.response.message;
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10);
   while (joint_states < states_before + 10 && ros::WallTime::now() < until) ros::WallDuration(0.05).sleep();
@@ -205,13 +188,3 @@ TEST_F(PlanLoad, TwentyAtOnceAreAllAnsweredAndMemoryStaysFlat) {
 }
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "plan_load_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  int r = RUN_ALL_TESTS();
-  ros::shutdown();
-  return r;
-}

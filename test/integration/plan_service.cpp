@@ -13,6 +13,7 @@
 #include <map>
 #include <mutex>
 
+#include "planner_client.h"
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/LoadInstance.h"
 #include "shelf_rearrangement/Plan.h"
@@ -21,6 +22,9 @@
 #include "shelf_rearrangement/scene/scene.h"
 
 namespace {
+
+using shelf_test::callPlan;
+using shelf_test::drawnRequest;
 
 struct Listener {
   std::mutex m;
@@ -83,27 +87,7 @@ class PlanService : public ::testing::Test {
     scene_sub = nh.subscribe("/planner_node/scene", 50, &Listener::onScene, &listener);
     ASSERT_TRUE(ros::service::waitForService("/planner_node/plan", ros::Duration(30)));
     ASSERT_TRUE(ros::service::waitForService("/planner_node/execute", ros::Duration(5)));
-  }
-  // Calls ~plan, retrying while the node is still loading its roadmap (about 20 s to build on
-  // an idle machine, several times that on a busy one).
-  static shelf_rearrangement::Plan plan(shelf_rearrangement::Plan::Request req) {
-    shelf_rearrangement::Plan srv;
-    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(300);
-    while (true) {
-      srv.request = req;
-      EXPECT_TRUE(ros::service::call("/planner_node/plan", srv));
-      if (srv.response.message.find("still loading") == std::string::npos || ros::WallTime::now() > until) break;
-      ros::WallDuration(0.5).sleep();
-    }
-    return srv;
-  }
-  static shelf_rearrangement::Plan::Request drawn(int objects, int seed, double limit) {
-    shelf_rearrangement::Plan::Request r;
-    r.objects = objects;
-    r.seed = seed;
-    r.method = "CIRS";
-    r.time_limit = limit;
-    return r;
+    ASSERT_TRUE(shelf_test::waitForPlannerReady(300)) << "planner_node never said it is ready to plan";
   }
   ros::NodeHandle nh;
   Listener listener;
@@ -115,7 +99,7 @@ shelf::Scene* PlanService::scene = nullptr;
 std::shared_ptr<const shelf::RobotModel> PlanService::robot;
 
 TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
-  auto srv = plan(drawn(8, 1, 40));
+  auto srv = callPlan(drawnRequest(8, 1, 40));
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   EXPECT_EQ(srv.response.objects, 8);
   EXPECT_GE(srv.response.actions, 8);
@@ -230,30 +214,30 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
 }
 
 TEST_F(PlanService, BadRequestsFailAndNodeStaysUp) {
-  auto unknown = drawn(8, 1, 10);
+  auto unknown = drawnRequest(8, 1, 10);
   unknown.method = "NOPE";
-  auto a = plan(unknown);
+  auto a = callPlan(unknown);
   EXPECT_FALSE(a.response.success);
   EXPECT_NE(a.response.message.find("NOPE"), std::string::npos) << a.response.message;
 
   shelf_rearrangement::Plan::Request missing;
   missing.instance_file = "/tmp/shelf_rearrangement_no_such_plan_instance.yaml";
-  auto b = plan(missing);
+  auto b = callPlan(missing);
   EXPECT_FALSE(b.response.success);
   EXPECT_NE(b.response.message.find(missing.instance_file), std::string::npos) << b.response.message;
 
-  auto negative = drawn(8, 1, -1);
-  EXPECT_FALSE(plan(negative).response.success);
-  auto too_many = drawn(99, 1, 10);
-  EXPECT_FALSE(plan(too_many).response.success);
+  auto negative = drawnRequest(8, 1, -1);
+  EXPECT_FALSE(callPlan(negative).response.success);
+  auto too_many = drawnRequest(99, 1, 10);
+  EXPECT_FALSE(callPlan(too_many).response.success);
 
   // A plan requested while one runs is refused; so is replacing the instance.
-  auto big = drawn(12, 3, 4);
-  auto first = std::async(std::launch::async, [&] { return plan(big); });
+  auto big = drawnRequest(12, 3, 4);
+  auto first = std::async(std::launch::async, [&] { return callPlan(big); });
   ros::WallDuration(0.3).sleep();
   if (first.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
     shelf_rearrangement::Plan second;
-    second.request = drawn(8, 1, 10);
+    second.request = drawnRequest(8, 1, 10);
     ASSERT_TRUE(ros::service::call("/planner_node/plan", second));
     EXPECT_FALSE(second.response.success);
     EXPECT_NE(second.response.message.find("running"), std::string::npos) << second.response.message;
@@ -277,13 +261,3 @@ TEST_F(PlanService, BadRequestsFailAndNodeStaysUp) {
 }
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "plan_service_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  int r = RUN_ALL_TESTS();
-  ros::shutdown();
-  return r;
-}

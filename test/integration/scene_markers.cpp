@@ -142,13 +142,3 @@ TEST_F(SceneMarkers, JointStatesNamePlanningJoints) {
 }
 
 }  // namespace
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "scene_markers_test");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  int r = RUN_ALL_TESTS();
-  ros::shutdown();
-  return r;
-}
