@@ -81,6 +81,18 @@ bool findCarries(const shelf::Solution& sol, const std::vector<TimedPoint>& pts,
   return true;
 }
 
+// The Plan service's answer from the library's result: its figures and, unless solved, why not.
+// Success, and the trajectory, wait for the plan's playback to be ready.
+void fillPlanResponse(const shelf::PlanResult& result, shelf_rearrangement::Plan::Response& res) {
+  res.message = result.message;
+  res.objects = result.objects;
+  res.actions = result.stats.actions;
+  res.buffers = result.stats.buffers;
+  res.planning_time = result.stats.planning_seconds;
+  res.execution_seconds = result.stats.execution_seconds;
+  res.order.assign(result.order.begin(), result.order.end());
+}
+
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {}
@@ -334,15 +346,8 @@ class PlannerNode {
     }
     const double lib_secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_lib).count();
 
-    res.objects = result.objects;
-    res.actions = result.actions;
-    res.buffers = result.buffers;
-    res.planning_time = result.planning_seconds;
-    res.order.assign(result.order.begin(), result.order.end());
-    if (!result.solved || !result.validated) {
-      res.message = result.message.empty() ? std::string(result.solved ? "the plan failed validation" : "no plan found")
-                                           : result.message;
-      if (result.solved && !result.validated) res.message = "the plan failed validation: " + res.message;
+    fillPlanResponse(result, res);
+    if (!result.solved()) {
       std::lock_guard<std::mutex> lock(mutex_);
       status_ = method + ": no plan (" + res.message + ")";
       publishScene(false);
@@ -366,7 +371,6 @@ class PlannerNode {
     checkCarries(*pb);
 
     res.trajectory = toMessage(pb->points);
-    res.execution_seconds = pb->duration();
     trajectory_pub_.publish(res.trajectory);
     std::vector<int> buffers = result.buffer_cells;
     std::sort(buffers.begin(), buffers.end());
@@ -375,7 +379,7 @@ class PlannerNode {
     char text[256];
     std::snprintf(text, sizeof text, "%s: %d objects, %d actions, %d buffers, %.2f s",
                   (result.method.empty() ? method : result.method).c_str(), result.objects,
-                  result.actions, result.buffers, result.planning_seconds);
+                  result.stats.actions, result.stats.buffers, result.stats.planning_seconds);
     res.success = true;
     res.message = std::string("solved: ") + text;
     {

@@ -47,6 +47,7 @@ class Json {
   Json& add(const std::string& key, bool v);
   Json& add(const std::string& key, const std::string& v);
   Json& add(const std::string& key, const char* v) { return add(key, std::string(v)); }
+  Json& add(const std::string& key, const std::vector<int>& v);  // [1, 2, 3]
   Json& addRaw(const std::string& key, const std::string& json);
   std::string str() const { return "{" + body_.str() + "}"; }
   static std::string quote(const std::string& s);

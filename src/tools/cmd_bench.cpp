@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli.h"
 #include "shelf_rearrangement/bench/experiment.h"
@@ -50,6 +51,74 @@ std::string plotScript() {
   return packageDirectory() + "/src/tools/plot_results.py";
 }
 
+// The --micro benchmarks, printed or as one JSON line.
+int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap) {
+  const auto m = runMicroBenchmarks(ctx.scene, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
+  Json j;
+  for (const auto& [k, v] : m) j.add(k, v);
+  j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());
+  if (args.flag("json")) {
+    std::cout << j.str() << "\n";
+  } else {
+    for (const auto& [k, v] : m) std::cout << k << ": " << v << "\n";
+  }
+  return 0;
+}
+
+// --experiment's configuration, with each kind's defaults.
+ExperimentConfig experimentConfig(const Args& args, const Scene& scene) {
+  ExperimentConfig cfg;
+  const std::optional<ExperimentKind> kind = experimentNamed(args.text("experiment"));
+  if (!kind) throw UsageError("--experiment must be ablation, monotone, nonmonotone or soak");
+  cfg.kind = *kind;
+  const bool soak = cfg.kind == ExperimentKind::Soak;
+  const std::string default_objects = cfg.kind == ExperimentKind::Ablation      ? "7-10"
+                                      : cfg.kind == ExperimentKind::NonMonotone ? "9-12"
+                                                                                : "6-12";
+  cfg.objects = args.range("objects", default_objects);
+  for (int n : cfg.objects)
+    if (n < 1 || n > static_cast<int>(scene.goal_cells.size()))
+      throw UsageError("--objects must lie in 1.." + std::to_string(scene.goal_cells.size()));
+  cfg.instances = args.integer("instances", 20);
+  cfg.time_limit =
+      args.number("time-limit", soak ? scene.planner.time_limit : cfg.kind == ExperimentKind::NonMonotone ? 360 : 180);
+  cfg.classify_time_limit = args.number("classify-time-limit", 60);
+  cfg.methods = args.list("methods", soak ? "CIRS" : "CIRS,DFSDP,mRS");
+  cfg.jobs = args.integer("jobs", 2);
+  cfg.max_seeds = args.integer("max-seeds", cfg.max_seeds);
+  cfg.seed = static_cast<unsigned>(args.integer("seed", 1));
+  if (cfg.max_seeds <= 0) throw UsageError("--max-seeds must be positive");
+  if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0) throw UsageError("--instances, --jobs and --time-limit must be positive");
+  for (const auto& m : cfg.methods)
+    if (m != "CIRS" && m != "DFSDP" && m != "mRS") throw UsageError("unknown method '" + m + "'");
+  return cfg;
+}
+
+// The experiment's JSON line: runs, where they were written and, for the soak, its outcome.
+std::string experimentJson(const ExperimentConfig& cfg, const std::vector<RunRecord>& records, int instances,
+                           const std::string& out, bool plotted) {
+  int solved = 0;
+  for (const RunRecord& r : records) solved += r.solved();
+  Json j;
+  j.add("experiment", experimentName(cfg.kind))
+      .add("runs", static_cast<int>(records.size()))
+      .add("solved", solved)
+      .add("instances", instances)
+      .add("out", out)
+      .add("plots", plotted);
+  if (cfg.kind == ExperimentKind::Soak) {
+    const SoakSummary s = summarizeSoak(records, cfg.time_limit);
+    j.add("invalid", s.invalid)
+        .add("crashes", s.crashes)
+        .add("unsolved", s.unsolved)
+        .add("hit_limit", s.hit_limit)
+        .add("worst_overrun_seconds", s.worst_overrun)
+        .add("p99_overrun_seconds", s.p99_overrun)
+        .add("peak_rss_mb", s.peak_rss_mb);
+  }
+  return j.str();
+}
+
 int run(int argc, char** argv) {
   const Args args(argc, argv,
                   {"experiment", "objects", "instances", "time-limit", "methods", "jobs", "out", "samples", "scene",
@@ -60,41 +129,10 @@ int run(int argc, char** argv) {
   RoadmapBuildInfo info;
   const LabeledRoadmap roadmap = loadOrBuildRoadmap(ctx.scene, ctx.robot, args.text("cache", defaultCachePath(ctx.scene)),
                                                     false, 0, Progress::stderrSink(), info);
-  if (args.flag("micro")) {
-    const auto m = runMicroBenchmarks(ctx.scene, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
-    Json j;
-    for (const auto& [k, v] : m) j.add(k, v);
-    j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());
-    if (args.flag("json")) {
-      std::cout << j.str() << "\n";
-    } else {
-      for (const auto& [k, v] : m) std::cout << k << ": " << v << "\n";
-    }
-    return 0;
-  }
-  ExperimentConfig cfg;
-  cfg.kind = args.text("experiment");
-  const bool soak = cfg.kind == "soak";
-  if (cfg.kind != "ablation" && cfg.kind != "monotone" && cfg.kind != "nonmonotone" && !soak)
-    throw UsageError("--experiment must be ablation, monotone, nonmonotone or soak");
-  const std::string default_objects =
-      cfg.kind == "ablation" ? "7-10" : cfg.kind == "monotone" || soak ? "6-12" : "9-12";
-  cfg.objects = args.range("objects", default_objects);
-  for (int n : cfg.objects)
-    if (n < 1 || n > static_cast<int>(ctx.scene.goal_cells.size()))
-      throw UsageError("--objects must lie in 1.." + std::to_string(ctx.scene.goal_cells.size()));
-  cfg.instances = args.integer("instances", 20);
-  cfg.time_limit = args.number("time-limit", soak ? ctx.scene.planner.time_limit : cfg.kind == "nonmonotone" ? 360 : 180);
-  cfg.classify_time_limit = args.number("classify-time-limit", 60);
-  cfg.methods = args.list("methods", soak ? "CIRS" : "CIRS,DFSDP,mRS");
-  cfg.jobs = args.integer("jobs", 2);
-  cfg.max_seeds = args.integer("max-seeds", cfg.max_seeds);
-  cfg.seed = static_cast<unsigned>(args.integer("seed", 1));
-  if (cfg.max_seeds <= 0) throw UsageError("--max-seeds must be positive");
-  if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0) throw UsageError("--instances, --jobs and --time-limit must be positive");
-  for (const auto& m : cfg.methods)
-    if (m != "CIRS" && m != "DFSDP" && m != "mRS") throw UsageError("unknown method '" + m + "'");
-  const std::string out = args.text("out", "bench_out/" + cfg.kind);
+  if (args.flag("micro")) return runMicro(args, ctx, roadmap);
+  const ExperimentConfig cfg = experimentConfig(args, ctx.scene);
+  const bool soak = cfg.kind == ExperimentKind::Soak;
+  const std::string out = args.text("out", std::string("bench_out/") + experimentName(cfg.kind));
   std::system(("mkdir -p '" + out + "'").c_str());
 
   std::map<int, SelectionCounts> counts;
@@ -110,30 +148,13 @@ int run(int argc, char** argv) {
   // The soak's figures are its summary; the plots are of the protocol's tables.
   const std::string plot = "/usr/bin/python3 '" + plotScript() + "' '" + out + "/results.csv' '" + out + "' >&2";
   const bool plotted = !soak && std::system(plot.c_str()) == 0;
-  int solved = 0;
-  for (const RunRecord& r : records) solved += r.solved;
-  const SoakSummary s = summarizeSoak(records, cfg.time_limit);
   if (args.flag("json")) {
-    Json j;
-    j.add("experiment", cfg.kind)
-        .add("runs", static_cast<int>(records.size()))
-        .add("solved", solved)
-        .add("instances", static_cast<int>(instances.size()))
-        .add("out", out)
-        .add("plots", plotted);
-    if (soak)
-      j.add("invalid", s.invalid)
-          .add("crashes", s.crashes)
-          .add("unsolved", s.unsolved)
-          .add("hit_limit", s.hit_limit)
-          .add("worst_overrun_seconds", s.worst_overrun)
-          .add("p99_overrun_seconds", s.p99_overrun)
-          .add("peak_rss_mb", s.peak_rss_mb);
-    std::cout << j.str() << "\n";
+    std::cout << experimentJson(cfg, records, static_cast<int>(instances.size()), out, plotted) << "\n";
   } else {
     std::cout << summary << "\nwritten: " << out << "/results.csv, " << out << "/summary.md"
               << (soak ? "" : plotted ? ", plots" : " (plots failed)") << "\n";
   }
+  const SoakSummary s = summarizeSoak(records, cfg.time_limit);
   return soak && (s.invalid > 0 || s.crashes > 0) ? 3 : 0;
 }
 

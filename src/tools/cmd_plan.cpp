@@ -10,12 +10,6 @@
 namespace shelf::cli {
 namespace {
 
-std::string orderJson(const std::vector<int>& order) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < order.size(); ++i) s += (i ? ", " : "") + std::to_string(order[i]);
-  return s + "]";
-}
-
 Instance instanceFrom(const Args& args, const Scene& scene) {
   if (args.has("instance")) {
     if (args.has("objects")) throw UsageError("give --instance or --objects, not both");
@@ -27,19 +21,20 @@ Instance instanceFrom(const Args& args, const Scene& scene) {
 
 void printSummary(const PlanResult& r, const Instance& inst) {
   std::cout << std::fixed << std::setprecision(3) << r.method << " on " << inst.source << " (" << r.objects
-            << " objects): " << (r.solved ? "solved" : "NOT solved") << " - " << r.message << "\n";
-  if (!r.solved) return;
-  std::cout << "  actions " << r.actions << ", buffers " << r.buffers;
-  if (r.buffers_dropped > 0) std::cout << " (" << r.buffers_dropped << " fewer than in the first plan found)";
-  if (r.buffer_lower_bound >= 0) std::cout << " (at least " << r.buffer_lower_bound << " needed)";
-  std::cout << ", planning " << r.planning_seconds << " s, execution " << r.execution_seconds
-            << " s, motion queries " << r.stats.motion_queries << " ("
-            << static_cast<double>(r.stats.motion_queries) / r.actions << " per action)\n  order:";
+            << " objects): " << (r.solved() ? "solved" : "NOT solved") << " - " << r.message << "\n";
+  if (!r.solved()) return;
+  const PlanStatistics& s = r.stats;
+  std::cout << "  actions " << s.actions << ", buffers " << s.buffers;
+  if (s.buffers_dropped > 0) std::cout << " (" << s.buffers_dropped << " fewer than in the first plan found)";
+  if (s.buffer_lower_bound >= 0) std::cout << " (at least " << s.buffer_lower_bound << " needed)";
+  std::cout << ", planning " << s.planning_seconds << " s, execution " << s.execution_seconds
+            << " s, motion queries " << s.motion.motion_queries << " ("
+            << static_cast<double>(s.motion.motion_queries) / s.actions << " per action)\n  order:";
   for (std::size_t i = 0; i < r.solution.motions.size(); ++i) {
     const Motion& m = r.solution.motions[i];
     std::cout << " " << r.order[i] << (m.to != inst.objects[m.object].goal_cell ? "(buffer)" : "");
   }
-  std::cout << "\n  validated by the independent checker: " << (r.validated ? "yes" : "no") << "\n";
+  std::cout << "\n  validated by the independent checker: " << (r.solved() ? "yes" : "no") << "\n";
 }
 
 const char* kPlanUsage =
@@ -66,42 +61,17 @@ int plan(int argc, char** argv) {
   if (req.time_limit <= 0) throw UsageError("--time-limit must be positive");
   RearrangementPlanner planner(ctx.scene, ctx.robot, Progress::stderrSink(), args.text("cache", ""));
   const PlanResult r = planner.plan(inst, req);
-  if (r.solved && args.has("out")) saveSolution(r.solution, r.method, args.text("out"));
+  if (r.solved() && args.has("out")) saveSolution(r.solution, r.method, args.text("out"));
   if (args.flag("json")) {
-    std::cout << Json()
-                     .add("solved", r.solved)
-                     .add("validated", r.validated)
-                     .add("unsolvable", r.unsolvable)
-                     .add("message", r.message)
-                     .add("method", r.method)
-                     .add("labeled", req.labeled)
-                     .add("objects", r.objects)
-                     .add("actions", r.actions)
-                     .add("buffers", r.buffers)
-                     .add("buffers_dropped", r.buffers_dropped)
-                     .add("buffer_lower_bound", r.buffer_lower_bound)
-                     .add("first_plan_buffers", r.first_plan_buffers)
-                     .add("model_plan_buffers", r.model_plan_buffers)
-                     .add("model_conflicts", r.model_conflicts)
-                     .add("model_buffer_bound", r.model_buffer_bound)
-                     .add("planning_seconds", r.planning_seconds)
-                     .add("execution_seconds", r.execution_seconds)
-                     .add("motion_queries", r.stats.motion_queries)
-                     .add("motion_queries_per_action", r.actions ? double(r.stats.motion_queries) / r.actions : 0.0)
-                     .add("collision_checks", r.stats.collision_checks)
-                     .add("sampling_queries", r.stats.sampling_queries)
-                     .add("sampling_solved", r.stats.sampling_solved)
-                     .add("moves_tried", r.moves_tried)
-                     .add("pruned_moves", r.pruned_moves)
-                     .addRaw("ordering", orderJson(r.order))
-                     .add("roadmap_loaded_from_cache", planner.roadmapInfo().loaded_from_cache)
-                     .str()
-              << "\n";
+    Json j;
+    forEachPlanField(r, req, planner.roadmapInfo().loaded_from_cache,
+                     [&j](const char* key, const auto& value) { j.add(key, value); });
+    std::cout << j.str() << "\n";
   } else {
     printSummary(r, inst);
-    if (r.solved && args.has("out")) std::cout << "  plan written to " << args.text("out") << "\n";
+    if (r.solved() && args.has("out")) std::cout << "  plan written to " << args.text("out") << "\n";
   }
-  return r.solved ? 0 : 3;
+  return r.solved() ? 0 : 3;
 }
 
 const char* kValidateUsage =
@@ -144,7 +114,7 @@ int demo(int argc, char** argv) {
   req.time_limit = args.number("time-limit", 120);
   const PlanResult r = planner.plan(inst, req);
   printSummary(r, inst);
-  return r.solved ? 0 : 3;
+  return r.solved() ? 0 : 3;
 }
 
 const Register kPlan({"plan", "plan a rearrangement (PERTS over CIRS by default)", kPlanUsage, plan});

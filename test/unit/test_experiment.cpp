@@ -14,34 +14,37 @@ using namespace shelf;
 
 namespace {
 
-RunRecord run(const std::string& kind, int objects, unsigned seed, const std::string& method, bool labeled,
-              bool solved, double seconds, int buffers = 0, int dropped = 0, int bound = -1, int model_bound = -1) {
+RunRecord run(ExperimentKind kind, int objects, unsigned seed, const std::string& method, bool labeled, bool solved,
+              double seconds, int buffers = 0, int dropped = 0, int bound = -1, int model_bound = -1) {
   RunRecord r;
   r.experiment = kind;
   r.objects = objects;
   r.seed = seed;
   r.method = method;
   r.labeled = labeled;
-  r.solved = r.validated = solved;
-  r.seconds = seconds;
-  r.actions = solved ? objects + buffers : 0;
-  r.buffers = buffers;
-  r.buffers_dropped = dropped;
-  r.buffer_lower_bound = bound;
-  r.model_buffer_bound = model_bound;
+  r.status = solved ? PlanStatus::Solved : PlanStatus::TimeLimit;
+  r.stats.planning_seconds = seconds;
+  r.stats.actions = solved ? objects + buffers : 0;
+  r.stats.buffers = buffers;
+  r.stats.buffers_dropped = dropped;
+  r.stats.buffer_lower_bound = bound;
+  r.stats.model_buffer_bound = model_bound;
   return r;
 }
+
+constexpr ExperimentKind kMonotone = ExperimentKind::Monotone, kAblation = ExperimentKind::Ablation,
+                         kNonMonotone = ExperimentKind::NonMonotone, kSoak = ExperimentKind::Soak;
 
 }  // namespace
 
 TEST(Experiment, SummaryGivesMeanMedianAndSuccessOfSolvedRuns) {
   ExperimentConfig config;
-  config.kind = "monotone";
+  config.kind = kMonotone;
   config.objects = {6, 7};
-  const std::vector<RunRecord> runs{run("monotone", 6, 1, "CIRS", true, true, 1.0),
-                                    run("monotone", 6, 2, "CIRS", true, true, 3.0),
-                                    run("monotone", 6, 3, "CIRS", true, false, 60.0),
-                                    run("monotone", 6, 1, "mRS", true, true, 2.0)};
+  const std::vector<RunRecord> runs{run(kMonotone, 6, 1, "CIRS", true, true, 1.0),
+                                    run(kMonotone, 6, 2, "CIRS", true, true, 3.0),
+                                    run(kMonotone, 6, 3, "CIRS", true, false, 60.0),
+                                    run(kMonotone, 6, 1, "mRS", true, true, 2.0)};
   const std::string md = summaryMarkdown(runs, config);
   // A failed run counts against the success rate, not in the time.
   EXPECT_NE(md.find("| 6 | 3 | 2.00 (2.00) / 66.67% | 2.00 (2.00) / 100.00% |"), std::string::npos) << md;
@@ -50,16 +53,16 @@ TEST(Experiment, SummaryGivesMeanMedianAndSuccessOfSolvedRuns) {
 
 TEST(Experiment, SummaryGivesMeanExecutionSecondsPerObjectCount) {
   ExperimentConfig config;
-  config.kind = "monotone";
+  config.kind = kMonotone;
   config.objects = {6, 7, 8};
-  std::vector<RunRecord> runs{run("monotone", 6, 1, "CIRS", true, true, 1.0),
-                              run("monotone", 6, 2, "CIRS", true, true, 1.0),
-                              run("monotone", 6, 3, "CIRS", true, false, 60.0),
-                              run("monotone", 7, 1, "CIRS", true, true, 1.0),
-                              run("monotone", 6, 1, "mRS", true, true, 2.0),
-                              run("monotone", 7, 1, "mRS", true, false, 60.0)};
+  std::vector<RunRecord> runs{run(kMonotone, 6, 1, "CIRS", true, true, 1.0),
+                              run(kMonotone, 6, 2, "CIRS", true, true, 1.0),
+                              run(kMonotone, 6, 3, "CIRS", true, false, 60.0),
+                              run(kMonotone, 7, 1, "CIRS", true, true, 1.0),
+                              run(kMonotone, 6, 1, "mRS", true, true, 2.0),
+                              run(kMonotone, 7, 1, "mRS", true, false, 60.0)};
   const double execution[] = {40.0, 50.0, 0.0, 70.0, 41.0, 0.0};
-  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].execution_seconds = execution[i];
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].stats.execution_seconds = execution[i];
   const std::string md = summaryMarkdown(runs, config);
   // Solved runs only; a method without a solved run shows none; no entry for a count without runs.
   EXPECT_NE(md.find("of the solved plans, per object count: 6: CIRS 45.00, mRS 41.00; 7: CIRS 70.00, mRS –;\n"),
@@ -69,15 +72,15 @@ TEST(Experiment, SummaryGivesMeanExecutionSecondsPerObjectCount) {
 
 TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
   ExperimentConfig config;
-  config.kind = "ablation";
+  config.kind = kAblation;
   config.objects = {7};
   config.time_limit = 40.0;
-  const std::vector<RunRecord> runs{run("ablation", 7, 1, "CIRS", true, true, 1.0),
-                                    run("ablation", 7, 1, "CIRS", false, true, 4.0),
-                                    run("ablation", 7, 2, "CIRS", true, true, 1.0),
-                                    run("ablation", 7, 2, "CIRS", false, false, 40.0),
-                                    run("ablation", 7, 1, "mRS", true, true, 2.0),
-                                    run("ablation", 7, 1, "mRS", false, false, 40.0)};
+  const std::vector<RunRecord> runs{run(kAblation, 7, 1, "CIRS", true, true, 1.0),
+                                    run(kAblation, 7, 1, "CIRS", false, true, 4.0),
+                                    run(kAblation, 7, 2, "CIRS", true, true, 1.0),
+                                    run(kAblation, 7, 2, "CIRS", false, false, 40.0),
+                                    run(kAblation, 7, 1, "mRS", true, true, 2.0),
+                                    run(kAblation, 7, 1, "mRS", false, false, 40.0)};
   const std::string md = summaryMarkdown(runs, config);
   // Solved both ways: 1 - 1/4. Counting the unfinished run at the limit: 1 - 2/44.
   EXPECT_NE(md.find("CIRS: 75.00% over 1 run solved both ways; at least 95.45% over the 2 runs"), std::string::npos)
@@ -89,12 +92,12 @@ TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
 
 TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
   ExperimentConfig config;
-  config.kind = "nonmonotone";
+  config.kind = kNonMonotone;
   config.objects = {9};
-  const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1, 1),
-                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, 1, 2),
-                                    run("nonmonotone", 9, 3, "PERTS(CIRS)", true, false, 360.0, 0, 0, 2),
-                                    run("nonmonotone", 9, 1, "PERTS(mRS)", true, false, 360.0)};
+  const std::vector<RunRecord> runs{run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1, 1),
+                                    run(kNonMonotone, 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, 1, 2),
+                                    run(kNonMonotone, 9, 3, "PERTS(CIRS)", true, false, 360.0, 0, 0, 2),
+                                    run(kNonMonotone, 9, 1, "PERTS(mRS)", true, false, 360.0)};
   const std::string md = summaryMarkdown(runs, config);
   // The lower bound is averaged over the same solved runs as the buffers.
   EXPECT_NE(md.find("| 9 | 3 | 3.00 (3.00) / 66.67% | – / 0.00% | 1.50 (≥ 1.00) | – |"), std::string::npos) << md;
@@ -108,18 +111,18 @@ TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
 
 TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
   ExperimentConfig config;
-  config.kind = "nonmonotone";
+  config.kind = kNonMonotone;
   config.objects = {9};
-  const std::vector<RunRecord> runs{run("nonmonotone", 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 0, 1),
-                                    run("nonmonotone", 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, -1)};
+  const std::vector<RunRecord> runs{run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 0, 1),
+                                    run(kNonMonotone, 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, -1)};
   const std::string md = summaryMarkdown(runs, config);
   EXPECT_NE(md.find("/ 100.00% | 1.50 |"), std::string::npos) << md;
 }
 
 TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   const std::string path = testing::TempDir() + "experiment_results.csv";
-  RunRecord r = run("nonmonotone", 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1, 1);
-  r.execution_seconds = 61.25;
+  RunRecord r = run(kNonMonotone, 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1, 1);
+  r.stats.execution_seconds = 61.25;
   writeCsv({r}, path);
   std::ifstream in(path);
   std::string header, row, extra;
@@ -136,14 +139,14 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
 
 TEST(Experiment, SoakSummaryCountsOutcomesAndOverrunsOfTheLimit) {
   std::vector<RunRecord> runs;
-  for (int i = 0; i < 97; ++i) runs.push_back(run("soak", 8, 100000 + i, "PERTS(CIRS)", true, true, 0.5));
-  runs.push_back(run("soak", 9, 200000, "PERTS(CIRS)", true, false, 2.01));  // at the limit, unsolved
-  runs.push_back(run("soak", 9, 200001, "PERTS(CIRS)", true, false, 2.2));   // 0.2 s over, but found a plan...
-  runs.back().found = true;                                                    // ...the validator rejected
-  runs.push_back(run("soak", 10, 200002, "PERTS(CIRS)", true, false, 0.1));
-  runs.back().unsolvable = true;
-  runs.push_back(run("soak", 11, 200003, "bogus", true, false, 0.0));
-  runs.back().crashed = true;
+  for (int i = 0; i < 97; ++i) runs.push_back(run(kSoak, 8, 100000 + i, "PERTS(CIRS)", true, true, 0.5));
+  runs.push_back(run(kSoak, 9, 200000, "PERTS(CIRS)", true, false, 2.01));  // at the limit, unsolved
+  runs.push_back(run(kSoak, 9, 200001, "PERTS(CIRS)", true, false, 2.2));   // 0.2 s over, but found a plan...
+  runs.back().status = PlanStatus::Invalid;                                    // ...the validator rejected
+  runs.push_back(run(kSoak, 10, 200002, "PERTS(CIRS)", true, false, 0.1));
+  runs.back().status = PlanStatus::BlockedInEveryOrder;
+  runs.push_back(run(kSoak, 11, 200003, "bogus", true, false, 0.0));
+  runs.back().status = PlanStatus::Error;
   runs.back().error = "boom";
   runs[3].peak_rss_mb = 250.0;
   const SoakSummary s = summarizeSoak(runs, 2.0);
@@ -165,7 +168,7 @@ TEST(Experiment, SoakSummaryCountsOutcomesAndOverrunsOfTheLimit) {
 
 TEST(Experiment, SoakDrawsDistinctInstancesFromItsSeedOutsideTheProtocolsSeeds) {
   ExperimentConfig config;
-  config.kind = "soak";
+  config.kind = kSoak;
   config.objects = {6, 7, 8, 9, 10, 11, 12};
   config.instances = 50;
   config.seed = 7;
@@ -190,7 +193,7 @@ namespace {
 
 ExperimentConfig tinySoak(std::vector<std::string> methods) {
   ExperimentConfig config;
-  config.kind = "soak";
+  config.kind = kSoak;
   config.objects = {6, 7, 8};
   config.instances = methods.size() > 1 ? 2 : 4;
   config.time_limit = 5.0;
@@ -209,7 +212,8 @@ TEST(Experiment, SoakOnTheSmallRoadmapValidatesEveryPlanWithoutCrashes) {
   ASSERT_EQ(records.size(), 4u);
   for (const RunRecord& r : records) {
     EXPECT_EQ(r.method, "PERTS(CIRS)");
-    EXPECT_EQ(r.solved, r.found && r.validated) << r.objects << " objects seed " << r.seed;
+    EXPECT_NE(r.status, PlanStatus::Invalid) << r.objects << " objects seed " << r.seed;
+    EXPECT_NE(r.status, PlanStatus::Error) << r.objects << " objects seed " << r.seed << ": " << r.error;
   }
   const SoakSummary s = summarizeSoak(records, config.time_limit);
   EXPECT_EQ(s.runs, 4);
@@ -230,9 +234,10 @@ TEST(Experiment, SoakCountsAnExceptionInARunAsACrashAndGoesOn) {
   ASSERT_EQ(records.size(), 4u);
   int crashed = 0;
   for (const RunRecord& r : records) {
-    crashed += r.crashed;
-    EXPECT_EQ(r.crashed, r.method == "NoSuchSolver");
-    if (r.crashed) {
+    const bool crash = r.status == PlanStatus::Error;
+    crashed += crash;
+    EXPECT_EQ(crash, r.method == "NoSuchSolver");
+    if (crash) {
       EXPECT_NE(r.error.find("unknown method 'NoSuchSolver'"), std::string::npos) << r.error;
     }
   }

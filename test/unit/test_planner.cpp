@@ -58,9 +58,9 @@ ObjectSpec spec(const Scene& s, int id, const Eigen::Vector2d& start, int goal_c
 
 std::string summary(const PlanResult& r) {
   std::ostringstream out;
-  out << r.method << ": solved " << r.solved << " validated " << r.validated << " actions " << r.actions
-      << " buffers " << r.buffers << " " << r.planning_seconds << " s, queries " << r.stats.motion_queries
-      << " (" << r.message << ")";
+  out << r.method << ": solved " << r.solved() << " found " << r.found() << " actions " << r.stats.actions
+      << " buffers " << r.stats.buffers << " " << r.stats.planning_seconds << " s, queries "
+      << r.stats.motion.motion_queries << " (" << r.message << ")";
   return out.str();
 }
 
@@ -118,18 +118,16 @@ TEST_F(Planner, MonotoneInstancesSolvedByAllThreeWithOneMovePerObject) {
     const Instance inst = generateInstance(s, n, seed);
     const PlanResult cirs = run(inst, "CIRS", true, 30);
     std::cout << "[monotone] n " << n << " seed " << seed << " " << summary(cirs) << "\n";
-    if (!cirs.solved) continue;
+    if (!cirs.solved()) continue;
     ++found;
-    EXPECT_TRUE(cirs.validated);
-    EXPECT_EQ(cirs.actions, n);
-    EXPECT_EQ(cirs.buffers, 0);
+    EXPECT_EQ(cirs.stats.actions, n);
+    EXPECT_EQ(cirs.stats.buffers, 0);
     for (const char* method : {"DFSDP", "mRS"}) {
       const PlanResult r = run(inst, method, true, 60);
       std::cout << "[monotone]   " << summary(r) << "\n";
-      EXPECT_TRUE(r.solved) << method << " on n " << n << " seed " << seed << ": " << r.message;
-      EXPECT_TRUE(r.validated) << method;
-      EXPECT_EQ(r.actions, cirs.actions) << method;
-      EXPECT_EQ(r.buffers, 0) << method;
+      EXPECT_TRUE(r.solved()) << method << " on n " << n << " seed " << seed << ": " << r.message;
+      EXPECT_EQ(r.stats.actions, cirs.stats.actions) << method;
+      EXPECT_EQ(r.stats.buffers, 0) << method;
       EXPECT_EQ(r.method, method);
     }
   }
@@ -143,17 +141,16 @@ TEST_F(Planner, CirsNeverPrunesASolvableInstance) {
   for (const auto& [n, seed] : instances) {
     const Instance inst = generateInstance(s, n, seed);
     const PlanResult m = run(inst, "mRS", true, 30);
-    if (!m.solved) {
-      EXPECT_NE(m.message, "time limit reached") << "mRS must be exhaustive here (n " << n << " seed " << seed << ")";
+    if (!m.solved()) {
+      EXPECT_NE(m.status, PlanStatus::TimeLimit) << "mRS must be exhaustive here (n " << n << " seed " << seed << ")";
       ++unsolvable;
       continue;
     }
     ++solvable;
     const PlanResult c = run(inst, "CIRS", true, 30);
-    EXPECT_TRUE(c.solved) << "CIRS pruned n " << n << " seed " << seed << ": " << c.message;
-    EXPECT_TRUE(c.validated);
-    EXPECT_EQ(c.actions, n);
-    EXPECT_LE(c.moves_tried, m.moves_tried) << "n " << n << " seed " << seed;
+    EXPECT_TRUE(c.solved()) << "CIRS pruned n " << n << " seed " << seed << ": " << c.message;
+    EXPECT_EQ(c.stats.actions, n);
+    EXPECT_LE(c.stats.moves_tried, m.stats.moves_tried) << "n " << n << " seed " << seed;
   }
   std::cout << "[prune] instances solvable by mRS " << solvable << ", not " << unsolvable << "\n";
   EXPECT_GE(solvable, 6);
@@ -162,17 +159,16 @@ TEST_F(Planner, CirsNeverPrunesASolvableInstance) {
 TEST_F(Planner, PertsSolvesASwapWithExactlyOneBuffer) {
   const Instance inst = swapInstance(s);
   const PlanResult local = run(inst, "CIRS", true, 20);
-  EXPECT_FALSE(local.solved) << "a swap is not monotone";
+  EXPECT_EQ(local.status, PlanStatus::NoMonotonePlan) << "a swap is not monotone";
   const PlanResult r = run(inst, "CIRS", false, 60);
   std::cout << "[swap] " << summary(r) << "\n";
-  ASSERT_TRUE(r.solved) << r.message;
-  EXPECT_TRUE(r.validated);
+  ASSERT_TRUE(r.solved()) << r.message;
   EXPECT_EQ(r.method, "PERTS(CIRS)");
-  EXPECT_EQ(r.actions, 3);
-  EXPECT_EQ(r.buffers, 1);
+  EXPECT_EQ(r.stats.actions, 3);
+  EXPECT_EQ(r.stats.buffers, 1);
   // Each object stands where the other is to be placed: the exact checks of the placing
   // motions against the other's start prove that one buffer is needed.
-  EXPECT_EQ(r.buffer_lower_bound, 1);
+  EXPECT_EQ(r.stats.buffer_lower_bound, 1);
   ASSERT_EQ(r.buffer_cells.size(), 1u);
   EXPECT_NE(r.buffer_cells[0], inst.objects[0].goal_cell);
   EXPECT_NE(r.buffer_cells[0], inst.objects[1].goal_cell);
@@ -214,15 +210,16 @@ TEST_F(Planner, UngraspableObjectIsReportedAtOnce) {
                spec(s, 7, s.grid.center(corner), s.grid.index(0, 10))};
   b.source = "goal in the corner";
   b.objects = {spec(s, 3, elsewhere, corner)};
-  for (const auto& [inst, id, where] : {std::tuple{&a, 7, "where it stands"}, std::tuple{&b, 3, "at its goal"}}) {
+  for (const auto& [inst, id, why] : {std::tuple{&a, 7, PlanStatus::NoGraspAtStart}, std::tuple{&b, 3, PlanStatus::NoGraspAtGoal}}) {
     validateInstance(*inst, s);
     for (const char* method : {"CIRS", "mRS"}) {
       const PlanResult r = run(*inst, method, false, 30.0);
       std::cout << "[unsolvable] " << inst->source << ": " << summary(r) << "\n";
-      EXPECT_FALSE(r.solved) << inst->source << " " << method;
-      EXPECT_TRUE(r.unsolvable) << inst->source << " " << method;
-      EXPECT_NE(r.message.find("object " + std::to_string(id) + " has no grasp " + where), std::string::npos) << r.message;
-      EXPECT_EQ(r.stats.motion_queries, 0) << "searched although no plan can exist";
+      EXPECT_EQ(r.status, why) << inst->source << " " << method << ": " << r.message;
+      EXPECT_TRUE(r.unsolvable()) << inst->source << " " << method;
+      // For people: which object.
+      EXPECT_EQ(r.message.rfind("object " + std::to_string(id) + " has no grasp", 0), 0u) << r.message;
+      EXPECT_EQ(r.stats.motion.motion_queries, 0) << "searched although no plan can exist";
     }
   }
 }
@@ -236,12 +233,12 @@ TEST_F(Planner, SearchEndsAtItsBudget) {
     const Instance inst = generateInstance(s, 10, seed);
     for (const char* method : {"CIRS", "mRS"}) {
       const PlanResult r = run(inst, method, false, kBudget);
-      if (r.unsolvable || r.solved) continue;
+      if (r.unsolvable() || r.solved()) continue;
       std::cout << "[budget] seed " << seed << ": " << summary(r) << "\n";
-      EXPECT_LE(r.planning_seconds, kBudget + 1.0) << "seed " << seed << " " << method;
-      EXPECT_FALSE(r.validated);
+      EXPECT_LE(r.stats.planning_seconds, kBudget + 1.0) << "seed " << seed << " " << method;
+      EXPECT_NE(r.status, PlanStatus::Invalid) << "seed " << seed << " " << method << ": " << r.message;
       EXPECT_FALSE(r.message.empty());
-      cut += r.message == "time limit reached";
+      cut += r.status == PlanStatus::TimeLimit;
     }
   }
   EXPECT_GT(cut, 0) << "no search ran into its budget: the instances are too easy to test it";
@@ -254,9 +251,9 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
   for (const auto& [n, seed] : kMonotoneCandidates) {
     inst = generateInstance(s, n, seed);
     plan = run(inst, "CIRS", true, 30);
-    if (plan.solved) break;
+    if (plan.solved()) break;
   }
-  ASSERT_TRUE(plan.solved);
+  ASSERT_TRUE(plan.solved());
   ASSERT_TRUE(validateSolution(s, test::robot(), inst, plan.solution).valid);
   ASSERT_GE(plan.solution.motions.size(), 2u);
 
@@ -320,16 +317,16 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
 TEST_F(Planner, SameSeedSamePlan) {
   const Instance inst = swapInstance(s);
   const PlanResult a = run(inst, "CIRS", false, 60, 17), b = run(inst, "CIRS", false, 60, 17);
-  ASSERT_TRUE(a.solved) << a.message;
-  ASSERT_TRUE(b.solved) << b.message;
+  ASSERT_TRUE(a.solved()) << a.message;
+  ASSERT_TRUE(b.solved()) << b.message;
   EXPECT_EQ(a.order, b.order);
   EXPECT_EQ(a.buffer_cells, b.buffer_cells);
   expectSameMotions(a.solution, b.solution);
   // And a monotone one.
   const Instance mono = generateInstance(s, 5, 3);
   const PlanResult c = run(mono, "CIRS", false, 30, 4), d = run(mono, "CIRS", false, 30, 4);
-  EXPECT_EQ(c.solved, d.solved);
-  if (c.solved && d.solved) expectSameMotions(c.solution, d.solution);
+  EXPECT_EQ(c.status, d.status);
+  if (c.solved() && d.solved()) expectSameMotions(c.solution, d.solution);
 }
 
 // After every move of a plan the robot can get home among the objects as they then stand: it is
@@ -341,7 +338,7 @@ TEST_F(Planner, RobotCanGetHomeAfterEveryMove) {
   for (const auto& [n, seed] : kMonotoneCandidates) instances.push_back(generateInstance(s, n, seed));
   for (const Instance& inst : instances) {
     const PlanResult r = run(inst, "CIRS", false, 30);
-    if (!r.solved) continue;
+    if (!r.solved()) continue;
     RoadmapPlanner planner(test::smallRoadmap(), world);
     std::vector<Eigen::Vector2d> starts;
     for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);

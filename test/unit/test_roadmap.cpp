@@ -800,7 +800,7 @@ TEST_F(Roadmap, UnwritableCacheFolderStillPlans) {
   PlanRequest req;
   req.time_limit = 30;
   const PlanResult r = planner.plan(generateInstance(s, 4, 1), req);
-  EXPECT_TRUE(r.solved && r.validated) << r.message;
+  EXPECT_TRUE(r.solved()) << r.message;
 }
 
 // buildRoadmap promises the same roadmap for a scene whatever the thread count; its cells'

@@ -249,14 +249,14 @@ TEST(PertsTest, OneBufferInstanceSolvedWithOneBuffer) {
       Perts perts(hb.scene, hb.inst, hb.oracle, *local, opt);
       const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
       const PertsResult r = perts.solve(start, goal, hb.oracle.home(), Deadline::in(5.0));
-      ASSERT_TRUE(r.solved);
-      EXPECT_EQ(r.buffers, 1);
-      EXPECT_EQ(r.buffer_lower_bound, 1);
+      ASSERT_TRUE(r.solved());
+      EXPECT_EQ(r.stats.buffers, 1);
+      EXPECT_EQ(r.stats.buffer_lower_bound, 1);
       EXPECT_EQ(r.solution.buffers(hb.inst.size()), 1);
       EXPECT_EQ(r.solution.motions.size(), 4u);
       EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
       EXPECT_GE(r.perturbations, 1);
-      EXPECT_EQ(r.moves_tried, static_cast<long>(hb.oracle.stats().moves_planned));
+      EXPECT_EQ(r.stats.moves_tried, static_cast<long>(hb.oracle.stats().moves_planned));
       // The buffer is a free non-goal cell and object 1 is the one parked.
       bool parked_one = false;
       for (const Motion& m : r.solution.motions)
@@ -341,14 +341,14 @@ TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
     opt.improve_effort = 20.0;
     Perts perts(scene, inst, o, cirs, opt);
     const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
-    if (!r.solved) continue;
+    if (!r.solved()) continue;
     EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
-    EXPECT_LE(r.buffers, r.first_plan_buffers) << "seed " << seed;
-    EXPECT_GE(r.buffers, 1);
-    improved += r.buffers < r.first_plan_buffers;
-    bound_total += r.buffer_lower_bound;
-    first_total += r.first_plan_buffers;
-    final_total += r.buffers;
+    EXPECT_LE(r.stats.buffers, r.stats.first_plan_buffers) << "seed " << seed;
+    EXPECT_GE(r.stats.buffers, 1);
+    improved += r.stats.buffers < r.stats.first_plan_buffers;
+    bound_total += r.stats.buffer_lower_bound;
+    first_total += r.stats.first_plan_buffers;
+    final_total += r.stats.buffers;
   }
   std::printf("[ synthetic ] PERTS(CIRS) searching on after its first plan: %d of %d instances improved, buffers %d -> %d "
               "(lower bound %d)\n",
@@ -379,10 +379,10 @@ TEST(PertsTest, SearchAfterTheFirstPlanEndsWhenNothingIsLeftToTry) {
     Perts perts(scene, inst, o, cirs, opt);
     // PERTS finds no plan for some of these instances, and before a first plan only the deadline
     // ends its search: a short first run leaves them out.
-    if (!perts.solve(start, goal, o.home(), Deadline::in(1.0)).solved) continue;
+    if (!perts.solve(start, goal, o.home(), Deadline::in(1.0)).solved()) continue;
     const Deadline deadline = Deadline::in(20.0);
     const PertsResult r = perts.solve(start, goal, o.home(), deadline);
-    if (!r.solved || r.buffers - 1 < std::max(1, r.buffer_lower_bound)) continue;  // the root left the search
+    if (!r.solved() || r.stats.buffers - 1 < std::max(1, r.stats.buffer_lower_bound)) continue;  // the root left the search
     ++checked;
     EXPECT_FALSE(deadline.expired()) << "seed " << seed << ": the search ran to the deadline";
     EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
@@ -398,9 +398,8 @@ TEST(PertsTest, ProvablyUnsolvableEndsAtOnce) {
   CirsSolver cirs(oracle);
   Perts perts(scene, inst, oracle, cirs);
   const PertsResult r = perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(60.0));
-  EXPECT_FALSE(r.solved);
-  EXPECT_FALSE(r.timed_out);
-  EXPECT_EQ(r.buffer_lower_bound, BufferBound::kUnreachable);
+  EXPECT_EQ(r.status, PlanStatus::BlockedInEveryOrder);
+  EXPECT_EQ(r.stats.buffer_lower_bound, BufferBound::kUnreachable);
   EXPECT_EQ(r.perturbation_attempts, 0);
 }
 
@@ -417,9 +416,8 @@ TEST(PertsTest, UnsolvableEndsAtDeadline) {
   const PertsResult r =
       perts.solve(Arrangement::start(hb.inst), Arrangement::goal(hb.inst), hb.oracle.home(), Deadline::in(limit));
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_FALSE(r.solved);
-  EXPECT_TRUE(r.timed_out);
-  EXPECT_EQ(r.buffer_lower_bound, 1);
+  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
+  EXPECT_EQ(r.stats.buffer_lower_bound, 1);
   EXPECT_GE(secs, limit - 0.05);
   EXPECT_LT(secs, limit + 1.0);
   EXPECT_GT(r.perturbation_attempts, 0);
@@ -447,9 +445,9 @@ TEST(PertsTest, SameSeedSamePlan) {
       opt.max_perturbations = 300;
       Perts perts(scene, inst, o, cirs, opt);
       const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(10.0));
-      solved[rep] = r.solved;
+      solved[rep] = r.solved();
       for (const Motion& m : r.solution.motions) plans[rep].push_back({m.object, m.to});
-      if (r.solved) {
+      if (r.solved()) {
         EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution));
       }
     }
@@ -484,15 +482,15 @@ TEST(PertsTest, RandomNonMonotoneInstances) {
       opt.max_perturbations = 400;
       Perts perts(scene, inst, o, *local, opt);
       const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
-      EXPECT_EQ(r.moves_tried, static_cast<long>(o.stats().moves_planned));
-      (method == 0 ? cirs_moves : dfs_moves) += r.moves_tried;
-      if (!r.solved) continue;
+      EXPECT_EQ(r.stats.moves_tried, static_cast<long>(o.stats().moves_planned));
+      (method == 0 ? cirs_moves : dfs_moves) += r.stats.moves_tried;
+      if (!r.solved()) continue;
       EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
-      EXPECT_GE(r.buffers, 1);
-      EXPECT_GE(r.buffers, r.buffer_lower_bound) << "seed " << seed;
+      EXPECT_GE(r.stats.buffers, 1);
+      EXPECT_GE(r.stats.buffers, r.stats.buffer_lower_bound) << "seed " << seed;
       if (method == 0) {
         ++solved;
-        buffers += r.buffers;
+        buffers += r.stats.buffers;
       }
     }
   }
@@ -532,11 +530,11 @@ TEST(PertsTest, SearchAfterTheFirstPlanIsReproducible) {
       Perts perts(scene, inst, o, cirs, opt);
       r = perts.solve(start, goal, o.home(), Deadline::in(60.0));
     }
-    if (!runs[0].solved || runs[0].first_plan_buffers == 0) continue;  // monotone: nothing to search on for
+    if (!runs[0].solved() || runs[0].stats.first_plan_buffers == 0) continue;  // monotone: nothing to search on for
     ++compared;
-    ASSERT_TRUE(runs[1].solved) << "seed " << seed;
-    EXPECT_EQ(runs[0].moves_tried, runs[1].moves_tried) << "seed " << seed;
-    EXPECT_EQ(runs[0].buffers, runs[1].buffers) << "seed " << seed;
+    ASSERT_TRUE(runs[1].solved()) << "seed " << seed;
+    EXPECT_EQ(runs[0].stats.moves_tried, runs[1].stats.moves_tried) << "seed " << seed;
+    EXPECT_EQ(runs[0].stats.buffers, runs[1].stats.buffers) << "seed " << seed;
     ASSERT_EQ(runs[0].solution.motions.size(), runs[1].solution.motions.size()) << "seed " << seed;
     for (std::size_t m = 0; m < runs[0].solution.motions.size(); ++m) {
       EXPECT_EQ(runs[0].solution.motions[m].object, runs[1].solution.motions[m].object) << "seed " << seed;
@@ -645,11 +643,11 @@ TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
     opt.improve_effort = 20.0;
     Perts perts(scene, inst, o, cirs, opt);
     const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
-    if (!r.solved) continue;
-    EXPECT_LE(buffers, r.buffers) << "seed " << seed;
-    fewer += buffers < r.buffers;
+    if (!r.solved()) continue;
+    EXPECT_LE(buffers, r.stats.buffers) << "seed " << seed;
+    fewer += buffers < r.stats.buffers;
     model_total += buffers;
-    perts_total += r.buffers;
+    perts_total += r.stats.buffers;
     bound_total += bound.remaining(start);
   }
   std::printf("[ synthetic ] grasp model on %d non-monotone instances: buffers %d (PERTS alone %d, lower bound %d), "
@@ -689,12 +687,12 @@ TEST(PertsTest, ReportsTheGraspModelsFewestBuffers) {
     opt.model_move_budget = 100000;
     Perts perts(scene, mc.inst, mc.oracle, cirs, opt);
     const PertsResult r = perts.solve(mc.start, mc.goal, mc.oracle.home(), Deadline::in(10.0));
-    EXPECT_TRUE(r.solved) << "seed " << seed;
-    if (!r.solved || r.model_buffer_bound < 0) return false;  // monotone: the model was not asked
-    EXPECT_EQ(r.model_buffer_bound, optimum) << "seed " << seed;
-    EXPECT_LE(r.model_buffer_bound, r.buffers) << "seed " << seed;
-    EXPECT_GE(r.model_buffer_bound, r.buffer_lower_bound) << "seed " << seed;
-    above_bound += r.model_buffer_bound > std::max(1, r.buffer_lower_bound);
+    EXPECT_TRUE(r.solved()) << "seed " << seed;
+    if (!r.solved() || r.stats.model_buffer_bound < 0) return false;  // monotone: the model was not asked
+    EXPECT_EQ(r.stats.model_buffer_bound, optimum) << "seed " << seed;
+    EXPECT_LE(r.stats.model_buffer_bound, r.stats.buffers) << "seed " << seed;
+    EXPECT_GE(r.stats.model_buffer_bound, r.stats.buffer_lower_bound) << "seed " << seed;
+    above_bound += r.stats.model_buffer_bound > std::max(1, r.stats.buffer_lower_bound);
     return true;
   });
   std::printf("[ synthetic ] grasp model's fewest buffers above the relaxed bound on %d of %d instances\n", above_bound,
@@ -788,12 +786,12 @@ TEST(PertsTest, GraspModelCandidatesComeBeforePerturbations) {
   opt.model_move_budget = 1000;
   Perts perts(hb.scene, hb.inst, hb.oracle, cirs, opt);
   const PertsResult r = perts.solve(start, goal, hb.oracle.home(), Deadline::in(10.0));
-  ASSERT_TRUE(r.solved);
-  EXPECT_GE(r.model_plan_buffers, 1);
-  EXPECT_LE(r.buffers, r.model_plan_buffers);
-  EXPECT_EQ(r.model_conflicts, 1);
-  EXPECT_EQ(r.model_buffer_bound, 1);  // the hidden block leaves a plan with one buffer
-  EXPECT_EQ(r.moves_tried, static_cast<long>(hb.oracle.stats().moves_planned));
+  ASSERT_TRUE(r.solved());
+  EXPECT_GE(r.stats.model_plan_buffers, 1);
+  EXPECT_LE(r.stats.buffers, r.stats.model_plan_buffers);
+  EXPECT_EQ(r.stats.model_conflicts, 1);
+  EXPECT_EQ(r.stats.model_buffer_bound, 1);  // the hidden block leaves a plan with one buffer
+  EXPECT_EQ(r.stats.moves_tried, static_cast<long>(hb.oracle.stats().moves_planned));
   EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
 }
 
@@ -816,10 +814,10 @@ TEST(PertsTest, AFailedMonotoneSearchProvesOneBuffer) {
   opt.drop_buffers = false;
   Perts perts(scene, inst, oracle, cirs, opt);
   const PertsResult r = perts.solve(start, goal, oracle.home(), Deadline::in(10.0));
-  ASSERT_TRUE(r.solved);
-  EXPECT_EQ(r.buffer_lower_bound, 1);
-  EXPECT_EQ(r.model_plan_buffers, 1);
-  EXPECT_EQ(r.buffers, 1);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.stats.buffer_lower_bound, 1);
+  EXPECT_EQ(r.stats.model_plan_buffers, 1);
+  EXPECT_EQ(r.stats.buffers, 1);
   EXPECT_EQ(r.perturbation_attempts, 0);
   EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), r.solution));
 }

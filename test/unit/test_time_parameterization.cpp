@@ -195,12 +195,12 @@ TEST(TimeParameterization, RealPlanKeepsTheLimitsAndReplaysCleanInTheValidator) 
     req.local_only = true;
     req.time_limit = 30;
     plan = planner.plan(inst, req);
-    if (plan.solved) break;
+    if (plan.solved()) break;
   }
-  ASSERT_TRUE(plan.solved) << plan.message;
+  ASSERT_TRUE(plan.solved()) << plan.message;
   const TimingLimits limits = timingLimits(s, *test::robot());
   const std::vector<TrajectorySample> x = timeParameterize(plan.solution, limits);
-  EXPECT_EQ(plan.execution_seconds, x.back().t);
+  EXPECT_EQ(plan.stats.execution_seconds, x.back().t);
   expectWithinLimits(x, limits);
 
   // The robot is at rest wherever the gripper takes or releases the object.
@@ -241,7 +241,7 @@ TEST(TimeParameterization, RealPlanKeepsTheLimitsAndReplaysCleanInTheValidator) 
     }
   ASSERT_EQ(i, x.size()) << "samples out of the plan's order";
   const ValidationReport v = validateSolution(s, test::robot(), inst, timed);
-  std::cout << "[timing] " << plan.solution.motions.size() << " motions, execution " << plan.execution_seconds
+  std::cout << "[timing] " << plan.solution.motions.size() << " motions, execution " << plan.stats.execution_seconds
             << " s; timed replay: " << v.message << "\n";
   EXPECT_TRUE(v.valid) << v.message;
 }

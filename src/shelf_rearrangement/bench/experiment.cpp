@@ -11,6 +11,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "shelf_rearrangement/roadmap/parallel.h"
 
@@ -40,10 +41,48 @@ std::string soakSummaryMarkdown(const std::vector<RunRecord>& records, const Exp
 
 }  // namespace
 
+const char* experimentName(ExperimentKind kind) {
+  switch (kind) {
+    case ExperimentKind::Ablation: return "ablation";
+    case ExperimentKind::Monotone: return "monotone";
+    case ExperimentKind::NonMonotone: return "nonmonotone";
+    case ExperimentKind::Soak: return "soak";
+  }
+  return "";
+}
+
+std::optional<ExperimentKind> experimentNamed(const std::string& name) {
+  for (ExperimentKind k : {ExperimentKind::Ablation, ExperimentKind::Monotone, ExperimentKind::NonMonotone,
+                           ExperimentKind::Soak})
+    if (name == experimentName(k)) return k;
+  return std::nullopt;
+}
+
+SeedVerdict classifySeed(const PlanResult& monotone_solve) {
+  if (monotone_solve.unsolvable()) return SeedVerdict::Ungraspable;
+  if (monotone_solve.solved()) return SeedVerdict::Monotone;
+  return monotone_solve.status == PlanStatus::NoMonotonePlan ? SeedVerdict::NonMonotone : SeedVerdict::Undecided;
+}
+
+namespace {
+
+void tally(SelectionCounts& c, SeedVerdict v) {
+  ++c.seeds;
+  switch (v) {
+    case SeedVerdict::Monotone: ++c.monotone; break;
+    case SeedVerdict::NonMonotone: ++c.nonmonotone; break;
+    case SeedVerdict::Ungraspable: ++c.ungraspable; break;
+    case SeedVerdict::Undecided: ++c.undecided; break;
+  }
+}
+
+}  // namespace
+
 std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                                 const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                                 const Progress::Sink& progress, std::map<int, SelectionCounts>* counts) {
-  const bool want_monotone = config.kind != "nonmonotone";
+  const SeedVerdict wanted =
+      config.kind == ExperimentKind::NonMonotone ? SeedVerdict::NonMonotone : SeedVerdict::Monotone;
   const int jobs = std::max(1, config.jobs);
   auto pool = planners(scene, robot, roadmap, jobs);
   std::vector<ClassifiedInstance> chosen;
@@ -53,7 +92,7 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
     // Seeds are classified in batches of `jobs`; the first `instances` hits in seed order win,
     // so the selection does not depend on the thread count.
     for (int base = 1; base <= config.max_seeds && static_cast<int>(found.size()) < config.instances; base += jobs) {
-      std::vector<int> verdict(jobs, -2);  // 1 monotone, 0 not, -1 undecided (time limit), 2 ungraspable
+      std::vector<std::optional<SeedVerdict>> verdict(jobs);  // none: beyond max_seeds
       parallelFor(jobs, jobs, [&](int t, int i) {
         const unsigned seed = static_cast<unsigned>(base + i);
         if (static_cast<int>(seed) > config.max_seeds) return;
@@ -61,17 +100,12 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
         req.method = "CIRS";
         req.local_only = true;
         req.time_limit = config.classify_time_limit;
-        const PlanResult r = pool[t]->plan(generateInstance(scene, n, seed), req);
-        verdict[i] = r.unsolvable ? 2 : r.solved ? 1 : (r.message == "no monotone solution" ? 0 : -1);
+        verdict[i] = classifySeed(pool[t]->plan(generateInstance(scene, n, seed), req));
       });
       for (int i = 0; i < jobs && static_cast<int>(found.size()) < config.instances; ++i) {
-        if (verdict[i] == -2) continue;  // beyond max_seeds
-        if (counts) {
-          SelectionCounts& c = (*counts)[n];
-          ++c.seeds;
-          (verdict[i] == 1 ? c.monotone : verdict[i] == 0 ? c.nonmonotone : verdict[i] == 2 ? c.ungraspable : c.undecided)++;
-        }
-        if (verdict[i] == (want_monotone ? 1 : 0)) {
+        if (!verdict[i]) continue;
+        if (counts) tally((*counts)[n], *verdict[i]);
+        if (*verdict[i] == wanted) {
           found.push_back({n, static_cast<unsigned>(base + i)});
           bar.tick();
         }
@@ -86,44 +120,42 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
 std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const RobotModel> robot,
                                      const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                      const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress) {
+  const bool ablation = config.kind == ExperimentKind::Ablation;
   std::vector<Job> jobs;
   for (const ClassifiedInstance& inst : instances)
     for (const std::string& m : config.methods) {
       jobs.push_back({inst, m, true});
-      if (config.kind == "ablation") jobs.push_back({inst, m, false});
+      if (ablation) jobs.push_back({inst, m, false});
     }
   const int threads = std::max(1, config.jobs);
   auto pool = planners(scene, robot, roadmap, threads);
   std::vector<RunRecord> records(jobs.size());
-  Progress bar(config.kind, static_cast<long>(jobs.size()), progress);
+  Progress bar(experimentName(config.kind), static_cast<long>(jobs.size()), progress);
   parallelFor(static_cast<int>(jobs.size()), threads, [&](int t, int i) {
     const Job& job = jobs[i];
     PlanRequest req;
     req.method = job.method;
-    req.local_only = config.kind == "monotone" || config.kind == "ablation";
+    req.local_only = ablation || config.kind == ExperimentKind::Monotone;
     req.labeled = job.labeled;
     req.time_limit = config.time_limit;
-    // An exception escaping one run is recorded as that run's crash; the other runs go on.
-    PlanResult r;
-    std::string error;
-    bool crashed = true;
-    try {
-      r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
-      crashed = false;
-    } catch (const std::exception& e) {
-      error = e.what();
-    } catch (...) {
-      error = "an exception not derived from std::exception";
-    }
-    if (crashed) r.method = job.method;
     RunRecord& rec = records[i];
-    rec = {config.kind, job.instance.objects, job.instance.seed, r.method, job.labeled, r.solved, r.validated,
-           r.planning_seconds, r.execution_seconds, r.actions, r.buffers, r.buffers_dropped, r.buffer_lower_bound, r.model_buffer_bound, r.stats.motion_queries, r.moves_tried,
-           r.stats.sampling_queries, r.stats.sampling_solved};
-    rec.found = r.found;
-    rec.unsolvable = r.unsolvable;
-    rec.crashed = crashed;
-    rec.error = error;
+    rec.experiment = config.kind;
+    rec.objects = job.instance.objects;
+    rec.seed = job.instance.seed;
+    rec.method = job.method;
+    rec.labeled = job.labeled;
+    // An exception escaping one run is recorded as that run's crash (status Error); the other
+    // runs go on.
+    try {
+      const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
+      rec.method = r.method;
+      rec.status = r.status;
+      rec.stats = r.stats;
+    } catch (const std::exception& e) {
+      rec.error = e.what();
+    } catch (...) {
+      rec.error = "an exception not derived from std::exception";
+    }
     rec.peak_rss_mb = peakResidentMb();
     bar.tick();
   });
@@ -131,36 +163,80 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
   return records;
 }
 
+namespace {
+
+// The columns of results.csv as f(column, value): the run, its outcome, its figures.
+template <class F>
+void forEachColumn(const RunRecord& r, F&& f) {
+  f("experiment", experimentName(r.experiment));
+  f("objects", r.objects);
+  f("seed", r.seed);
+  f("method", r.method);
+  f("labeled", r.labeled);
+  f("solved", r.solved());
+  f("validated", r.solved());
+  r.stats.forEachField([&](const char* /*key*/, const char* column, const auto& value) {
+    if (column) f(column, value);
+  });
+}
+
+}  // namespace
+
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,actions,buffers,buffers_dropped,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved\n";
+  const char* separator = "";
+  forEachColumn(RunRecord(), [&](const char* column, const auto&) { out << std::exchange(separator, ",") << column; });
+  out << '\n';
   out << std::setprecision(6);
-  for (const RunRecord& r : records)
-    out << r.experiment << ',' << r.objects << ',' << r.seed << ',' << r.method << ',' << r.labeled << ','
-        << r.solved << ',' << r.validated << ',' << r.seconds << ',' << r.execution_seconds << ',' << r.actions << ',' << r.buffers << ','
-        << r.buffers_dropped << ',' << r.buffer_lower_bound << ',' << r.model_buffer_bound << ',' << r.motion_queries << ',' << r.moves_tried << ','
-        << r.sampling_queries << ',' << r.sampling_solved << '\n';
+  for (const RunRecord& r : records) {
+    separator = "";
+    forEachColumn(r, [&](const char*, const auto& value) { out << std::exchange(separator, ",") << value; });
+    out << '\n';
+  }
 }
 
-std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
-                            const std::map<int, SelectionCounts>& counts) {
-  if (config.kind == "soak") return soakSummaryMarkdown(records, config);
-  // Group: (objects, method, labeled) -> runs.
-  std::map<std::tuple<int, std::string, bool>, std::vector<const RunRecord*>> groups;
-  std::vector<std::string> methods;
-  for (const RunRecord& r : records) {
-    groups[{r.objects, r.method, r.labeled}].push_back(&r);
-    if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+namespace {
+
+using Runs = std::vector<const RunRecord*>;
+
+// What the summary's tables read: the runs grouped by (objects, method, labeled), the methods in
+// the order they first appear, and what the experiment's kind adds to the tables.
+struct SummaryInput {
+  SummaryInput(const std::vector<RunRecord>& records, const ExperimentConfig& config)
+      : records(records),
+        config(config),
+        label_modes(config.kind == ExperimentKind::Ablation ? std::vector<bool>{false, true} : std::vector<bool>{true}),
+        compares_labels(config.kind == ExperimentKind::Ablation),
+        reports_buffers(config.kind == ExperimentKind::NonMonotone) {
+    for (const RunRecord& r : records) {
+      groups[{r.objects, r.method, r.labeled}].push_back(&r);
+      if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+    }
   }
-  std::ostringstream md;
-  md << std::fixed << std::setprecision(2);
-  md << "# " << config.kind << " experiment\n\n"
+  const Runs& runs(int objects, const std::string& method, bool labeled) const {
+    static const Runs none;
+    const auto it = groups.find({objects, method, labeled});
+    return it == groups.end() ? none : it->second;
+  }
+
+  const std::vector<RunRecord>& records;
+  const ExperimentConfig& config;
+  std::map<std::tuple<int, std::string, bool>, Runs> groups;
+  std::vector<std::string> methods;
+  std::vector<bool> label_modes;  // the ablation's columns without and with labels; else labeled only
+  bool compares_labels;           // the ablation: its speed-up of the labels
+  bool reports_buffers;           // non-monotone: buffer columns and figures
+};
+
+void writeIntroduction(std::ostream& md, const SummaryInput& in, const std::map<int, SelectionCounts>& counts) {
+  const ExperimentConfig& config = in.config;
+  md << "# " << experimentName(config.kind) << " experiment\n\n"
      << "Time limit " << config.time_limit << " s per run, up to " << config.instances
      << " instances per object count (seeds in order, classified by a complete monotone CIRS solve), "
      << config.jobs << " runs in parallel. Cells: mean seconds of the solved runs (median in brackets) / "
         "success rate; every solved run passed the independent validator.";
-  if (config.kind == "nonmonotone")
+  if (in.reports_buffers)
     md << " Buffers: mean over the solved runs (in brackets the mean lower bound on the buffers these "
           "instances need on the roadmap's paths: the relaxation PERTS computes, at least 1 where the complete "
           "monotone search found no plan; the sampling planner of the thorough moves may do with fewer).";
@@ -173,154 +249,164 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
          << " / " << c.undecided << ';';
     md << "\n\n";
   }
-  const std::vector<bool> label_modes = config.kind == "ablation" ? std::vector<bool>{false, true} : std::vector<bool>{true};
+}
+
+// "mean (median) / success%" of a cell's runs; no time without a solved run.
+void writeTimeCell(std::ostream& md, const Runs& runs) {
+  std::vector<double> t;
+  for (const RunRecord* r : runs)
+    if (r->solved()) t.push_back(r->stats.planning_seconds);
+  md << ' ';
+  if (!t.empty())
+    md << mean(t) << " (" << median(t) << ")";
+  else
+    md << "–";  // no solved run: no time to show
+  md << " / " << (runs.empty() ? 0.0 : 100.0 * t.size() / runs.size()) << "% |";
+}
+
+// Mean buffers of the solved runs, with the mean lower bound when every one of them has one.
+void writeBuffersCell(std::ostream& md, const Runs& runs) {
+  std::vector<double> b, bound;
+  for (const RunRecord* r : runs)
+    if (r->solved()) {
+      b.push_back(r->stats.buffers);
+      if (r->stats.buffer_lower_bound >= 0) bound.push_back(r->stats.buffer_lower_bound);
+    }
+  if (b.empty())
+    md << " – |";
+  else if (bound.size() == b.size())
+    md << ' ' << mean(b) << " (≥ " << mean(bound) << ") |";
+  else
+    md << ' ' << mean(b) << " |";
+}
+
+// The paper's table: a row per object count, a time cell per method (and label mode), then
+// the buffers per method for the non-monotone experiment.
+void writeMainTable(std::ostream& md, const SummaryInput& in) {
   md << "| objects | instances |";
-  for (const auto& m : methods)
-    for (bool l : label_modes) md << ' ' << m << (config.kind == "ablation" ? (l ? " w/" : " w/o") : "") << " |";
-  if (config.kind == "nonmonotone")
-    for (const auto& m : methods) md << ' ' << m << " buffers |";
+  for (const auto& m : in.methods)
+    for (bool l : in.label_modes) md << ' ' << m << (in.compares_labels ? (l ? " w/" : " w/o") : "") << " |";
+  if (in.reports_buffers)
+    for (const auto& m : in.methods) md << ' ' << m << " buffers |";
   md << "\n|---|---|";
-  for (std::size_t i = 0; i < methods.size() * label_modes.size(); ++i) md << "---|";
-  if (config.kind == "nonmonotone")
-    for (std::size_t i = 0; i < methods.size(); ++i) md << "---|";
+  for (std::size_t i = 0; i < in.methods.size() * in.label_modes.size(); ++i) md << "---|";
+  if (in.reports_buffers)
+    for (std::size_t i = 0; i < in.methods.size(); ++i) md << "---|";
   md << "\n";
-  std::map<std::pair<std::string, bool>, std::vector<double>> all_times;
-  for (int n : config.objects) {
+  for (int n : in.config.objects) {
     std::size_t count = 0;
-    for (const auto& m : methods) count = std::max(count, groups[{n, m, true}].size());
+    for (const auto& m : in.methods) count = std::max(count, in.runs(n, m, true).size());
     if (count == 0) continue;
     md << "| " << n << " | " << count << " |";
-    for (const auto& m : methods)
-      for (bool l : label_modes) {
-        const auto& runs = groups[{n, m, l}];
-        std::vector<double> t;
-        int ok = 0;
-        for (const RunRecord* r : runs)
-          if (r->solved) {
-            ++ok;
-            t.push_back(r->seconds);
-          }
-        all_times[{m, l}].insert(all_times[{m, l}].end(), t.begin(), t.end());
-        md << ' ';
-        if (ok)
-          md << mean(t) << " (" << median(t) << ")";
-        else
-          md << "–";  // no solved run: no time to show
-        md << " / " << (runs.empty() ? 0.0 : 100.0 * ok / runs.size()) << "% |";
-      }
-    if (config.kind == "nonmonotone")
-      for (const auto& m : methods) {
-        std::vector<double> b, bound;
-        for (const RunRecord* r : groups[{n, m, true}])
-          if (r->solved) {
-            b.push_back(r->buffers);
-            if (r->buffer_lower_bound >= 0) bound.push_back(r->buffer_lower_bound);
-          }
-        if (b.empty())
-          md << " – |";
-        else if (bound.size() == b.size())
-          md << ' ' << mean(b) << " (≥ " << mean(bound) << ") |";
-        else
-          md << ' ' << mean(b) << " |";
-      }
+    for (const auto& m : in.methods)
+      for (bool l : in.label_modes) writeTimeCell(md, in.runs(n, m, l));
+    if (in.reports_buffers)
+      for (const auto& m : in.methods) writeBuffersCell(md, in.runs(n, m, true));
     md << "\n";
   }
-  if (config.kind == "ablation") {
-    md << "\nSpeed-up of the labels (1 - mean time with / mean time without, over runs solved both ways):\n\n";
-    for (const auto& m : methods) {
-      double with = 0, without = 0;
-      int pairs = 0;
-      for (int n : config.objects) {
-        const auto& a = groups[{n, m, true}];
-        const auto& b = groups[{n, m, false}];
-        for (const RunRecord* r : a)
-          for (const RunRecord* s : b)
-            if (r->seed == s->seed && r->solved && s->solved) {
-              with += r->seconds;
-              without += s->seconds;
-              ++pairs;
-            }
-      }
-      // Runs the non-labeled mode did not finish count at the time limit: a lower bound.
-      double with_all = 0, without_bound = 0;
-      int labeled_runs = 0;
-      for (int n : config.objects)
-        for (const RunRecord* r : groups[{n, m, true}])
-          for (const RunRecord* s : groups[{n, m, false}])
-            if (r->seed == s->seed && r->solved) {
-              with_all += r->seconds;
-              without_bound += s->solved ? s->seconds : config.time_limit;
-              ++labeled_runs;
-            }
-      const auto runs = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
-      md << "- " << m << ": ";
-      if (pairs && without > 0)
-        md << 100.0 * (1.0 - with / without) << "% over " << runs(pairs) << " solved both ways";
-      else
-        md << "no run solved both ways";
-      md << "; at least " << (without_bound > 0 ? 100.0 * (1.0 - with_all / without_bound) : 0.0) << "% over the "
-         << runs(labeled_runs) << " solved with labels (unfinished runs without counted at the limit)\n";
-    }
+}
+
+void writeLabelSpeedUp(std::ostream& md, const SummaryInput& in) {
+  md << "\nSpeed-up of the labels (1 - mean time with / mean time without, over runs solved both ways):\n\n";
+  for (const auto& m : in.methods) {
+    double with = 0, without = 0;
+    int pairs = 0;
+    // Runs the non-labeled mode did not finish count at the time limit: a lower bound.
+    double with_all = 0, without_bound = 0;
+    int labeled_runs = 0;
+    for (int n : in.config.objects)
+      for (const RunRecord* r : in.runs(n, m, true))
+        for (const RunRecord* s : in.runs(n, m, false)) {
+          if (r->seed != s->seed || !r->solved()) continue;
+          with_all += r->stats.planning_seconds;
+          without_bound += s->solved() ? s->stats.planning_seconds : in.config.time_limit;
+          ++labeled_runs;
+          if (!s->solved()) continue;
+          with += r->stats.planning_seconds;
+          without += s->stats.planning_seconds;
+          ++pairs;
+        }
+    const auto runs = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
+    md << "- " << m << ": ";
+    if (pairs && without > 0)
+      md << 100.0 * (1.0 - with / without) << "% over " << runs(pairs) << " solved both ways";
+    else
+      md << "no run solved both ways";
+    md << "; at least " << (without_bound > 0 ? 100.0 * (1.0 - with_all / without_bound) : 0.0) << "% over the "
+       << runs(labeled_runs) << " solved with labels (unfinished runs without counted at the limit)\n";
   }
-  if (config.kind == "nonmonotone") {
-    const auto meansOverSolved = [&](const char* title, int RunRecord::*field) {
-      md << '\n' << title << ':';
-      for (const auto& m : methods) {
-        std::vector<double> v;
-        for (const RunRecord& r : records)
-          if (r.method == m && r.solved) v.push_back(r.*field);
-        md << ' ' << m << ' ' << mean(v) << ';';
-      }
-    };
-    meansOverSolved("Mean buffers over all solved runs", &RunRecord::buffers);
-    meansOverSolved("Mean buffer visits removed from PERTS's first plan (solved runs)", &RunRecord::buffers_dropped);
-    // Solved runs whose plan has as many buffers as a bound on the same run (runs with the
-    // relaxation's bound), and optionally the bound's mean over them.
-    const auto atBound = [&](const char* title, int (*bound_of)(const RunRecord&), bool with_mean) {
-      md << '\n' << title << ':';
-      for (const auto& m : methods) {
-        int tight = 0;
-        std::vector<double> bounds;
-        for (const RunRecord& r : records)
-          if (r.method == m && r.solved && r.buffer_lower_bound >= 0) {
-            bounds.push_back(bound_of(r));
-            tight += r.buffers == bounds.back();
-          }
-        md << ' ' << m << ' ' << tight << " of " << bounds.size();
-        if (with_mean) md << " (" << mean(bounds) << ")";
-        md << ';';
-      }
-    };
-    atBound("Solved runs whose plan has as few buffers as the lower bound allows",
-            [](const RunRecord& r) { return r.buffer_lower_bound; }, false);
-    // The grasp model's count holds for PERTS's moves on this motion layer: with the moves it
-    // planned and saw fail left out, no plan with fewer buffers was left in the model.
-    atBound("Solved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
-            "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged)",
-            [](const RunRecord& r) { return std::max(r.buffer_lower_bound, r.model_buffer_bound); }, true);
-    md << "\n";
+}
+
+// Per method, the mean of a figure over its solved runs.
+void writeMeansOverSolved(std::ostream& md, const SummaryInput& in, const char* title, int PlanStatistics::*field) {
+  md << '\n' << title << ':';
+  for (const auto& m : in.methods) {
+    std::vector<double> v;
+    for (const RunRecord& r : in.records)
+      if (r.method == m && r.solved()) v.push_back(r.stats.*field);
+    md << ' ' << m << ' ' << mean(v) << ';';
   }
+}
+
+// Per method, the solved runs whose plan has as many buffers as a bound on the same run (runs
+// with the relaxation's bound), and optionally the bound's mean over them.
+void writeRunsAtBound(std::ostream& md, const SummaryInput& in, const char* title,
+                      int (*bound_of)(const PlanStatistics&), bool with_mean) {
+  md << '\n' << title << ':';
+  for (const auto& m : in.methods) {
+    int tight = 0;
+    std::vector<double> bounds;
+    for (const RunRecord& r : in.records)
+      if (r.method == m && r.solved() && r.stats.buffer_lower_bound >= 0) {
+        bounds.push_back(bound_of(r.stats));
+        tight += r.stats.buffers == bounds.back();
+      }
+    md << ' ' << m << ' ' << tight << " of " << bounds.size();
+    if (with_mean) md << " (" << mean(bounds) << ")";
+    md << ';';
+  }
+}
+
+void writeBufferFigures(std::ostream& md, const SummaryInput& in) {
+  writeMeansOverSolved(md, in, "Mean buffers over all solved runs", &PlanStatistics::buffers);
+  writeMeansOverSolved(md, in, "Mean buffer visits removed from PERTS's first plan (solved runs)",
+                       &PlanStatistics::buffers_dropped);
+  writeRunsAtBound(md, in, "Solved runs whose plan has as few buffers as the lower bound allows",
+                   [](const PlanStatistics& s) { return s.buffer_lower_bound; }, false);
+  // The grasp model's count holds for PERTS's moves on this motion layer: with the moves it
+  // planned and saw fail left out, no plan with fewer buffers was left in the model.
+  writeRunsAtBound(md, in,
+                   "Solved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
+                   "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged)",
+                   [](const PlanStatistics& s) { return std::max(s.buffer_lower_bound, s.model_buffer_bound); }, true);
+  md << "\n";
+}
+
+void writeMotionQueriesPerObject(std::ostream& md, const SummaryInput& in) {
   md << "\nMotion queries per object moved (solved runs):";
-  for (const auto& m : methods) {
+  for (const auto& m : in.methods) {
     double q = 0, a = 0;
-    for (const RunRecord& r : records)
-      if (r.method == m && r.solved && r.labeled) {
-        q += r.motion_queries;
-        a += r.actions;
+    for (const RunRecord& r : in.records)
+      if (r.method == m && r.solved() && r.labeled) {
+        q += r.stats.motion.motion_queries;
+        a += r.stats.actions;
       }
     md << ' ' << m << ' ' << (a > 0 ? q / a : 0.0) << ';';
   }
   md << "\n";
+}
+
+void writeExecutionSeconds(std::ostream& md, const SummaryInput& in) {
   md << "\nMean execution seconds (the timed trajectory's duration) of the solved plans, per object count:";
-  for (int n : config.objects) {
+  for (int n : in.config.objects) {
     std::ostringstream line;
     line << std::fixed << std::setprecision(2);
-    for (const auto& m : methods) {
-      const auto& runs = groups[{n, m, true}];
+    for (const auto& m : in.methods) {
+      const Runs& runs = in.runs(n, m, true);
       if (runs.empty()) continue;
       std::vector<double> v;
       for (const RunRecord* r : runs)
-        if (r->solved) v.push_back(r->execution_seconds);
+        if (r->solved()) v.push_back(r->stats.execution_seconds);
       line << (line.tellp() > 0 ? ", " : " ") << m << ' ';
       if (v.empty())
         line << "–";  // no solved run
@@ -330,19 +416,37 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
     if (line.tellp() > 0) md << ' ' << n << ':' << line.str() << ';';
   }
   md << "\n";
-  if (config.kind == "nonmonotone") {
-    md << "\nSampling-planner queries of the thorough moves, all runs (paths found):";
-    for (const auto& m : methods) {
-      long asked = 0, found = 0;
-      for (const RunRecord& r : records)
-        if (r.method == m) {
-          asked += r.sampling_queries;
-          found += r.sampling_solved;
-        }
-      md << ' ' << m << ' ' << asked << " (" << found << ");";
-    }
-    md << "\n";
+}
+
+void writeSamplingQueries(std::ostream& md, const SummaryInput& in) {
+  md << "\nSampling-planner queries of the thorough moves, all runs (paths found):";
+  for (const auto& m : in.methods) {
+    long asked = 0, found = 0;
+    for (const RunRecord& r : in.records)
+      if (r.method == m) {
+        asked += r.stats.motion.sampling_queries;
+        found += r.stats.motion.sampling_solved;
+      }
+    md << ' ' << m << ' ' << asked << " (" << found << ");";
   }
+  md << "\n";
+}
+
+}  // namespace
+
+std::string summaryMarkdown(const std::vector<RunRecord>& records, const ExperimentConfig& config,
+                            const std::map<int, SelectionCounts>& counts) {
+  if (config.kind == ExperimentKind::Soak) return soakSummaryMarkdown(records, config);
+  const SummaryInput in(records, config);
+  std::ostringstream md;
+  md << std::fixed << std::setprecision(2);
+  writeIntroduction(md, in, counts);
+  writeMainTable(md, in);
+  if (in.compares_labels) writeLabelSpeedUp(md, in);
+  if (in.reports_buffers) writeBufferFigures(md, in);
+  writeMotionQueriesPerObject(md, in);
+  writeExecutionSeconds(md, in);
+  if (in.reports_buffers) writeSamplingQueries(md, in);
   return md.str();
 }
 
@@ -367,23 +471,24 @@ SoakSummary summarizeSoak(const std::vector<RunRecord>& records, double time_lim
   for (const RunRecord& r : records) {
     ++s.runs;
     s.peak_rss_mb = std::max(s.peak_rss_mb, r.peak_rss_mb);
-    if (r.crashed) {
+    if (r.status == PlanStatus::Error) {
       ++s.crashes;
       s.crash_messages.push_back(std::to_string(r.objects) + " objects seed " + std::to_string(r.seed) + ": " + r.error);
       continue;
     }
-    if (r.solved)
+    if (r.solved())
       ++s.solved;
-    else if (r.found)
+    else if (planFound(r.status))
       ++s.invalid;
     else {
       ++s.unsolved;
-      s.unsolvable += r.unsolvable;
+      s.unsolvable += provedUnsolvable(r.status);
     }
-    overruns.push_back(std::max(0.0, r.seconds - time_limit));
-    if (r.seconds >= time_limit) {
+    const double seconds = r.stats.planning_seconds;
+    overruns.push_back(std::max(0.0, seconds - time_limit));
+    if (seconds >= time_limit) {
       ++s.hit_limit;
-      s.worst_seconds_at_limit = std::max(s.worst_seconds_at_limit, r.seconds);
+      s.worst_seconds_at_limit = std::max(s.worst_seconds_at_limit, seconds);
     }
   }
   s.worst_overrun = overruns.empty() ? 0.0 : *std::max_element(overruns.begin(), overruns.end());
@@ -400,10 +505,11 @@ void writeSoakCsv(const std::vector<RunRecord>& records, double time_limit, cons
   for (const RunRecord& r : records) {
     std::string error;  // one CSV field: quoted, inner quotes doubled, on one line
     for (char c : r.error) error += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
-    out << r.objects << ',' << r.seed << ',' << r.method << ',' << r.solved << ',' << r.found << ',' << r.validated
-        << ',' << r.unsolvable << ',' << r.crashed << ',' << r.seconds << ',' << std::max(0.0, r.seconds - time_limit)
-        << ',' << r.actions << ',' << r.buffers << ',' << r.motion_queries << ',' << r.peak_rss_mb << ",\"" << error
-        << "\"\n";
+    const double seconds = r.stats.planning_seconds;
+    out << r.objects << ',' << r.seed << ',' << r.method << ',' << r.solved() << ',' << planFound(r.status) << ','
+        << r.solved() << ',' << provedUnsolvable(r.status) << ',' << (r.status == PlanStatus::Error) << ',' << seconds
+        << ',' << std::max(0.0, seconds - time_limit) << ',' << r.stats.actions << ',' << r.stats.buffers << ','
+        << r.stats.motion.motion_queries << ',' << r.peak_rss_mb << ",\"" << error << "\"\n";
   }
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -8,12 +9,17 @@
 
 namespace shelf {
 
+// The paper's three experiments and the soak (see soakInstances).
+enum class ExperimentKind { Ablation, Monotone, NonMonotone, Soak };
+const char* experimentName(ExperimentKind kind);  // "ablation", "monotone", "nonmonotone", "soak"
+std::optional<ExperimentKind> experimentNamed(const std::string& name);
+
 // The paper's experiment protocol (section V), shared by `rearrange bench` and the tests.
 // Instances are drawn from seeds 1, 2, ... per object count and classified by a complete
 // monotone solve (CIRS alone, one move per object): the monotone and ablation experiments keep
 // the first `instances` monotone ones, the non-monotone experiment the first that are not.
 struct ExperimentConfig {
-  std::string kind = "monotone";  // ablation | monotone | nonmonotone | soak
+  ExperimentKind kind = ExperimentKind::Monotone;
   std::vector<int> objects{6, 7, 8, 9, 10, 11, 12};
   int instances = 20;
   double time_limit = 180.0;
@@ -24,36 +30,29 @@ struct ExperimentConfig {
   unsigned seed = 1;                  // soak: seeds the draw of its instances
 };
 
+// How the classification's monotone solve of a seed's instance fell: Undecided when it ended
+// otherwise (the time limit, a plan the validator rejected).
+enum class SeedVerdict { Monotone, NonMonotone, Ungraspable, Undecided };
+SeedVerdict classifySeed(const PlanResult& monotone_solve);
+
 // What the classification found per object count: seeds drawn, and how they fell. Instances in
 // which an object has no grasp where it stands are unsolvable for any planner and are skipped.
 struct SelectionCounts {
   int seeds = 0, monotone = 0, nonmonotone = 0, ungraspable = 0, undecided = 0;
 };
 
+// One run of an experiment: which, how it ended and its figures.
 struct RunRecord {
-  std::string experiment;
+  ExperimentKind experiment = ExperimentKind::Monotone;
   int objects = 0;
   unsigned seed = 0;
   std::string method;  // as reported, e.g. "PERTS(CIRS)"
   bool labeled = true;
-  bool solved = false;
-  bool validated = false;
-  double seconds = 0.0;
-  double execution_seconds = 0.0;  // the plan's trajectory duration (solved runs)
-  int actions = 0;
-  int buffers = 0;
-  int buffers_dropped = 0;
-  int buffer_lower_bound = -1;  // -1: not computed
-  int model_buffer_bound = -1;  // fewest buffers the grasp model leaves possible (-1: not searched)
-  long motion_queries = 0;
-  long moves_tried = 0;
-  long sampling_queries = 0;  // asked of the sampling planner by thorough moves
-  long sampling_solved = 0;
-  bool found = false;       // the planner returned a plan; found && !validated: the validator rejected it
-  bool unsolvable = false;  // proved to have no plan
-  bool crashed = false;     // an exception escaped the run; `error` holds its message
+  PlanStatus status = PlanStatus::Error;  // Error: an exception escaped the run; `error` holds its message
+  PlanStatistics stats;
   std::string error{};
   double peak_rss_mb = 0.0;  // the process's peak resident memory when the run ended
+  bool solved() const { return status == PlanStatus::Solved; }
 };
 
 struct ClassifiedInstance {
@@ -73,6 +72,8 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
                                      const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                      const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress);
 
+// results.csv: a row per run, its columns the run, its outcome and the figures that
+// PlanStatistics::forEachField names a column for.
 void writeCsv(const std::vector<RunRecord>& records, const std::string& path);
 // The soak's runs, one row each: outcome, planning seconds, overrun of the limit, memory, error.
 void writeSoakCsv(const std::vector<RunRecord>& records, double time_limit, const std::string& path);

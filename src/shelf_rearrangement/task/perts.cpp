@@ -1,7 +1,6 @@
 #include "shelf_rearrangement/task/perts.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -14,6 +13,16 @@ constexpr double kInformedShare = 0.8;
 // After the first plan, this many draws in a row with nothing new to plan (every perturbation
 // drawn explored or failed before) end the search: the nodes it may still perturb are used up.
 constexpr int kMaxIdleDraws = 20000;
+// The level of "no plan yet": above every plan's buffer count.
+constexpr int kNoPlan = std::numeric_limits<int>::max();
+
+// A local solve's counts into the search's.
+void absorb(const SolveResult& r, PertsResult& res) {
+  res.stats.moves_tried += r.moves_tried;
+  res.stats.pruned_moves += r.pruned_moves;
+  res.nodes_expanded += r.nodes_expanded;
+  ++res.local_solves;
+}
 }  // namespace
 
 Perts::Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
@@ -130,10 +139,7 @@ int Perts::selectNode(const Arrangement& goal, int max_key) {
   return (*g)[pick(rng_)];
 }
 
-PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
-                         const Deadline& deadline) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PertsResult res;
+void Perts::reset() {
   tree_.clear();
   bound_keys_ = false;
   by_key_.clear();
@@ -142,31 +148,37 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   failed_.clear();
   scanned_ = 0;
   rng_.seed(options_.seed);
-  bound_.build(oracle_, start, goal, deadline);
-  if (bound_.available()) res.buffer_lower_bound = bound_.remaining(start);
-  const int root = tree_.addRoot(start, q_start, 0);
-  auto absorb = [&](const SolveResult& r) {
-    res.moves_tried += r.moves_tried;
-    res.pruned_moves += r.pruned_moves;
-    res.nodes_expanded += r.nodes_expanded;
-    ++res.local_solves;
-  };
+}
 
-  SolveResult r = local_.solve(tree_, root, goal, deadline);
-  absorb(r);
-  int goal_node = r.solved ? r.goal_node : -1;
+int Perts::bestLevel(const Incumbent& best) const {
+  return best.goal_node >= 0 ? std::min(tree_.node(best.goal_node).level, best.model_level) : best.model_level;
+}
+
+PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
+                         const Deadline& deadline) {
+  PertsResult res;
+  reset();
+  bound_.build(oracle_, start, goal, deadline);
+  if (bound_.available()) res.stats.buffer_lower_bound = bound_.remaining(start);
+  const int root = tree_.addRoot(start, q_start, 0);
+  const SolveResult r = local_.solve(tree_, root, goal, deadline);
+  absorb(r, res);
+  Incumbent best;
+  best.goal_node = r.solved ? r.goal_node : -1;
   // A complete monotone search that ended without a plan proves, for this motion layer, that
   // one buffer is needed.
-  if (!r.solved && !r.timed_out && res.buffer_lower_bound == 0) res.buffer_lower_bound = 1;
+  if (!r.solved && !r.timed_out && res.stats.buffer_lower_bound == 0) res.stats.buffer_lower_bound = 1;
   // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
-  Solution model_plan;
-  int model_level = std::numeric_limits<int>::max();
-  if (goal_node < 0 && options_.model_move_budget > 0 && bound_.available() &&
-      planWithModel(start, goal, q_start, std::max(1, res.buffer_lower_bound), options_.model_move_budget, deadline,
-                    model_plan, res))
-    model_level = res.model_plan_buffers;
-  auto best_level = [&] { return goal_node >= 0 ? std::min(tree_.node(goal_node).level, model_level) : model_level; };
+  if (best.goal_node < 0 && options_.model_move_budget > 0 && bound_.available() &&
+      planWithModel(start, goal, q_start, std::max(1, res.stats.buffer_lower_bound), options_.model_move_budget,
+                    deadline, best.model_plan, res.stats))
+    best.model_level = res.stats.model_plan_buffers;
+  perturbUntilDone(goal, deadline, best, res);
+  finish(start, goal, q_start, deadline, best, res);
+  return res;
+}
 
+void Perts::perturbUntilDone(const Arrangement& goal, const Deadline& deadline, Incumbent& best, PertsResult& res) {
   // Until a plan is found, the deadline alone bounds the search. Then, for a multiple of the
   // moves planned to find it (moves, not seconds, so that a seed gives one plan however busy the
   // machine), the search goes on among the nodes through which the bound allows a plan with
@@ -174,10 +186,11 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   // not tried yet, it stops.
   long move_budget = -1;  // moves the whole search may plan (-1: until the first plan)
   int idle_draws = 0;     // since the last move planned
-  while (!deadline.expired() && (move_budget < 0 || res.moves_tried < move_budget)) {
-    if (best_level() < std::numeric_limits<int>::max() && move_budget < 0) {
-      res.first_plan_buffers = best_level();
-      move_budget = res.moves_tried + static_cast<long>(options_.improve_effort * static_cast<double>(res.moves_tried));
+  while (!deadline.expired() && (move_budget < 0 || res.stats.moves_tried < move_budget)) {
+    if (bestLevel(best) < kNoPlan && move_budget < 0) {
+      res.stats.first_plan_buffers = bestLevel(best);
+      move_budget = res.stats.moves_tried +
+                    static_cast<long>(options_.improve_effort * static_cast<double>(res.stats.moves_tried));
       tree_.allowRevisitsAtLowerLevels(true);
       bound_keys_ = true;  // every node sorted again, by the bound
       by_key_.clear();
@@ -186,56 +199,68 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
       continue;
     }
     if (options_.max_perturbations > 0 && res.perturbations >= options_.max_perturbations) break;
-    const int max_key = move_budget >= 0 ? best_level() - 1 : std::numeric_limits<int>::max();
+    const int max_key = move_budget >= 0 ? bestLevel(best) - 1 : kNoPlan;
     const int sel = selectNode(goal, max_key);
     if (sel < 0 || (move_budget >= 0 && ++idle_draws > kMaxIdleDraws)) break;
-    const Arrangement cur = tree_.node(sel).arrangement;
-    // PerturbNode: an object not at its goal to a free buffer cell, both drawn at random but
-    // informed by the grasps (see informedPerturbation).
-    int obj = -1, cell = -1;
-    if (!informedPerturbation(cur, goal, obj, cell)) continue;
-    Arrangement pert = cur;
-    pert.where[obj] = static_cast<int16_t>(cell);
-    const int level = tree_.node(sel).level + 1;
-    if (tree_.explored(pert, level)) continue;  // explored already
-    const uint64_t key = (static_cast<uint64_t>(cur.hash()) * 31u + static_cast<uint64_t>(obj)) * 1021u + static_cast<uint64_t>(cell);
-    if (failed_.count(key)) continue;
-    Motion m;
-    idle_draws = 0;
-    ++res.perturbation_attempts;
-    ++res.moves_tried;
-    const JointVector q = tree_.node(sel).q;
-    if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, deadline, m)) {
-      if (!deadline.expired()) failed_.insert(key);
-      continue;
-    }
-    m.object = obj;
-    m.from = cur.where[obj];
-    m.to = static_cast<int16_t>(cell);
-    const int pnode = tree_.add(sel, pert, std::move(m), level);
-    ++res.perturbations;
-    r = local_.solve(tree_, pnode, goal, deadline);
-    absorb(r);
-    if (r.solved && (goal_node < 0 || tree_.node(r.goal_node).level < tree_.node(goal_node).level))
-      goal_node = r.goal_node;
+    if (perturbAndGrow(sel, goal, deadline, best, res)) idle_draws = 0;
   }
+}
 
-  res.nodes = tree_.size();
-  if (best_level() < std::numeric_limits<int>::max()) {
-    res.solved = true;
-    res.solution = goal_node >= 0 && tree_.node(goal_node).level < model_level ? tree_.traceBack(goal_node)
-                                                                              : std::move(model_plan);
-    if (options_.drop_buffers)
-      res.buffers_dropped = dropBuffers(res.solution, start, goal, q_start, deadline, res.moves_tried);
-    int to_move = 0;
-    for (int k = 0; k < start.count; ++k)
-      if (start.where[k] != goal.where[k]) ++to_move;
-    res.buffers = static_cast<int>(res.solution.motions.size()) - to_move;
-  } else {
-    res.timed_out = deadline.expired();
+bool Perts::perturbAndGrow(int sel, const Arrangement& goal, const Deadline& deadline, Incumbent& best,
+                           PertsResult& res) {
+  const Arrangement cur = tree_.node(sel).arrangement;
+  // PerturbNode: an object not at its goal to a free buffer cell, both drawn at random but
+  // informed by the grasps (see informedPerturbation).
+  int obj = -1, cell = -1;
+  if (!informedPerturbation(cur, goal, obj, cell)) return false;
+  Arrangement pert = cur;
+  pert.where[obj] = static_cast<int16_t>(cell);
+  const int level = tree_.node(sel).level + 1;
+  if (tree_.explored(pert, level)) return false;  // explored already
+  const uint64_t key = (static_cast<uint64_t>(cur.hash()) * 31u + static_cast<uint64_t>(obj)) * 1021u + static_cast<uint64_t>(cell);
+  if (failed_.count(key)) return false;
+  Motion m;
+  ++res.perturbation_attempts;
+  ++res.stats.moves_tried;
+  const JointVector q = tree_.node(sel).q;
+  if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, deadline, m)) {
+    if (!deadline.expired()) failed_.insert(key);
+    return true;
   }
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return res;
+  m.object = obj;
+  m.from = cur.where[obj];
+  m.to = static_cast<int16_t>(cell);
+  const int pnode = tree_.add(sel, pert, std::move(m), level);
+  ++res.perturbations;
+  const SolveResult r = local_.solve(tree_, pnode, goal, deadline);
+  absorb(r, res);
+  if (r.solved && (best.goal_node < 0 || tree_.node(r.goal_node).level < tree_.node(best.goal_node).level))
+    best.goal_node = r.goal_node;
+  return true;
+}
+
+void Perts::finish(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
+                   const Deadline& deadline, Incumbent& best, PertsResult& res) {
+  res.nodes = tree_.size();
+  const int level = bestLevel(best);
+  if (level == kNoPlan) {
+    res.status = res.stats.buffer_lower_bound == BufferBound::kUnreachable ? PlanStatus::BlockedInEveryOrder
+                 : deadline.expired()                                       ? PlanStatus::TimeLimit
+                                                                            : PlanStatus::SearchExhausted;
+    return;
+  }
+  res.status = PlanStatus::Solved;
+  // Found when the deadline came before the search loop saw it.
+  if (res.stats.first_plan_buffers < 0) res.stats.first_plan_buffers = level;
+  res.solution = best.goal_node >= 0 && tree_.node(best.goal_node).level < best.model_level
+                     ? tree_.traceBack(best.goal_node)
+                     : std::move(best.model_plan);
+  if (options_.drop_buffers)
+    res.stats.buffers_dropped = dropBuffers(res.solution, start, goal, q_start, deadline, res.stats.moves_tried);
+  int to_move = 0;
+  for (int k = 0; k < start.count; ++k)
+    if (start.where[k] != goal.where[k]) ++to_move;
+  res.stats.buffers = static_cast<int>(res.solution.motions.size()) - to_move;
 }
 
 bool Perts::replan(const std::vector<Action>& actions, Solution& s, const Arrangement& start,
@@ -295,9 +320,9 @@ int Perts::dropBuffers(Solution& s, const Arrangement& start, const Arrangement&
 }
 
 bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
-                          int min_buffers, long max_moves, const Deadline& deadline, Solution& plan, PertsResult& res) {
+                          int min_buffers, long max_moves, const Deadline& deadline, Solution& plan, PlanStatistics& stats) {
   GraspModelSearch model(scene_, instance_, oracle_, start, goal, bound_);
-  const long end = res.moves_tried + max_moves;
+  const long end = stats.moves_tried + max_moves;
   const int to_move = start.count - __builtin_popcount(atGoalMask(start, goal));
   // Checks the model may make per candidate, and in all (about 0.1 us a check: two seconds and
   // twenty): a model too large to search through hands over to the perturbations soon.
@@ -308,14 +333,14 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   bool found = false;
   // What is proven before the model: the bound (1 when a complete monotone search failed; a
   // monotone search cut short by the deadline proves nothing, so then the model cannot raise it).
-  res.model_buffer_bound = std::max(0, res.buffer_lower_bound);
+  stats.model_buffer_bound = std::max(0, stats.buffer_lower_bound);
   for (int buffers = min_buffers;
-       !found && buffers <= to_move && checks_left > 0 && res.moves_tried < end && !deadline.expired();) {
+       !found && buffers <= to_move && checks_left > 0 && stats.moves_tried < end && !deadline.expired();) {
     const GraspModelSearch::Outcome outcome = model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions);
     checks_left -= model.checksMade();
     if (outcome != GraspModelSearch::Outcome::Found) {
       // None with this many buffers: a bound as long as no search before ran out of budget.
-      if (outcome == GraspModelSearch::Outcome::NoPlan && res.model_buffer_bound == buffers) ++res.model_buffer_bound;
+      if (outcome == GraspModelSearch::Outcome::NoPlan && stats.model_buffer_bound == buffers) ++stats.model_buffer_bound;
       ++buffers;  // none left with this many (or too many to look through): one more
       continue;
     }
@@ -328,7 +353,7 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
     // A candidate's move that fails is learnt and shapes every later candidate: worth a
     // thorough try (the reduction learnFailure makes is not: it looks for the objects in the way).
     oracle_.setThorough(true);
-    const bool planned = replan(actions, trial, start, q_start, deadline, res.moves_tried);
+    const bool planned = replan(actions, trial, start, q_start, deadline, stats.moves_tried);
     oracle_.setThorough(false);
     if (planned) {
       found = true;
@@ -343,11 +368,11 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
       if (!m.segments.empty()) q = m.end();
     }
     const Action& failed = actions[trial.motions.size()];
-    model.learnFailure(a, failed.object, failed.to, q, deadline, res.moves_tried);
+    model.learnFailure(a, failed.object, failed.to, q, deadline, stats.moves_tried);
   }
-  res.model_conflicts = model.conflicts();
+  stats.model_conflicts = model.conflicts();
   if (!found) return false;
-  res.model_plan_buffers = static_cast<int>(trial.motions.size()) - to_move;
+  stats.model_plan_buffers = static_cast<int>(trial.motions.size()) - to_move;
   plan = std::move(trial);
   return true;
 }

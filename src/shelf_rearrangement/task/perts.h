@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <map>
 #include <unordered_set>
 #include <random>
@@ -10,6 +11,8 @@
 #include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/plan_statistics.h"
+#include "shelf_rearrangement/task/plan_status.h"
 #include "shelf_rearrangement/task/search_tree.h"
 
 namespace shelf {
@@ -40,27 +43,18 @@ struct PertsOptions {
 };
 
 struct PertsResult {
-  bool solved = false;
-  bool timed_out = false;
+  // Solved (a plan, not validated yet), BlockedInEveryOrder (the buffer bound proves none
+  // exists), TimeLimit or SearchExhausted.
+  PlanStatus status = PlanStatus::Error;
   Solution solution;
-  int buffers = 0;                 // solution moves - objects not at goal at the start
-  long moves_tried = 0;            // every oracle.move() call: local solvers and perturbations
+  PlanStatistics stats;  // the buffers, bounds, grasp model and moves of the search
+  // The search itself, not reported beyond PERTS.
   long perturbations = 0;          // successful perturbations (nodes added with a buffer)
   long perturbation_attempts = 0;  // perturbation moves tried
   long local_solves = 0;
   long nodes = 0;                  // tree size at the end
   long nodes_expanded = 0;         // summed over the local solves
-  long pruned_moves = 0;
-  int first_plan_buffers = 0;      // buffers of the first plan found
-  int buffer_lower_bound = -1;     // BufferBound::remaining(start), at least 1 when the first
-                                   // subtree proved no monotone plan on the roadmap's paths (the
-                                   // thorough moves of planWithModel may beat that; -1: not computed)
-  int buffers_dropped = 0;         // buffer visits removed from the best plan found (dropBuffers)
-  int model_plan_buffers = -1;     // buffers of the plan planWithModel found (-1: none)
-  long model_conflicts = 0;        // failed moves GraspModelSearch learnt from
-  int model_buffer_bound = -1;     // the grasp model had no plan with fewer buffers (with the
-                                   // moves learnt to fail left out; -1: not searched)
-  double seconds = 0.0;
+  bool solved() const { return status == PlanStatus::Solved; }
 };
 
 // PERTS (paper Alg. 4): a global planner over subtrees grown by any monotone solver. The first
@@ -98,12 +92,32 @@ class Perts {
   // setThorough: a learnt failure costs every later candidate); a move that fails is learnt by the model,
   // which proposes again; when it has none left with that many, one more visit is allowed. Ends
   // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
-  // planned (all counted in res.moves_tried), or at the deadline.
+  // planned (all counted in stats.moves_tried), or at the deadline. Reads
+  // stats.buffer_lower_bound; fills the grasp model's figures of stats.
   bool planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start, int min_buffers,
-                     long max_moves, const Deadline& deadline, Solution& plan, PertsResult& res);
+                     long max_moves, const Deadline& deadline, Solution& plan, PlanStatistics& stats);
 
  private:
   using Action = GraspModelSearch::Action;
+  // The best plan found so far: a goal node of the tree and/or the grasp model's plan.
+  struct Incumbent {
+    int goal_node = -1;
+    Solution model_plan;
+    int model_level = std::numeric_limits<int>::max();  // model_plan's buffers (int max: none)
+  };
+  // The search state of the last solve() cleared, the RNG seeded again.
+  void reset();
+  // The fewest buffers of a plan found (int max: none yet).
+  int bestLevel(const Incumbent& best) const;
+  // Perturbs nodes and grows subtrees from them until the deadline, or the move budget once a
+  // plan is found, or nothing is left to perturb.
+  void perturbUntilDone(const Arrangement& goal, const Deadline& deadline, Incumbent& best, PertsResult& res);
+  // Perturbs node `sel` and grows a subtree from the new node; false when no move was planned
+  // (nothing to perturb, or explored or failed before).
+  bool perturbAndGrow(int sel, const Arrangement& goal, const Deadline& deadline, Incumbent& best, PertsResult& res);
+  // The status, and the best plan with the buffer visits it can do without dropped.
+  void finish(const Arrangement& start, const Arrangement& goal, const JointVector& q_start, const Deadline& deadline,
+              Incumbent& best, PertsResult& res);
   // Plans the actions after the ones s holds motions for (its motions are the plan's first
   // moves, kept); an action moving an object to where it stands is dropped. False at the first
   // move that fails.

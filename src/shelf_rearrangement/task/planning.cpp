@@ -28,8 +28,73 @@ RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<c
 
 RearrangementPlanner::~RearrangementPlanner() = default;
 
+namespace {
+
+constexpr const char* kTimeLimitReached = "time limit reached";
+
+// An object that no grasp reaches where it stands or at its goal can never be moved: says so at
+// once rather than search until the time limit. False with r's status and message set when an
+// object has no grasp, or when the deadline cut the grasps short (they then prove nothing).
+bool everyObjectGraspable(const Instance& instance, const Arrangement& start, const Arrangement& goal,
+                          ManipulationPlanner& oracle, const Deadline& deadline, PlanResult& r) {
+  for (int k = 0; k < instance.size(); ++k) {
+    if (start.where[k] == goal.where[k]) continue;
+    const ObjectSpec& o = instance.objects[k];
+    const bool at_start = oracle.graspsAt(k, start.where[k], deadline).grasps.empty();
+    if (deadline.expired()) {
+      r.status = PlanStatus::TimeLimit;
+      r.message = kTimeLimitReached;
+      return false;
+    }
+    if (at_start || oracle.graspsAt(k, goal.where[k]).grasps.empty()) {
+      const Eigen::Vector2d p = at_start ? o.start : o.goal;
+      r.status = at_start ? PlanStatus::NoGraspAtStart : PlanStatus::NoGraspAtGoal;
+      r.message = "object " + std::to_string(o.id) + " has no grasp " + (at_start ? "where it stands" : "at its goal") +
+                  " (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + "): no plan exists";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The monotone solver alone. Solved here means found; the validator has the last word.
+void planMonotone(MonotoneSolver& solver, const JointVector& home, const Arrangement& start, const Arrangement& goal,
+                  const Deadline& deadline, PlanResult& r) {
+  SearchTree tree;
+  const int root = tree.addRoot(start, home);
+  const SolveResult s = solver.solve(tree, root, goal, deadline);
+  if (s.solved) r.solution = tree.traceBack(s.goal_node);
+  r.stats.moves_tried = s.moves_tried;
+  r.stats.pruned_moves = s.pruned_moves;
+  r.status = s.solved ? PlanStatus::Solved : s.timed_out ? PlanStatus::TimeLimit : PlanStatus::NoMonotonePlan;
+  r.message = s.solved ? "solved monotonically" : s.timed_out ? kTimeLimitReached : "no monotone solution";
+}
+
+// PERTS over the monotone solver. Solved here means found; the validator has the last word.
+void planWithPerts(const Scene& scene, const Instance& instance, const PlanRequest& request, MonotoneSolver& solver,
+                   ManipulationPlanner& oracle, const Deadline& deadline, PlanResult& r) {
+  PertsOptions options;
+  options.seed = request.seed;
+  options.max_perturbations = scene.planner.perts_max_perturbations;
+  options.improve_effort = scene.planner.perts_improve_effort;
+  options.model_move_budget = scene.planner.perts_model_move_budget;
+  Perts perts(scene, instance, oracle, solver, options);
+  PertsResult p = perts.solve(Arrangement::start(instance), Arrangement::goal(instance), oracle.home(), deadline);
+  r.solution = std::move(p.solution);
+  r.stats = p.stats;
+  r.status = p.status;
+  r.message = p.status == PlanStatus::Solved ? "solved"
+              : p.status == PlanStatus::BlockedInEveryOrder
+                  ? "no plan exists: in every order of moves some grasp stays blocked (PERTS's buffer bound)"
+              : p.status == PlanStatus::TimeLimit ? kTimeLimitReached
+                                                  : "search exhausted without a solution";
+}
+
+}  // namespace
+
 PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
+  const auto seconds = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const Deadline deadline = Deadline::in(request.time_limit);
   ManipulationPlanner oracle(roadmap_, *world_, instance, request.seed, statics_);
   oracle.setLabeled(request.labeled);
@@ -40,81 +105,38 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   r.objects = instance.size();
   r.method = request.local_only ? std::string(solver->name()) : "PERTS(" + std::string(solver->name()) + ")";
   const Arrangement start = Arrangement::start(instance), goal = Arrangement::goal(instance);
-  // An object that no grasp reaches where it stands or at its goal can never be moved: say so
-  // at once rather than search until the time limit.
-  for (int k = 0; k < instance.size(); ++k) {
-    if (start.where[k] == goal.where[k]) continue;
-    const ObjectSpec& o = instance.objects[k];
-    const bool at_start = oracle.graspsAt(k, start.where[k], deadline).grasps.empty();
-    if (deadline.expired()) {  // grasps cut short prove nothing
-      r.message = "time limit reached";
-      r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return r;
-    }
-    if (at_start || oracle.graspsAt(k, goal.where[k]).grasps.empty()) {
-      const Eigen::Vector2d p = at_start ? o.start : o.goal;
-      r.unsolvable = true;
-      r.message = "object " + std::to_string(o.id) + " has no grasp " + (at_start ? "where it stands" : "at its goal") +
-                  " (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + "): no plan exists";
-      r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      return r;
-    }
+  if (!everyObjectGraspable(instance, start, goal, oracle, deadline, r)) {
+    r.stats.planning_seconds = seconds();
+    return r;
   }
-  bool found = false;
-  if (request.local_only) {
-    SearchTree tree;
-    const int root = tree.addRoot(start, oracle.home());
-    const SolveResult s = solver->solve(tree, root, goal, deadline);
-    found = s.solved;
-    if (found) r.solution = tree.traceBack(s.goal_node);
-    r.moves_tried = s.moves_tried;
-    r.pruned_moves = s.pruned_moves;
-    r.message = found ? "solved monotonically" : (s.timed_out ? "time limit reached" : "no monotone solution");
-  } else {
-    PertsOptions options;
-    options.seed = request.seed;
-    options.max_perturbations = scene_.planner.perts_max_perturbations;
-    options.improve_effort = scene_.planner.perts_improve_effort;
-    options.model_move_budget = scene_.planner.perts_model_move_budget;
-    Perts perts(scene_, instance, oracle, *solver, options);
-    const PertsResult p = perts.solve(start, goal, oracle.home(), deadline);
-    found = p.solved;
-    if (found) r.solution = p.solution;
-    r.moves_tried = p.moves_tried;
-    r.pruned_moves = p.pruned_moves;
-    r.buffers_dropped = p.buffers_dropped;
-    r.buffer_lower_bound = p.buffer_lower_bound;
-    if (p.solved) r.first_plan_buffers = p.first_plan_buffers;
-    r.model_plan_buffers = p.model_plan_buffers;
-    r.model_conflicts = p.model_conflicts;
-    r.model_buffer_bound = p.model_buffer_bound;
-    r.unsolvable = p.buffer_lower_bound == BufferBound::kUnreachable;
-    r.message = found          ? "solved"
-                : r.unsolvable ? "no plan exists: in every order of moves some grasp stays blocked (PERTS's buffer bound)"
-                : p.timed_out  ? "time limit reached"
-                               : "search exhausted without a solution";
-  }
+  if (request.local_only)
+    planMonotone(*solver, oracle.home(), start, goal, deadline, r);
+  else
+    planWithPerts(scene_, instance, request, *solver, oracle, deadline, r);
+  const bool found = r.status == PlanStatus::Solved;
   if (found) oracle.smooth(r.solution, start, deadline);
-  r.stats = oracle.stats();
-  r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.found = found;
-  if (found) {
-    const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution);
-    r.validated = v.valid;
-    r.solved = v.valid;
-    if (!v.valid) r.message = "planner's solution rejected by the validator: " + v.message;
-    r.actions = static_cast<int>(r.solution.motions.size());
-    r.buffers = r.solution.buffers(instance.size());
-    if (r.solved) {
-      const std::vector<TimedPoint> timed = timeParameterize(r.solution);
-      r.execution_seconds = timed.empty() ? 0.0 : timed.back().t;
-    }
-    for (const Motion& m : r.solution.motions) {
-      r.order.push_back(instance.objects[m.object].id);
-      if (m.to != instance.objects[m.object].goal_cell) r.buffer_cells.push_back(m.to);
-    }
-  }
+  r.stats.motion = oracle.stats();
+  r.stats.planning_seconds = seconds();
+  if (found) validateAndDescribe(instance, r);
   return r;
+}
+
+void RearrangementPlanner::validateAndDescribe(const Instance& instance, PlanResult& r) const {
+  const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution);
+  if (!v.valid) {
+    r.status = PlanStatus::Invalid;
+    r.message = "planner's solution rejected by the validator: " + v.message;
+  }
+  r.stats.actions = static_cast<int>(r.solution.motions.size());
+  r.stats.buffers = r.solution.buffers(instance.size());
+  if (r.solved()) {
+    const std::vector<TimedPoint> timed = timeParameterize(r.solution);
+    r.stats.execution_seconds = timed.empty() ? 0.0 : timed.back().t;
+  }
+  for (const Motion& m : r.solution.motions) {
+    r.order.push_back(instance.objects[m.object].id);
+    if (m.to != instance.objects[m.object].goal_cell) r.buffer_cells.push_back(m.to);
+  }
 }
 
 std::vector<RearrangementPlanner::TimedPoint> RearrangementPlanner::timeParameterize(const Solution& s) const {

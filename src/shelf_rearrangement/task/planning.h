@@ -8,6 +8,8 @@
 #include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
+#include "shelf_rearrangement/task/plan_statistics.h"
+#include "shelf_rearrangement/task/plan_status.h"
 
 namespace shelf {
 
@@ -20,33 +22,34 @@ struct PlanRequest {
 };
 
 struct PlanResult {
-  bool solved = false;     // a plan was found AND it passed the independent validator
-  bool found = false;      // the planner returned a plan, valid or not
-  bool validated = false;
-  bool unsolvable = false;  // proved: an object no grasp reaches (message says which), or by PERTS's buffer bound
-  std::string message;
-  std::string method;      // e.g. "PERTS(CIRS)" or "CIRS"
+  PlanStatus status = PlanStatus::Error;  // set on every path of plan()
+  std::string message;  // the status for people, naming what it found (the object, the validator's finding)
+  std::string method;   // e.g. "PERTS(CIRS)" or "CIRS"
   int objects = 0;
-  int actions = 0;
-  int buffers = 0;
-  int buffers_dropped = 0;  // buffer visits PERTS removed from its first plan
-  int buffer_lower_bound = -1;  // fewest buffers any plan needs (BufferBound; -1: not computed)
-  // How PERTS got there: the buffers of its first plan and of the grasp model's plan (-1: none),
-  // the failed moves the model learnt from, and the fewest buffers the model left possible (no
-  // plan with fewer in it once those moves are left out; -1: the model was not searched).
-  int first_plan_buffers = -1;
-  int model_plan_buffers = -1;
-  long model_conflicts = 0;
-  int model_buffer_bound = -1;
-  double planning_seconds = 0.0;
-  double execution_seconds = 0.0;  // duration of the timed trajectory of a solved plan
-  std::vector<int> order;  // object ids, one per action
+  PlanStatistics stats;
+  std::vector<int> order;         // object ids, one per action
   std::vector<int> buffer_cells;  // cells used as buffers
   Solution solution;
-  MotionStats stats;
-  long moves_tried = 0;
-  long pruned_moves = 0;
+  bool solved() const { return status == PlanStatus::Solved; }  // a plan the validator passed
+  bool found() const { return planFound(status); }               // a plan, valid or not
+  bool unsolvable() const { return provedUnsolvable(status); }
 };
+
+// One plan as the JSON line of `rearrange plan --json` gives it: f(key, value) per field, in
+// order: the outcome, the request, the figures (PlanStatistics::forEachField), the order of moves.
+template <class F>
+void forEachPlanField(const PlanResult& r, const PlanRequest& request, bool roadmap_loaded_from_cache, F&& f) {
+  f("solved", r.solved());
+  f("validated", r.solved());
+  f("unsolvable", r.unsolvable());
+  f("message", r.message);
+  f("method", r.method);
+  f("labeled", request.labeled);
+  f("objects", r.objects);
+  r.stats.forEachField([&](const char* key, const char* /*column*/, const auto& value) { f(key, value); });
+  f("ordering", r.order);
+  f("roadmap_loaded_from_cache", roadmap_loaded_from_cache);
+}
 
 // The whole pipeline behind every front end (CLI, ROS node, benchmarks): the roadmap (loaded
 // from its cache or built), the motion layer, the chosen solver, PERTS, and the validator.
@@ -73,6 +76,10 @@ class RearrangementPlanner {
   const RoadmapBuildInfo& roadmapInfo() const { return roadmap_info_; }
 
  private:
+  // Validates the plan found (Invalid when the validator rejects it) and fills the figures of
+  // the plan: actions, buffers, order, buffer cells and, when solved, its execution time.
+  void validateAndDescribe(const Instance& instance, PlanResult& r) const;
+
   const Scene& scene_;
   std::shared_ptr<const RobotModel> robot_;
   LabeledRoadmap roadmap_;

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   shelf::PlanRequest request;
   request.time_limit = 60;
   const shelf::PlanResult result = planner.plan(shelf::generateInstance(scene, 3, 1), request);
-  std::cout << "scene " << scene.source_file << ": " << (result.solved ? "solved" : "not solved") << ", "
-            << result.actions << " actions, validated " << (result.validated ? "yes" : "no") << "\n";
-  return result.solved && result.validated ? 0 : 1;
+  std::cout << "scene " << scene.source_file << ": " << (result.solved() ? "solved" : "not solved") << ", "
+            << result.stats.actions << " actions, validated " << (result.solved() ? "yes" : "no") << "\n";
+  return result.solved() ? 0 : 1;
 }
