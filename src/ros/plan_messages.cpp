@@ -32,8 +32,8 @@ void fillJointState(const shelf::JointVector& q, const ros::Time& stamp, const R
 std::string planSummary(const shelf::PlanResult& result, const std::string& method) {
   char text[256];
   std::snprintf(text, sizeof text, "%s: %d objects, %d actions, %d buffers, %.2f s",
-                (result.method.empty() ? method : result.method).c_str(), result.objects, result.actions,
-                result.buffers, result.planning_seconds);
+                (result.method.empty() ? method : result.method).c_str(), result.objects, result.stats.actions,
+                result.stats.buffers, result.stats.planning_seconds);
   return text;
 }
 
@@ -42,14 +42,12 @@ void fillPlanResponse(const shelf::PlanResult& result, const std::string& method
                       const RobotNames& names, shelf_rearrangement::Plan::Response& res) {
   res.success = false;
   res.objects = result.objects;
-  res.actions = result.actions;
-  res.buffers = result.buffers;
-  res.planning_time = result.planning_seconds;
+  res.actions = result.stats.actions;
+  res.buffers = result.stats.buffers;
+  res.planning_time = result.stats.planning_seconds;
   res.order.assign(result.order.begin(), result.order.end());
-  if (!result.solved || !result.validated) {
-    res.message = result.message.empty() ? std::string(result.solved ? "the plan failed validation" : "no plan found")
-                                         : result.message;
-    if (result.solved && !result.validated) res.message = "the plan failed validation: " + res.message;
+  if (!result.solved()) {
+    res.message = result.message.empty() ? "no plan found" : result.message;
     return;
   }
   if (timed.empty()) {

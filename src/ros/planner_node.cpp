@@ -257,7 +257,7 @@ bool PlannerNode::onPlan(shelf_rearrangement::Plan::Request& req, shelf_rearrang
   static const std::vector<shelf::TrajectorySample> kUntimed;
   std::string timing_error;
   std::shared_ptr<const shelf::Playback> playback;
-  if (result.solved && result.validated) playback = timePlan(*planner, result, instance, timing_error);
+  if (result.solved()) playback = timePlan(*planner, result, instance, timing_error);
   fillPlanResponse(result, method, playback ? playback->samples() : kUntimed, timing_error, names_, res);
   showPlanOutcome(result, method, playback, res.message);
   if (res.success) {
@@ -377,7 +377,7 @@ std::shared_ptr<const shelf::Playback> PlannerNode::timePlan(const shelf::Rearra
 // buffer cells. A plan that could not be timed leaves the scene as it was.
 void PlannerNode::showPlanOutcome(const shelf::PlanResult& result, const std::string& method,
                                   std::shared_ptr<const shelf::Playback> playback, const std::string& message) {
-  if (!result.solved || !result.validated) {
+  if (!result.solved()) {
     std::lock_guard<std::mutex> lock(mutex_);
     status_ = method + ": no plan (" + message + ")";
     publishScene(false);

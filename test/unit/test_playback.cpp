@@ -189,9 +189,9 @@ TEST(Playback, RealPlanCarriesObjectsWithoutJumps) {
     req.local_only = true;
     req.time_limit = 30;
     plan = planner.plan(inst, req);
-    if (plan.solved) break;
+    if (plan.solved()) break;
   }
-  ASSERT_TRUE(plan.solved) << plan.message;
+  ASSERT_TRUE(plan.solved()) << plan.message;
   Playback playback;
   std::string why;
   ASSERT_TRUE(Playback::build(plan.solution, planner.timeParameterize(plan.solution), inst, playback, why)) << why;

@@ -35,13 +35,13 @@ std::vector<shelf::TrajectorySample> twoSamples() {
 
 shelf::PlanResult solved() {
   shelf::PlanResult r;
-  r.solved = r.found = r.validated = true;
+  r.status = shelf::PlanStatus::Solved;
   r.message = "solved";
   r.method = "PERTS(CIRS)";
   r.objects = 2;
-  r.actions = 3;
-  r.buffers = 1;
-  r.planning_seconds = 1.5;
+  r.stats.actions = 3;
+  r.stats.buffers = 1;
+  r.stats.planning_seconds = 1.5;
   r.order = {7, 4, 7};
   return r;
 }
@@ -98,7 +98,7 @@ TEST(PlanMessages, NoPlanSaysWhyAndCarriesNoTrajectory) {
   shelf::PlanResult r;
   r.objects = 4;
   r.message = "time limit reached";
-  r.planning_seconds = 2.0;
+  r.stats.planning_seconds = 2.0;
   shelf_rearrangement::Plan::Response res;
   fillPlanResponse(r, "CIRS", {}, "", names(), res);
   EXPECT_FALSE(res.success);
@@ -115,7 +115,7 @@ TEST(PlanMessages, NoPlanSaysWhyAndCarriesNoTrajectory) {
 
 TEST(PlanMessages, FoundButRejectedPlanIsNoPlan) {
   shelf::PlanResult r = solved();
-  r.solved = r.validated = false;
+  r.status = shelf::PlanStatus::Invalid;
   r.message = "planner's solution rejected by the validator: collision";
   shelf_rearrangement::Plan::Response res;
   fillPlanResponse(r, "CIRS", twoSamples(), "", names(), res);
