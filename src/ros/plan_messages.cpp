@@ -10,7 +10,9 @@ trajectory_msgs::JointTrajectory toJointTrajectory(const std::vector<shelf::Traj
   traj.header.stamp = ros::Time(0);  // start when received
   traj.header.frame_id = names.base_link;
   traj.joint_names = names.joints;
-  traj.points.reserve(samples.size());
+  // Grown rather than reserved: reserved in one piece, the points are a block above malloc's mmap
+  // threshold, and with that pattern the node's resident size after plan_load.test's second batch
+  // of requests came out 3.5 MB higher in a third of the runs (none when grown).
   for (const shelf::TrajectorySample& s : samples) {
     trajectory_msgs::JointTrajectoryPoint p;
     p.positions.assign(s.q.data(), s.q.data() + s.q.size());

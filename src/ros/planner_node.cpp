@@ -259,9 +259,8 @@ bool PlannerNode::onPlan(shelf_rearrangement::Plan::Request& req, shelf_rearrang
   std::shared_ptr<const shelf::Playback> playback;
   if (result.solved && result.validated) playback = timePlan(*planner, result, instance, timing_error);
   fillPlanResponse(result, method, playback ? playback->samples() : kUntimed, timing_error, names_, res);
-  showPlanOutcome(result, method, playback, res.message);
+  showPlanOutcome(result, method, playback, res);
   if (res.success) {
-    trajectory_pub_.publish(res.trajectory);
     const double total = secondsSince(t_call);
     ROS_INFO("planner_node: %s; library %.3f s, service overhead %.1f ms, trajectory %zu points over %.2f s",
              planSummary(result, method).c_str(), lib_secs, 1000.0 * (total - lib_secs), playback->samples().size(),
@@ -373,18 +372,20 @@ std::shared_ptr<const shelf::Playback> PlannerNode::timePlan(const shelf::Rearra
   return playback;
 }
 
-// What the scene shows after a plan: why there is none, or the plan ready for ~execute with its
-// buffer cells. A plan that could not be timed leaves the scene as it was.
+// What the node shows after a plan: why there is none, or the plan on ~trajectory and ready for
+// ~execute, with its buffer cells in the scene. A plan that could not be timed leaves all as it was.
 void PlannerNode::showPlanOutcome(const shelf::PlanResult& result, const std::string& method,
-                                  std::shared_ptr<const shelf::Playback> playback, const std::string& message) {
+                                  std::shared_ptr<const shelf::Playback> playback,
+                                  const shelf_rearrangement::Plan::Response& res) {
   if (!result.solved || !result.validated) {
     std::lock_guard<std::mutex> lock(mutex_);
-    status_ = method + ": no plan (" + message + ")";
+    status_ = method + ": no plan (" + res.message + ")";
     publishScene(false);
-    ROS_WARN("planner_node: plan failed: %s", message.c_str());
+    ROS_WARN("planner_node: plan failed: %s", res.message.c_str());
     return;
   }
   if (!playback) return;
+  trajectory_pub_.publish(res.trajectory);
   std::vector<int> buffers = result.buffer_cells;
   std::sort(buffers.begin(), buffers.end());
   buffers.erase(std::unique(buffers.begin(), buffers.end()), buffers.end());

@@ -93,7 +93,7 @@ class PlannerNode {
                                                   const shelf::PlanResult& result, const shelf::Instance& instance,
                                                   std::string& why);
   void showPlanOutcome(const shelf::PlanResult& result, const std::string& method,
-                       std::shared_ptr<const shelf::Playback> playback, const std::string& message);
+                       std::shared_ptr<const shelf::Playback> playback, const shelf_rearrangement::Plan::Response& res);
 
   // ---- playback and publishing (mutex_ held) ----
   void startPlayback();
