@@ -341,7 +341,10 @@ shelf::PlanResult PlannerNode::runPlanner(shelf::RearrangementPlanner& planner, 
   shelf::PlanRequest request;
   request.method = method;
   request.local_only = req.local_only;
-  request.time_limit = req.time_limit > 0 ? req.time_limit : scene_.planner.time_limit;
+  // A request's 0 takes ~time_limit, and that parameter's 0 the scene's.
+  request.time_limit = req.time_limit > 0       ? req.time_limit
+                       : params_.time_limit > 0 ? params_.time_limit
+                                                : scene_.planner.time_limit;
   request.seed = scene_.planner.seed;
   ROS_INFO("planner_node: planning %s with %s (limit %.0f s%s)", instance.source.c_str(), method.c_str(),
            request.time_limit, request.local_only ? ", local only" : "");
