@@ -34,6 +34,7 @@ struct Listener {
   int joints_count = 0;
   bool record_objects = false;
   std::map<int, std::vector<geometry_msgs::Point>> object_track;  // object id -> distinct positions
+  std::map<int, geometry_msgs::Point> object_last;                 // object id -> latest position
   void onScene(const visualization_msgs::MarkerArray& a) {
     std::lock_guard<std::mutex> l(m);
     if (!record_objects) return;
@@ -43,6 +44,7 @@ struct Listener {
       const auto& p = mk.pose.position;
       if (track.empty() || std::hypot(std::hypot(track.back().x - p.x, track.back().y - p.y), track.back().z - p.z) > 1e-4)
         track.push_back(p);
+      object_last[mk.id] = p;
     }
   }
   void onTraj(const trajectory_msgs::JointTrajectory& t) {
@@ -209,7 +211,9 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     const auto& track = listener.object_track[id];
     EXPECT_GE(int(track.size()), 2 + n) << "object " << id << " moved " << n << " times";
     ASSERT_FALSE(track.empty());
-    EXPECT_NEAR(track.back().z, scene->objectCenterZ(), 1e-6) << "object " << id << " ends standing";
+    // The latest pose, not the track's last distinct one: a placed pose within 0.1 mm of the
+    // held pose just before it is not a new track point.
+    EXPECT_NEAR(listener.object_last[id].z, scene->objectCenterZ(), 1e-6) << "object " << id << " ends standing";
   }
 }
 
