@@ -25,10 +25,10 @@
 #include "shelf_rearrangement/Plan.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/robot/robot_model.h"
-#include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/scene/scene.h"
 #include "shelf_rearrangement/task/planning.h"
+#include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf_ros {
 

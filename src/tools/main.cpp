@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "cli.h"
-#include "shelf_rearrangement/scene/input_error.h"
+#include "shelf_rearrangement/util/input_error.h"
 
 int main(int argc, char** argv) {
   using namespace shelf::cli;

@@ -21,7 +21,7 @@ set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-
 # the roadmap build, hence robot, collision and grasps), instrumented for coverage
 # (fuzzer-no-link) and the sanitizers. The planners are left out: half the compile time.
 set(CORE ${PACKAGE_DIR}/src/shelf_rearrangement)
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CORE}/scene/*.cpp ${CORE}/robot/*.cpp ${CORE}/collision/*.cpp
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CORE}/util/*.cpp ${CORE}/scene/*.cpp ${CORE}/robot/*.cpp ${CORE}/collision/*.cpp
   ${CORE}/grasps/*.cpp)
 list(APPEND CORE_SOURCES ${CORE}/roadmap/labeled_roadmap.cpp ${CORE}/motion/motion_types.cpp
   ${CORE}/task/solution_io.cpp)

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf::fuzz {
 

@@ -14,9 +14,9 @@
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/robot/robot_model.h"
-#include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/task/solution_io.h"
+#include "shelf_rearrangement/util/input_error.h"
 #include "test_support.h"
 
 using namespace shelf;

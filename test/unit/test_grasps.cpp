@@ -7,6 +7,7 @@
 #include <random>
 
 #include "shelf_rearrangement/grasps/grasp_set.h"
+#include "shelf_rearrangement/util/interpolation.h"
 #include "test_support.h"
 
 using namespace shelf;

@@ -17,6 +17,7 @@
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/planning.h"
 #include "shelf_rearrangement/task/solution_validator.h"
+#include "shelf_rearrangement/util/interpolation.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 

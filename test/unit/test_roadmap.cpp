@@ -24,6 +24,7 @@
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
 #include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/task/planning.h"
+#include "shelf_rearrangement/util/interpolation.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 

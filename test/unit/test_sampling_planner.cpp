@@ -11,6 +11,7 @@
 #include "shelf_rearrangement/collision/collision_world.h"
 #include "shelf_rearrangement/motion/sampling_path_planner.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
+#include "shelf_rearrangement/util/interpolation.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 

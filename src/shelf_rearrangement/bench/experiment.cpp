@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "shelf_rearrangement/roadmap/parallel.h"
+#include "shelf_rearrangement/util/parallel.h"
 
 namespace shelf {
 namespace {

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "shelf_rearrangement/scene/progress.h"
 #include "shelf_rearrangement/task/planning.h"
+#include "shelf_rearrangement/util/progress.h"
 
 namespace shelf {
 

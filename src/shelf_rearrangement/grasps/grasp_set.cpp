@@ -3,12 +3,9 @@
 #include <chrono>
 #include <cmath>
 
-namespace shelf {
+#include "shelf_rearrangement/util/interpolation.h"
 
-int interpolationSegments(const JointVector& from, const JointVector& to, double step) {
-  const double d = (to - from).cwiseAbs().maxCoeff();
-  return std::max(1, static_cast<int>(std::ceil(d / step - 1e-9)));
-}
+namespace shelf {
 
 Eigen::Isometry3d GraspGenerator::toolTarget(const Eigen::Vector2d& xy, double yaw, double back) const {
   const Scene& s = world_.scene();

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/collision/collision_world.h"
-#include "shelf_rearrangement/scene/deadline.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 
@@ -70,10 +70,5 @@ class GraspGenerator {
   long ik_calls_ = 0;
   std::vector<double> ik_millis_;
 };
-
-// Joint-space interpolation steps of at most `step` (max-norm) between two configurations:
-// the number of segments; waypoint i of n is from + (to - from) * i / n. Shared by every
-// motion check so that planner and validator visit the same waypoints.
-int interpolationSegments(const JointVector& from, const JointVector& to, double step);
 
 }  // namespace shelf

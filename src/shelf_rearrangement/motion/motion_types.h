@@ -4,7 +4,7 @@
 
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/arrangement.h"
-#include "shelf_rearrangement/scene/deadline.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
-#include "shelf_rearrangement/scene/deadline.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 

@@ -17,7 +17,8 @@
 #include <random>
 #include <thread>
 
-#include "shelf_rearrangement/roadmap/parallel.h"
+#include "shelf_rearrangement/util/interpolation.h"
+#include "shelf_rearrangement/util/parallel.h"
 
 namespace shelf {
 namespace {

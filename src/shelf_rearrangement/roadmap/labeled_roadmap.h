@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/grasps/grasp_set.h"
-#include "shelf_rearrangement/scene/progress.h"
+#include "shelf_rearrangement/util/progress.h"
 
 namespace shelf {
 

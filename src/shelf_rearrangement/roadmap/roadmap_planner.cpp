@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shelf_rearrangement/util/interpolation.h"
+
 namespace shelf {
 namespace {
 constexpr int kMaxConnections = 4;       // roadmap nodes kept per joined configuration

@@ -9,7 +9,7 @@
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/scene/arrangement.h"
-#include "shelf_rearrangement/scene/deadline.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 

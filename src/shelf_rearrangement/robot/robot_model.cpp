@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "shelf_rearrangement/scene/input_error.h"
+#include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf {
 namespace {

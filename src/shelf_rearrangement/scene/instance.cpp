@@ -7,7 +7,7 @@
 #include <set>
 
 #include "shelf_rearrangement/scene/arrangement.h"
-#include "shelf_rearrangement/scene/yaml_reader.h"
+#include "shelf_rearrangement/util/yaml_reader.h"
 
 namespace shelf {
 namespace {

@@ -9,7 +9,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "shelf_rearrangement/scene/yaml_reader.h"
+#include "shelf_rearrangement/util/yaml_reader.h"
 
 #ifndef SHELF_REARRANGEMENT_SOURCE_DIR
 #define SHELF_REARRANGEMENT_SOURCE_DIR "."

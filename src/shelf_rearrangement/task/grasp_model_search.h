@@ -4,8 +4,8 @@
 
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/scene/arrangement.h"
-#include "shelf_rearrangement/scene/deadline.h"
 #include "shelf_rearrangement/task/buffer_bound.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "shelf_rearrangement/motion/motion_types.h"
-#include "shelf_rearrangement/scene/deadline.h"
 #include "shelf_rearrangement/task/invalidity_detector.h"
 #include "shelf_rearrangement/task/search_tree.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 

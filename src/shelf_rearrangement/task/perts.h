@@ -5,12 +5,12 @@
 #include <vector>
 
 #include "shelf_rearrangement/motion/motion_types.h"
-#include "shelf_rearrangement/scene/deadline.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/search_tree.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 

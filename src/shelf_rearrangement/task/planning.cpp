@@ -3,10 +3,10 @@
 #include <chrono>
 
 #include "shelf_rearrangement/motion/manipulation_planner.h"
-#include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/perts.h"
 #include "shelf_rearrangement/task/solution_validator.h"
+#include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf {
 

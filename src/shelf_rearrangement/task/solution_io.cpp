@@ -4,7 +4,7 @@
 #include <iomanip>
 #include <limits>
 
-#include "shelf_rearrangement/scene/yaml_reader.h"
+#include "shelf_rearrangement/util/yaml_reader.h"
 
 namespace shelf {
 namespace {

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "shelf_rearrangement/collision/collision_world.h"  // HeldObject, kHeldClearance only
-#include "shelf_rearrangement/grasps/grasp_set.h"           // interpolationSegments
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/scene/arrangement.h"
+#include "shelf_rearrangement/util/interpolation.h"
 
 namespace shelf {
 namespace {

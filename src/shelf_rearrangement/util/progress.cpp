@@ -1,4 +1,4 @@
-#include "shelf_rearrangement/scene/progress.h"
+#include "shelf_rearrangement/util/progress.h"
 
 #include <unistd.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "shelf_rearrangement/scene/input_error.h"
+#include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf {
 

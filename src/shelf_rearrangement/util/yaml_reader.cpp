@@ -1,4 +1,4 @@
-#include "shelf_rearrangement/scene/yaml_reader.h"
+#include "shelf_rearrangement/util/yaml_reader.h"
 
 #include <cmath>
 
