@@ -94,14 +94,14 @@ class PlannerNode {
     const auto t0 = std::chrono::steady_clock::now();
     pnh_.param<std::string>("scene_file", scene_file_, shelf::defaultScenePath());
     try {
-      scene_ = shelf::loadScene(scene_file_);
+      config_ = shelf::loadConfig(scene_file_);
       // Optional overrides for a smaller roadmap (tests) and where it is cached.
-      int nodes = scene_.roadmap.nodes;
+      int nodes = config_.roadmap.nodes;
       pnh_.param("roadmap_nodes", nodes, nodes);
-      if (nodes >= 10) scene_.roadmap.nodes = nodes;
+      if (nodes >= 10) config_.roadmap.nodes = nodes;
       pnh_.param<std::string>("roadmap_cache", roadmap_cache_, "");
-      robot_ = shelf::RobotModel::load(scene_);
-      kin_ = std::make_unique<shelf::Kinematics>(robot_, scene_.ik);
+      robot_ = shelf::RobotModel::load(config_.robot);
+      kin_ = std::make_unique<shelf::Kinematics>(robot_, config_.ik);
     } catch (const std::exception& e) {
       ROS_FATAL("planner_node: cannot load the scene: %s", e.what());
       return false;
@@ -117,7 +117,7 @@ class PlannerNode {
     trajectory_pub_ = pnh_.advertise<trajectory_msgs::JointTrajectory>("trajectory", 1, true);
     plan_srv_ = pnh_.advertiseService("plan", &PlannerNode::onPlan, this);
     execute_srv_ = pnh_.advertiseService("execute", &PlannerNode::onExecute, this);
-    pnh_.param<std::string>("method", default_method_, scene_.planner.method);
+    pnh_.param<std::string>("method", default_method_, config_.planner.method);
     pnh_.param("time_limit", default_time_limit_, 0.0);
     pnh_.param("loop_playback", loop_playback_, false);
     pnh_.param("playback_rate", playback_rate_, 1.0);
@@ -212,7 +212,7 @@ class PlannerNode {
   void buildPlanner(std::chrono::steady_clock::time_point t0, bool plan_on_start) {
     try {
       auto p = std::make_shared<shelf::RearrangementPlanner>(
-          scene_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); }, roadmap_cache_);
+          config_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); }, roadmap_cache_);
       std::lock_guard<std::mutex> lock(planner_mutex_);
       planner_ = p;
     } catch (const std::exception& e) {
@@ -320,8 +320,8 @@ class PlannerNode {
     shelf::PlanRequest preq;
     preq.method = method;
     preq.local_only = req.local_only;
-    preq.time_limit = req.time_limit > 0 ? req.time_limit : scene_.planner.time_limit;
-    preq.seed = scene_.planner.seed;
+    preq.time_limit = req.time_limit > 0 ? req.time_limit : config_.planner.time_limit;
+    preq.seed = config_.planner.seed;
     ROS_INFO("planner_node: planning %s with %s (limit %.0f s%s)", inst.source.c_str(), method.c_str(),
              preq.time_limit, preq.local_only ? ", local only" : "");
     shelf::PlanResult result;
@@ -396,8 +396,10 @@ class PlannerNode {
   void checkCarries(const PlaybackPlan& p) {
     std::vector<Eigen::Vector2d> at = p.start_positions;
     for (const auto& c : p.carries) {
-      const Eigen::Vector3d pick = heldObjectPose(scene_, kin_->toolPose(sample(p.points, c.t_pick))).translation();
-      const Eigen::Vector3d place = heldObjectPose(scene_, kin_->toolPose(sample(p.points, c.t_place))).translation();
+      const Eigen::Vector3d pick =
+          heldObjectPose(scene_, config_.grasp, kin_->toolPose(sample(p.points, c.t_pick))).translation();
+      const Eigen::Vector3d place =
+          heldObjectPose(scene_, config_.grasp, kin_->toolPose(sample(p.points, c.t_place))).translation();
       const Eigen::Vector3d before(at[c.object].x(), at[c.object].y(), scene_.objectCenterZ());
       const Eigen::Vector2d cell = scene_.grid.center(c.to_cell);
       const Eigen::Vector3d after(cell.x(), cell.y(), scene_.objectCenterZ());
@@ -418,7 +420,7 @@ class PlannerNode {
   trajectory_msgs::JointTrajectory toMessage(const std::vector<TimedPoint>& pts) const {
     trajectory_msgs::JointTrajectory traj;
     traj.header.stamp = ros::Time(0);  // start when received
-    traj.header.frame_id = scene_.robot.base_link;
+    traj.header.frame_id = config_.robot.base_link;
     traj.joint_names = robot_->jointNames();
     for (const auto& p : pts) {
       trajectory_msgs::JointTrajectoryPoint pt;
@@ -467,7 +469,7 @@ class PlannerNode {
         display_.positions[c.object] = scene_.grid.center(c.to_cell);
       } else if (t >= c.t_pick) {
         display_.held = c.object;
-        display_.held_pose = heldObjectPose(scene_, kin_->toolPose(q_));
+        display_.held_pose = heldObjectPose(scene_, config_.grasp, kin_->toolPose(q_));
         break;
       } else {
         break;
@@ -535,7 +537,8 @@ class PlannerNode {
 
   ros::NodeHandle nh_, pnh_;
   std::string scene_file_;
-  shelf::Scene scene_;
+  shelf::Config config_;
+  const shelf::Scene& scene_ = config_.scene;  // what the node shows and draws instances in
   std::shared_ptr<const shelf::RobotModel> robot_;
   std::unique_ptr<shelf::Kinematics> kin_;
 

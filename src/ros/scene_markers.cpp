@@ -63,11 +63,12 @@ std::array<float, 3> columnColour(int col, int cols) {
   return {float(r), float(g), float(b)};
 }
 
-Eigen::Isometry3d heldObjectPose(const shelf::Scene& scene, const Eigen::Isometry3d& tool_pose) {
-  const Eigen::Vector3d up = (tool_pose.rotation() * scene.grasp.tool_up_axis.normalized()).normalized();
+Eigen::Isometry3d heldObjectPose(const shelf::Scene& scene, const shelf::GraspSettings& grasp,
+                                 const Eigen::Isometry3d& tool_pose) {
+  const Eigen::Vector3d up = (tool_pose.rotation() * grasp.tool_up_axis.normalized()).normalized();
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
   p.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up).toRotationMatrix();
-  p.translation() = tool_pose.translation() - up * (0.5 * scene.object_height - scene.grasp.below_top);
+  p.translation() = tool_pose.translation() - up * (0.5 * scene.object_height - grasp.below_top);
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "shelf_rearrangement/grasps/grasp_settings.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/scene/scene.h"
 
@@ -34,9 +35,10 @@ struct SceneView {
 // grid (0), buffers (cell index), status (0). With `delete_all`, a DELETEALL marker comes first.
 visualization_msgs::MarkerArray buildSceneMarkers(const SceneView& view, bool delete_all);
 
-// Pose of a carried object's cylinder centre given the tool pose, by the scene's grasp rule
-// (the tool's up axis along the cylinder axis, the tool point `below_top` under its top).
-Eigen::Isometry3d heldObjectPose(const shelf::Scene& scene, const Eigen::Isometry3d& tool_pose);
+// Pose of a carried object's cylinder centre given the tool pose, by the grasp rule (the tool's
+// up axis along the cylinder axis, the tool point `below_top` under its top).
+Eigen::Isometry3d heldObjectPose(const shelf::Scene& scene, const shelf::GraspSettings& grasp,
+                                 const Eigen::Isometry3d& tool_pose);
 
 // Colour of the goal column `col` of `cols` (a hue wheel), as r, g, b in 0..1.
 std::array<float, 3> columnColour(int col, int cols);

@@ -121,12 +121,12 @@ bool wantsHelp(int argc, char** argv, const std::string& usage) {
 
 Context loadContext(const Args& args) {
   Context c;
-  c.scene = loadScene(args.text("scene", defaultScenePath()));
+  c.config = loadConfig(args.text("scene", defaultScenePath()));
   if (args.has("nodes")) {
-    c.scene.roadmap.nodes = args.integer("nodes", c.scene.roadmap.nodes);
-    if (c.scene.roadmap.nodes < 10) throw UsageError("--nodes must be at least 10");
+    c.config.roadmap.nodes = args.integer("nodes", c.config.roadmap.nodes);
+    if (c.config.roadmap.nodes < 10) throw UsageError("--nodes must be at least 10");
   }
-  c.robot = RobotModel::load(c.scene);
+  c.robot = RobotModel::load(c.config.robot);
   return c;
 }
 

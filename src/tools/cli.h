@@ -1,6 +1,6 @@
 #pragma once
 // Small pieces every `rearrange` subcommand shares: argument parsing, a JSON line writer,
-// subcommand registration and scene loading.
+// subcommand registration and config loading.
 #include <functional>
 #include <map>
 #include <memory>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/robot/robot_model.h"
-#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace shelf::cli {
 
@@ -74,7 +74,7 @@ bool wantsHelp(int argc, char** argv, const std::string& usage);
 // --scene (default: the package's config/shelf_scene.yaml) with --nodes where the command takes it
 // (roadmap.nodes), loaded with its robot.
 struct Context {
-  Scene scene;
+  Config config;
   std::shared_ptr<const RobotModel> robot;
 };
 Context loadContext(const Args& args);

@@ -58,10 +58,11 @@ int run(int argc, char** argv) {
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
-  const LabeledRoadmap roadmap = loadOrBuildRoadmap(ctx.scene, ctx.robot, args.text("cache", defaultCachePath(ctx.scene)),
-                                                    false, 0, Progress::stderrSink(), info);
+  const LabeledRoadmap roadmap =
+      loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, args.text("cache", defaultCachePath(ctx.config.roadmap)),
+                         false, 0, Progress::stderrSink(), info);
   if (args.flag("micro")) {
-    const auto m = runMicroBenchmarks(ctx.scene, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
+    const auto m = runMicroBenchmarks(ctx.config, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
     Json j;
     for (const auto& [k, v] : m) j.add(k, v);
     j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());
@@ -81,10 +82,10 @@ int run(int argc, char** argv) {
       cfg.kind == "ablation" ? "7-10" : cfg.kind == "monotone" || soak ? "6-12" : "9-12";
   cfg.objects = args.range("objects", default_objects);
   for (int n : cfg.objects)
-    if (n < 1 || n > static_cast<int>(ctx.scene.goal_cells.size()))
-      throw UsageError("--objects must lie in 1.." + std::to_string(ctx.scene.goal_cells.size()));
+    if (n < 1 || n > static_cast<int>(ctx.config.scene.goal_cells.size()))
+      throw UsageError("--objects must lie in 1.." + std::to_string(ctx.config.scene.goal_cells.size()));
   cfg.instances = args.integer("instances", 20);
-  cfg.time_limit = args.number("time-limit", soak ? ctx.scene.planner.time_limit : cfg.kind == "nonmonotone" ? 360 : 180);
+  cfg.time_limit = args.number("time-limit", soak ? ctx.config.planner.time_limit : cfg.kind == "nonmonotone" ? 360 : 180);
   cfg.classify_time_limit = args.number("classify-time-limit", 60);
   cfg.methods = args.list("methods", soak ? "CIRS" : "CIRS,DFSDP,mRS");
   cfg.jobs = args.integer("jobs", 2);
@@ -99,8 +100,8 @@ int run(int argc, char** argv) {
 
   std::map<int, SelectionCounts> counts;
   const auto instances =
-      soak ? soakInstances(cfg) : selectInstances(ctx.scene, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
-  const auto records = runExperiment(ctx.scene, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
+      soak ? soakInstances(cfg) : selectInstances(ctx.config, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
+  const auto records = runExperiment(ctx.config, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
   if (soak)
     writeSoakCsv(records, cfg.time_limit, out + "/results.csv");
   else

@@ -17,9 +17,10 @@ const char* kUsage =
 int run(int argc, char** argv) {
   const Args args(argc, argv, {"scene", "seed"}, {"json"});
   const Context ctx = loadContext(args);
-  CollisionWorld world(ctx.scene, ctx.robot);
-  GraspGenerator generator(world);
-  const std::vector<PositionGrasps> cells = generator.forAllCells(args.integer("seed", ctx.scene.roadmap.seed));
+  const Config& c = ctx.config;
+  CollisionWorld world(c.scene, ctx.robot, c.ik);
+  GraspGenerator generator(world, c.grasp, c.collision);
+  const std::vector<PositionGrasps> cells = generator.forAllCells(args.integer("seed", c.roadmap.seed));
   int covered = 0, total = 0;
   std::string missing = "[";
   for (const PositionGrasps& p : cells) {
@@ -55,8 +56,8 @@ int run(int argc, char** argv) {
               << "IK solve median:    " << ik_ms << " ms over " << generator.ikCalls() << " solves\n";
     for (const PositionGrasps& p : cells)
       if (p.grasps.empty())
-        std::cout << "  no grasp at cell " << p.cell << " (row " << ctx.scene.grid.rowOf(p.cell) << ", col "
-                  << ctx.scene.grid.colOf(p.cell) << ", x " << p.xy.x() << ", y " << p.xy.y() << "): " << p.failure
+        std::cout << "  no grasp at cell " << p.cell << " (row " << c.scene.grid.rowOf(p.cell) << ", col "
+                  << c.scene.grid.colOf(p.cell) << ", x " << p.xy.x() << ", y " << p.xy.y() << "): " << p.failure
                   << "\n";
   }
   return 0;

@@ -3,6 +3,7 @@
 
 #include "cli.h"
 #include "shelf_rearrangement/scene/instance.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace shelf::cli {
 namespace {
@@ -14,7 +15,7 @@ const char* kGenerateUsage =
 int generate(int argc, char** argv) {
   const Args args(argc, argv, {"objects", "seed", "out", "scene"}, {"json"});
   if (!args.has("objects") || !args.has("out")) throw UsageError("--objects and --out are required");
-  const Scene scene = loadScene(args.text("scene", defaultScenePath()));
+  const Scene scene = loadConfig(args.text("scene", defaultScenePath())).scene;
   const Instance inst = generateInstance(scene, args.integer("objects", 0), args.integer("seed", 1));
   saveInstance(inst, args.text("out"));
   if (args.flag("json"))
@@ -32,7 +33,7 @@ const char* kCheckUsage =
 int check(int argc, char** argv) {
   const Args args(argc, argv, {"instance", "scene"}, {"json"});
   if (!args.has("instance")) throw UsageError("--instance is required");
-  const Scene scene = loadScene(args.text("scene", defaultScenePath()));
+  const Scene scene = loadConfig(args.text("scene", defaultScenePath())).scene;
   const Instance inst = loadInstance(args.text("instance"), scene);
   if (args.flag("json"))
     std::cout << Json().add("valid", true).add("objects", inst.size()).str() << "\n";

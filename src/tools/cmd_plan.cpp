@@ -56,15 +56,15 @@ int plan(int argc, char** argv) {
                   {"instance", "objects", "seed", "method", "time-limit", "planner-seed", "scene", "cache", "nodes", "out"},
                   {"local-only", "non-labeled", "json"});
   const Context ctx = loadContext(args);
-  const Instance inst = instanceFrom(args, ctx.scene);
+  const Instance inst = instanceFrom(args, ctx.config.scene);
   PlanRequest req;
-  req.method = args.text("method", ctx.scene.planner.method);
+  req.method = args.text("method", ctx.config.planner.method);
   req.local_only = args.flag("local-only");
   req.labeled = !args.flag("non-labeled");
-  req.time_limit = args.number("time-limit", ctx.scene.planner.time_limit);
-  req.seed = static_cast<unsigned>(args.integer("planner-seed", ctx.scene.planner.seed));
+  req.time_limit = args.number("time-limit", ctx.config.planner.time_limit);
+  req.seed = static_cast<unsigned>(args.integer("planner-seed", ctx.config.planner.seed));
   if (req.time_limit <= 0) throw UsageError("--time-limit must be positive");
-  RearrangementPlanner planner(ctx.scene, ctx.robot, Progress::stderrSink(), args.text("cache", ""));
+  RearrangementPlanner planner(ctx.config, ctx.robot, Progress::stderrSink(), args.text("cache", ""));
   const PlanResult r = planner.plan(inst, req);
   if (r.solved && args.has("out")) saveSolution(r.solution, r.method, args.text("out"));
   if (args.flag("json")) {
@@ -113,9 +113,10 @@ int validate(int argc, char** argv) {
   const Args args(argc, argv, {"instance", "plan", "scene"}, {"json"});
   if (!args.has("instance") || !args.has("plan")) throw UsageError("--instance and --plan are required");
   const Context ctx = loadContext(args);
-  const Instance inst = loadInstance(args.text("instance"), ctx.scene);
+  const Instance inst = loadInstance(args.text("instance"), ctx.config.scene);
   const Solution s = loadSolution(args.text("plan"), inst, ctx.robot->dof());
-  const ValidationReport v = validateSolution(ctx.scene, ctx.robot, inst, s);
+  const ValidationReport v =
+      validateSolution(ctx.config.scene, ctx.config.grasp, ctx.config.validator, ctx.robot, inst, s);
   if (args.flag("json"))
     std::cout << Json()
                      .add("valid", v.valid)
@@ -138,8 +139,8 @@ const char* kDemoUsage =
 int demo(int argc, char** argv) {
   const Args args(argc, argv, {"objects", "seed", "time-limit", "scene"}, {});
   const Context ctx = loadContext(args);
-  const Instance inst = generateInstance(ctx.scene, args.integer("objects", 10), args.integer("seed", 4));
-  RearrangementPlanner planner(ctx.scene, ctx.robot, Progress::stderrSink());
+  const Instance inst = generateInstance(ctx.config.scene, args.integer("objects", 10), args.integer("seed", 4));
+  RearrangementPlanner planner(ctx.config, ctx.robot, Progress::stderrSink());
   PlanRequest req;
   req.time_limit = args.number("time-limit", 120);
   const PlanResult r = planner.plan(inst, req);

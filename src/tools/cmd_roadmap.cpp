@@ -18,8 +18,8 @@ int run(int argc, char** argv) {
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
   const LabeledRoadmap rm =
-      loadOrBuildRoadmap(ctx.scene, ctx.robot, args.text("cache", defaultCachePath(ctx.scene)), args.flag("rebuild"),
-                         args.integer("threads", 0), Progress::stderrSink(), info);
+      loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, args.text("cache", defaultCachePath(ctx.config.roadmap)),
+                         args.flag("rebuild"), args.integer("threads", 0), Progress::stderrSink(), info);
   long holdable = 0;
   for (uint8_t h : rm.holdable) holdable += h;
   if (args.flag("json")) {

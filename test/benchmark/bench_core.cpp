@@ -14,34 +14,36 @@
 #include "shelf_rearrangement/collision/collision_world.h"
 #include "shelf_rearrangement/grasps/grasp_set.h"
 #include "shelf_rearrangement/robot/kinematics.h"
+#include "shelf_rearrangement/task/config.h"
 #include "shelf_rearrangement/task/solution_validator.h"
 
 using namespace shelf;
 
 namespace {
 
-const Scene& scene() {
-  static const Scene s = loadScene(defaultScenePath());
-  return s;
+const Config& config() {
+  static const Config c = loadConfig(defaultScenePath());
+  return c;
 }
+const Scene& scene() { return config().scene; }
 std::shared_ptr<const RobotModel> robot() {
-  static const auto r = RobotModel::load(scene());
+  static const auto r = RobotModel::load(config().robot);
   return r;
 }
 
 // Configurations with the tool point in the roadmap's biased region (in the shelf above the
 // objects), approach yaw from the grasp set, as the roadmap samples them.
 std::vector<JointVector> toolInShelfConfigurations(CollisionWorld& world, int n, unsigned seed) {
-  const Scene& s = scene();
-  GraspGenerator gen(world);
+  const Config& c = config();
+  GraspGenerator gen(world, c.grasp, c.collision);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<JointVector> out;
   for (int tries = 0; static_cast<int>(out.size()) < n && tries < 100 * n; ++tries) {
-    const Eigen::Vector3d p = s.roadmap.biased_region_min.array() +
-                              (s.roadmap.biased_region_max - s.roadmap.biased_region_min).array() *
+    const Eigen::Vector3d p = c.roadmap.biased_region_min.array() +
+                              (c.roadmap.biased_region_max - c.roadmap.biased_region_min).array() *
                                   Eigen::Array3d(u(rng), u(rng), u(rng));
-    const double yaw = s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()];
+    const double yaw = c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()];
     Eigen::Isometry3d t = gen.toolTarget(p.head<2>(), yaw, 0.0);
     t.translation() = p;
     JointVector q;
@@ -58,16 +60,18 @@ std::vector<Eigen::Vector2d> goalObjects() {
 }
 
 void BM_CollisionCheck(benchmark::State& state) {
-  const Scene& s = scene();
-  CollisionWorld world(s, robot());
+  const Config& c = config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, robot(), c.ik);
   const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
   const std::vector<Eigen::Vector2d> objects = goalObjects();
+  const double margin = c.collision.safety_margin;
   std::size_t i = 0;
   long valid = 0;
   for (auto _ : state) {
     world.setConfiguration(qs[i]);
-    const bool ok = world.robotValid(s.safety_margin) &&
-                    world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), s.safety_margin);
+    const bool ok = world.robotValid(margin) &&
+                    world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), margin);
     valid += ok;
     benchmark::DoNotOptimize(ok);
     if (++i == qs.size()) i = 0;
@@ -79,15 +83,17 @@ BENCHMARK(BM_CollisionCheck)->Unit(benchmark::kMicrosecond);
 // The same check without the early exit: robotValid and clearOfObjects both always run (the
 // worst case, every shape against everything).
 void BM_CollisionCheckFull(benchmark::State& state) {
-  const Scene& s = scene();
-  CollisionWorld world(s, robot());
+  const Config& c = config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, robot(), c.ik);
   const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
   const std::vector<Eigen::Vector2d> objects = goalObjects();
+  const double margin = c.collision.safety_margin;
   std::size_t i = 0;
   for (auto _ : state) {
     world.setConfiguration(qs[i]);
-    const bool a = world.robotValid(s.safety_margin);
-    const bool b = world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), s.safety_margin);
+    const bool a = world.robotValid(margin);
+    const bool b = world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), margin);
     benchmark::DoNotOptimize(a);
     benchmark::DoNotOptimize(b);
     if (++i == qs.size()) i = 0;
@@ -97,7 +103,7 @@ BENCHMARK(BM_CollisionCheckFull)->Unit(benchmark::kMicrosecond);
 
 template <void (Kinematics::*Fk)(const JointVector&, std::vector<Eigen::Isometry3d>&)>
 void linkPosesBenchmark(benchmark::State& state) {
-  Kinematics kin(robot(), scene().ik);
+  Kinematics kin(robot(), config().ik);
   std::mt19937_64 rng(3);
   std::vector<JointVector> qs;
   for (int i = 0; i < 256; ++i) qs.push_back(uniformConfiguration(*robot(), rng));
@@ -116,7 +122,7 @@ BENCHMARK(BM_LinkPosesReference)->Unit(benchmark::kMicrosecond);
 
 void BM_IkSolve(benchmark::State& state) {
   const auto r = robot();
-  Kinematics kin(r, scene().ik);
+  Kinematics kin(r, config().ik);
   std::mt19937_64 rng(5);
   std::vector<Eigen::Isometry3d> targets;
   std::vector<JointVector> seeds;
@@ -141,13 +147,15 @@ BENCHMARK(BM_IkSolve)->Unit(benchmark::kMillisecond);
 // +-45 degrees) cost all 31 attempts, so this is the grasp generator's cost per target, not
 // one solve.
 void BM_IkSolveGraspTargetWithRestarts(benchmark::State& state) {
-  const Scene& s = scene();
-  CollisionWorld world(s, robot());
-  GraspGenerator gen(world);
+  const Config& c = config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, robot(), c.ik);
+  GraspGenerator gen(world, c.grasp, c.collision);
   std::mt19937_64 rng(6);
   std::vector<Eigen::Isometry3d> targets;
-  for (int c = 0; c < s.grid.size(); ++c)
-    targets.push_back(gen.toolTarget(s.grid.center(c), s.grasp.approach_yaws[c % s.grasp.approach_yaws.size()], 0.0));
+  const std::vector<double>& yaws = c.grasp.approach_yaws;
+  for (int cell = 0; cell < s.grid.size(); ++cell)
+    targets.push_back(gen.toolTarget(s.grid.center(cell), yaws[cell % yaws.size()], 0.0));
   std::size_t i = 0;
   long solved = 0;
   JointVector out;
@@ -164,10 +172,11 @@ BENCHMARK(BM_IkSolveGraspTargetWithRestarts)->Unit(benchmark::kMillisecond);
 // The SolutionValidator's check of one configuration (its own Bullet world, margin-free,
 // contactTest plus GJK/EPA penetration) against the shelf, itself and 12 objects.
 void BM_ValidatorConfigurationCheck(benchmark::State& state) {
-  const Scene& s = scene();
-  CollisionWorld world(s, robot());
+  const Config& c = config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, robot(), c.ik);
   const std::vector<JointVector> qs = toolInShelfConfigurations(world, 256, 11);
-  IndependentCollisionCheck check(s, robot(), 12);
+  IndependentCollisionCheck check(s, c.grasp, robot(), 12);
   for (int k = 0; k < 12; ++k) check.setObject(k, s.grid.center(s.goal_cells[k]));
   std::size_t i = 0;
   for (auto _ : state) {

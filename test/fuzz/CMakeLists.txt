@@ -18,13 +18,15 @@ find_package(Threads REQUIRED)
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
 # The core library's sources the readers need (the roadmap's file shares its translation unit with
-# the roadmap build, hence robot, collision and grasps), instrumented for coverage
-# (fuzzer-no-link) and the sanitizers. The planners are left out: half the compile time.
+# the roadmap build, hence robot, collision and grasps; the config's readers sit in every layer),
+# instrumented for coverage (fuzzer-no-link) and the sanitizers. The planners are left out: half
+# the compile time.
 set(CORE ${PACKAGE_DIR}/src/shelf_rearrangement)
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CORE}/util/*.cpp ${CORE}/scene/*.cpp ${CORE}/robot/*.cpp ${CORE}/collision/*.cpp
-  ${CORE}/grasps/*.cpp)
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CORE}/util/*.cpp ${CORE}/scene/*.cpp ${CORE}/robot/*.cpp
+  ${CORE}/collision/*.cpp ${CORE}/grasps/*.cpp ${CORE}/*/*_settings.cpp)
 list(APPEND CORE_SOURCES ${CORE}/roadmap/labeled_roadmap.cpp ${CORE}/motion/motion_types.cpp
-  ${CORE}/task/solution_io.cpp)
+  ${CORE}/task/solution_io.cpp ${CORE}/task/config.cpp)
+list(REMOVE_DUPLICATES CORE_SOURCES)
 add_library(core_fuzz STATIC ${CORE_SOURCES})
 target_include_directories(core_fuzz PUBLIC
   ${PACKAGE_DIR}/src ${EIGEN3_INCLUDE_DIR} ${BULLET_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}

@@ -7,7 +7,7 @@
 using namespace shelf;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-  const Scene& scene = fuzz::defaultScene();
+  const Scene& scene = fuzz::defaultConfig().scene;
   const std::string path = fuzz::writeInput(data, size, "instance.yaml");
   try {
     const Instance inst = loadInstance(path, scene);

@@ -6,9 +6,9 @@
 using namespace shelf;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-  const Scene& scene = fuzz::defaultScene();
+  const Scene& scene = fuzz::defaultConfig().scene;
   static const Instance instance = generateInstance(scene, 3, 1);
-  const int dof = static_cast<int>(scene.robot.planning_joints.size());
+  const int dof = static_cast<int>(fuzz::defaultConfig().robot.planning_joints.size());
   const std::string path = fuzz::writeInput(data, size, "plan.yaml");
   try {
     const Solution s = loadSolution(path, instance, dof);

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/config.h"
 #include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf::fuzz {
@@ -32,9 +32,9 @@ inline void requireNamesFile(const InputError& e, const std::string& path) {
   std::abort();
 }
 
-inline const Scene& defaultScene() {
-  static const Scene scene = loadScene(defaultScenePath());
-  return scene;
+inline const Config& defaultConfig() {
+  static const Config config = loadConfig(defaultScenePath());
+  return config;
 }
 
 }  // namespace shelf::fuzz

@@ -18,7 +18,7 @@
 #include "shelf_rearrangement/Plan.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/robot/robot_model.h"
-#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace {
 
@@ -74,8 +74,8 @@ class PlanService : public ::testing::Test {
   static void SetUpTestCase() {
     std::string scene_file;
     ros::NodeHandle("~").param<std::string>("scene_file", scene_file, shelf::defaultScenePath());
-    scene = new shelf::Scene(shelf::loadScene(scene_file));
-    robot = shelf::RobotModel::load(*scene);
+    config = new shelf::Config(shelf::loadConfig(scene_file));
+    robot = shelf::RobotModel::load(config->robot);
   }
   void SetUp() override {
     traj_sub = nh.subscribe("/planner_node/trajectory", 1, &Listener::onTraj, &listener);
@@ -108,10 +108,10 @@ class PlanService : public ::testing::Test {
   ros::NodeHandle nh;
   Listener listener;
   ros::Subscriber traj_sub, joint_sub, scene_sub;
-  static shelf::Scene* scene;
+  static shelf::Config* config;
   static std::shared_ptr<const shelf::RobotModel> robot;
 };
-shelf::Scene* PlanService::scene = nullptr;
+shelf::Config* PlanService::config = nullptr;
 std::shared_ptr<const shelf::RobotModel> PlanService::robot;
 
 TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
@@ -123,7 +123,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   EXPECT_EQ(int(srv.response.order.size()), srv.response.actions);
 
   const auto& t = srv.response.trajectory;
-  EXPECT_EQ(t.joint_names, scene->robot.planning_joints);
+  EXPECT_EQ(t.joint_names, config->robot.planning_joints);
   EXPECT_EQ(t.joint_names, robot->jointNames());
   ASSERT_GE(t.points.size(), 2u);
   for (std::size_t i = 0; i < t.points.size(); ++i) {
@@ -194,7 +194,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   // the last point, so the carried markers drawn from the library line up with the robot in RViz.
   // Its newest transform may still be one from just before the end: read until it settles.
   {
-    shelf::Kinematics kin(robot, scene->ik);
+    shelf::Kinematics kin(robot, config->ik);
     shelf::JointVector q(robot->dof());
     for (int j = 0; j < robot->dof(); ++j) q[j] = t.points.back().positions[j];
     const Eigen::Vector3d ee = kin.toolPose(q).translation();
@@ -203,7 +203,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     const auto settled = [&] { return (from_tf - ee).cwiseAbs().maxCoeff() <= 1e-3; };  // false while NaN
     while (!settled() && ros::WallTime::now() < until) {
       try {
-        const auto tf = tf_buffer.lookupTransform(scene->robot.base_link, scene->robot.tool_link, ros::Time(0),
+        const auto tf = tf_buffer.lookupTransform(config->robot.base_link, config->robot.tool_link, ros::Time(0),
                                                   ros::Duration(1.0));
         from_tf = {tf.transform.translation.x, tf.transform.translation.y, tf.transform.translation.z};
       } catch (const tf2::TransformException&) {
@@ -225,7 +225,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     const auto& track = listener.object_track[id];
     EXPECT_GE(int(track.size()), 2 + n) << "object " << id << " moved " << n << " times";
     ASSERT_FALSE(track.empty());
-    EXPECT_NEAR(track.back().z, scene->objectCenterZ(), 1e-6) << "object " << id << " ends standing";
+    EXPECT_NEAR(track.back().z, config->scene.objectCenterZ(), 1e-6) << "object " << id << " ends standing";
   }
 }
 

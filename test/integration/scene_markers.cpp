@@ -12,7 +12,7 @@
 
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/LoadInstance.h"
-#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace {
 
@@ -44,14 +44,15 @@ class SceneMarkers : public ::testing::Test {
   void SetUp() override {
     std::string scene_file;
     ros::NodeHandle("~").param<std::string>("scene_file", scene_file, shelf::defaultScenePath());
-    scene = shelf::loadScene(scene_file);
+    config = shelf::loadConfig(scene_file);
     scene_sub = nh.subscribe("/planner_node/scene", 10, &Listener::onScene, &listener);
     joint_sub = nh.subscribe("/joint_states", 10, &Listener::onJoints, &listener);
     ASSERT_TRUE(ros::service::waitForService("/planner_node/generate_instance", ros::Duration(30)));
     ASSERT_TRUE(ros::service::waitForService("/planner_node/load_instance", ros::Duration(5)));
   }
   ros::NodeHandle nh;
-  shelf::Scene scene;
+  shelf::Config config;
+  const shelf::Scene& scene = config.scene;
   Listener listener;
   ros::Subscriber scene_sub, joint_sub;
 };
@@ -136,8 +137,8 @@ TEST_F(SceneMarkers, JointStatesNamePlanningJoints) {
   }
   std::lock_guard<std::mutex> l(listener.m);
   ASSERT_GE(listener.joint_count, 3);
-  EXPECT_EQ(listener.joints.name, scene.robot.planning_joints);
-  EXPECT_EQ(listener.joints.position.size(), scene.robot.planning_joints.size());
+  EXPECT_EQ(listener.joints.name, config.robot.planning_joints);
+  EXPECT_EQ(listener.joints.position.size(), config.robot.planning_joints.size());
   EXPECT_EQ(listener.joints.name.size(), 8u);
 }
 

@@ -7,15 +7,15 @@
 
 namespace shelf::test {
 
-// The default scene with its sample count replaced after loading, so that the tests do not
-// depend on the value the scene file gives.
-const Scene& smallScene() {
-  static const Scene s = [] {
-    Scene small = scene();
+// The default config with its sample count replaced after loading, so that the tests do not
+// depend on the value the config file gives.
+const Config& smallConfig() {
+  static const Config c = [] {
+    Config small = config();
     small.roadmap.nodes = kSmallRoadmapNodes;
     return small;
   }();
-  return s;
+  return c;
 }
 
 // SHELF_TEST_SMALL_ROADMAP_CACHE names a cache kept between runs (for quick iterations);
@@ -33,7 +33,8 @@ struct Built {
 const Built& built() {
   static const Built b = [] {
     Built out;
-    out.roadmap = loadOrBuildRoadmap(smallScene(), robot(), smallRoadmapCachePath(), false, 0, {}, out.info);
+    out.roadmap =
+        loadOrBuildRoadmap(smallConfig().roadmapInputs(), robot(), smallRoadmapCachePath(), false, 0, {}, out.info);
     std::cerr << "[small roadmap] " << out.roadmap.nodeCount() << " nodes, " << out.roadmap.edgeCount()
               << " edges, " << out.info.seconds << " s\n";
     return out;

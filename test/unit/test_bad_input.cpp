@@ -36,10 +36,7 @@ void expectInputError(const std::function<void()>& f, const std::vector<std::str
   }
 }
 
-void loadSceneAndRobot(const std::string& path) {
-  const Scene s = loadScene(path);
-  RobotModel::load(s);
-}
+void loadConfigAndRobot(const std::string& path) { RobotModel::load(loadConfig(path).robot); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -56,53 +53,63 @@ std::string instanceText(const std::string& objects) { return "objects:\n" + obj
 
 TEST(BadInput, MalformedSceneYaml) {
   const std::string p = test::sceneVariant("malformed.yaml", "  step: 0.06", "  step: [0.06, {");
-  expectInputError([&] { loadScene(p); }, {p, "malformed YAML"});
+  expectInputError([&] { loadConfig(p); }, {p, "malformed YAML"});
 }
 
 TEST(BadInput, MissingSceneKey) {
   const std::string p = test::sceneVariant("missing_key.yaml", "  surface_z: 1.035\n", "");
-  expectInputError([&] { loadScene(p); }, {p, "shelf.surface_z", "missing"});
+  expectInputError([&] { loadConfig(p); }, {p, "shelf.surface_z", "missing"});
 }
 
 TEST(BadInput, MistypedSceneValue) {
   const std::string p = test::sceneVariant("mistyped.yaml", "  step: 0.06", "  step: sixty");
-  expectInputError([&] { loadScene(p); }, {p, "grid.step", "sixty"});
+  expectInputError([&] { loadConfig(p); }, {p, "grid.step", "sixty"});
 }
 
 TEST(BadInput, NegativeModelBudget) {
   const std::string p = test::sceneVariant("negative_budget.yaml", "  perts_model_move_budget: 3000",
                                            "  perts_model_move_budget: -1");
-  expectInputError([&] { loadScene(p); }, {p, "planner.perts_model_move_budget", "0 or positive"});
+  expectInputError([&] { loadConfig(p); }, {p, "planner.perts_model_move_budget", "0 or positive"});
 }
 
 TEST(BadInput, NegativeSamplingBudget) {
   const std::string p = test::sceneVariant("negative_sampling.yaml", "  sampling_samples: 20000",
                                            "  sampling_samples: -5");
-  expectInputError([&] { loadScene(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
+  expectInputError([&] { loadConfig(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
 }
 
 // A misspelt optional key used to leave its default in place unnoticed; every key no reader asks
 // for is an error naming it, and the others are listed.
 TEST(BadInput, UnknownSceneKey) {
   const std::string p = test::sceneVariant("typo.yaml", "  max_redraws: 10000", "  max_redraw: 10000\n  tries: 3");
-  expectInputError([&] { loadScene(p); },
+  expectInputError([&] { loadConfig(p); },
                    {p, "start_sampling.max_redraw: unknown key (also unknown: start_sampling.tries)"});
   const std::string q = test::sceneVariant("extra.yaml", "center: [1.09, 0.0, 0.42]}", "center: [1.09, 0.0, 0.42], colour: grey}");
-  expectInputError([&] { loadScene(q); }, {q, "shelf.obstacles[0].colour: unknown key"});
+  expectInputError([&] { loadConfig(q); }, {q, "shelf.obstacles[0].colour: unknown key"});
 }
 
 TEST(BadInput, JointAccelerationLimits) {
   const std::string key = "  max_joint_acceleration: [2.26, 2.95, 2.95, 2.95, 2.95, 3.48, 3.48, 6.97]";
   const std::string zero =
       test::sceneVariant("zero_accel.yaml", key, "  max_joint_acceleration: [2.26, 2.95, 0, 2.95, 2.95, 3.48, 3.48, 6.97]");
-  expectInputError([&] { loadScene(zero); }, {zero, "motion.max_joint_acceleration", "positive"});
+  expectInputError([&] { loadConfig(zero); }, {zero, "motion.max_joint_acceleration", "positive"});
   const std::string two = test::sceneVariant("short_accel.yaml", key, "  max_joint_acceleration: [2.26, 2.95]");
-  expectInputError([&] { loadScene(two); }, {two, "motion.max_joint_acceleration", "expected 8 numbers"});
+  expectInputError([&] { loadConfig(two); }, {two, "motion.max_joint_acceleration", "expected 8 numbers"});
   const std::string rate = test::sceneVariant("zero_rate.yaml", "  trajectory_rate: 50", "  trajectory_rate: 0");
-  expectInputError([&] { loadScene(rate); }, {rate, "motion.trajectory_rate"});
+  expectInputError([&] { loadConfig(rate); }, {rate, "motion.trajectory_rate"});
   // One value stands for every joint.
-  const Scene one = loadScene(test::sceneVariant("one_accel.yaml", key, "  max_joint_acceleration: 4.5"));
-  EXPECT_EQ(one.motion.max_joint_acceleration, std::vector<double>(8, 4.5));
+  const Config one = loadConfig(test::sceneVariant("one_accel.yaml", key, "  max_joint_acceleration: 4.5"));
+  EXPECT_EQ(one.robot.max_joint_acceleration, std::vector<double>(8, 4.5));
+}
+
+// Settings made in code, not read from a file, are checked against the URDF when the robot loads.
+TEST(BadInput, RobotSettingsWithoutAPerJointValue) {
+  RobotSettings s = test::config().robot;
+  s.max_joint_acceleration.pop_back();
+  expectInputError([&] { RobotModel::load(s); }, {s.source_file, "motion.max_joint_acceleration", "expected 8"});
+  s = test::config().robot;
+  s.home.clear();
+  expectInputError([&] { RobotModel::load(s); }, {s.source_file, "robot.home", "expected 8"});
 }
 
 // rows * cols was multiplied in int: 65536 x 65536 overflowed (undefined; 0 in practice) and
@@ -110,13 +117,13 @@ TEST(BadInput, JointAccelerationLimits) {
 TEST(BadInput, SceneGridWhoseCellCountOverflowsAnInt) {
   const std::string p = test::sceneVariant("huge_grid.yaml", "  rows: 7                # along x\n  cols: 21 ",
                                            "  rows: 65536\n  cols: 65536 ");
-  expectInputError([&] { loadScene(p); }, {p, "grid.rows", "exceeds"});
+  expectInputError([&] { loadConfig(p); }, {p, "grid.rows", "exceeds"});
 }
 
 // A goal cell's row was converted to int before its range was checked: undefined for 1e10.
 TEST(BadInput, SceneGoalCellFarOffTheGrid) {
   const std::string p = test::sceneVariant("far_goal.yaml", "    - [0, 0]\n", "    - [0, 1e10]\n");
-  expectInputError([&] { loadScene(p); }, {p, "goals.goal_cells[0]", "not a cell of the grid"});
+  expectInputError([&] { loadConfig(p); }, {p, "goals.goal_cells[0]", "not a cell of the grid"});
 }
 
 TEST(BadInput, MistypedInstanceValue) {
@@ -168,13 +175,13 @@ TEST(BadInput, DuplicateIds) {
 
 TEST(BadInput, MissingUrdfFile) {
   const std::string p = test::sceneVariant("no_urdf.yaml", "urdf: ../urdf/robot.urdf", "urdf: /nonexistent/robot.urdf");
-  expectInputError([&] { loadSceneAndRobot(p); }, {p, "robot.urdf", "/nonexistent/robot.urdf"});
+  expectInputError([&] { loadConfigAndRobot(p); }, {p, "robot.urdf", "/nonexistent/robot.urdf"});
 }
 
 TEST(BadInput, UrdfThatIsNotXml) {
   const std::string urdf = test::writeTemp("not_xml.urdf", "this is <not a robot\n");
   const std::string p = test::sceneVariant("not_xml.yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
-  expectInputError([&] { loadSceneAndRobot(p); }, {urdf, "URDF"});
+  expectInputError([&] { loadConfigAndRobot(p); }, {urdf, "URDF"});
 }
 
 TEST(BadInput, UrdfWithAMeshCollision) {
@@ -188,14 +195,14 @@ TEST(BadInput, UrdfWithAMeshCollision) {
                "<geometry><mesh filename=\"package://shelf_rearrangement/meshes/link_3_e.stl\"/></geometry>");
   const std::string urdf = test::writeTemp("mesh.urdf", text);
   const std::string p = test::sceneVariant("mesh.yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
-  expectInputError([&] { loadSceneAndRobot(p); }, {urdf, "arm_right_link_3_e", "box, cylinder or sphere"});
+  expectInputError([&] { loadConfigAndRobot(p); }, {urdf, "arm_right_link_3_e", "box, cylinder or sphere"});
 }
 
 TEST(BadInput, PlanningJointsNotMatchingTheUrdf) {
   const std::string p = test::sceneVariant("joints.yaml", "arm_right_joint_7_t]", "arm_right_joint_7_x]");
-  expectInputError([&] { loadSceneAndRobot(p); }, {p, "robot.planning_joints"});
+  expectInputError([&] { loadConfigAndRobot(p); }, {p, "robot.planning_joints"});
   const std::string q = test::sceneVariant("joints_short.yaml", ", arm_right_joint_7_t]", "]");
-  expectInputError([&] { loadSceneAndRobot(q); }, {q, "robot."});
+  expectInputError([&] { loadConfigAndRobot(q); }, {q, "robot."});
 }
 
 namespace {
@@ -394,7 +401,7 @@ TEST(BadInput, BrokenUrdfFilesFromTestData) {
   for (const std::string name : {"not_xml.urdf", "no_links.urdf"}) {
     const std::string urdf = std::string(SHELF_TEST_DATA_DIR) + "/bad_urdf/" + name;
     const std::string p = test::sceneVariant("data_" + name + ".yaml", "urdf: ../urdf/robot.urdf", "urdf: " + urdf);
-    expectInputError([&] { loadSceneAndRobot(p); }, {urdf});
+    expectInputError([&] { loadConfigAndRobot(p); }, {urdf});
   }
 }
 

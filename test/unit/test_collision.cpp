@@ -15,7 +15,7 @@ namespace {
 
 // Tool pose of the grasp rule (horizontal approach at `yaw`) with the tool point at p.
 Eigen::Isometry3d toolAt(CollisionWorld& world, const Eigen::Vector3d& p, double yaw) {
-  GraspGenerator gen(world);
+  GraspGenerator gen(world, test::config().grasp, test::config().collision);
   Eigen::Isometry3d t = gen.toolTarget(Eigen::Vector2d(p.x(), p.y()), yaw, 0.0);
   t.translation() = p;
   return t;
@@ -29,22 +29,24 @@ bool solveAt(CollisionWorld& world, const Eigen::Vector3d& p, double yaw, JointV
 }  // namespace
 
 TEST(Collision, HomeIsValidAgainstTheShelf) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
+  const Config& c = test::config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, test::robot(), c.ik);
   world.setConfiguration(test::robot()->home());
   EXPECT_TRUE(world.robotValid(0.0));
-  EXPECT_TRUE(world.robotValid(s.safety_margin));
+  EXPECT_TRUE(world.robotValid(c.collision.safety_margin));
   // At home the arm is outside the shelf: it touches no cell and no goal object.
-  EXPECT_TRUE(world.armCells(s.safety_margin).none());
+  EXPECT_TRUE(world.armCells(c.collision.safety_margin).none());
   std::vector<Eigen::Vector2d> goals;
   for (int c : s.goal_cells) goals.push_back(s.grid.center(c));
-  EXPECT_TRUE(world.clearOfObjects(goals.data(), static_cast<int>(goals.size()), s.safety_margin));
-  EXPECT_TRUE(world.valid(goals.data(), static_cast<int>(goals.size()), s.safety_margin));
+  EXPECT_TRUE(world.clearOfObjects(goals.data(), static_cast<int>(goals.size()), c.collision.safety_margin));
+  EXPECT_TRUE(world.valid(goals.data(), static_cast<int>(goals.size()), c.collision.safety_margin));
 }
 
 TEST(Collision, GripperInTheCeilingIsDetected) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
+  const Config& c = test::config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, test::robot(), c.ik);
   JointVector q;
   // Tool point on the ceiling plate's mid-plane, in the middle of the shelf.
   ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.1, 1.5375), 0.0, q));
@@ -58,8 +60,9 @@ TEST(Collision, GripperInTheCeilingIsDetected) {
 }
 
 TEST(Collision, GripperInASideWallIsDetected) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
+  const Config& c = test::config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, test::robot(), c.ik);
   JointVector q;
   // Tool point on the right wall's mid-plane (y = -0.7475), approaching straight in.
   ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.7475, 1.30), 0.0, q));
@@ -68,18 +71,19 @@ TEST(Collision, GripperInASideWallIsDetected) {
 }
 
 TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
-  GraspGenerator gen(world);
+  const Config& c = test::config();
+  const Scene& s = c.scene;
+  CollisionWorld world(s, test::robot(), c.ik);
+  GraspGenerator gen(world, c.grasp, c.collision);
   const int cell = s.grid.index(1, 10);
   const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
   ASSERT_FALSE(pg.grasps.empty());
-  const HeldObject held = HeldObject::standard(s);
+  const HeldObject held = test::heldObject();
   for (const Grasp& g : pg.grasps) {
     const Eigen::Vector2d approach(std::cos(g.yaw), std::sin(g.yaw));
     const Eigen::Vector2d at = s.grid.center(cell);
     world.setConfiguration(g.q_grasp);
-    EXPECT_TRUE(world.robotValid(s.safety_margin));
+    EXPECT_TRUE(world.robotValid(c.collision.safety_margin));
     // The open gripper surrounds an object at its grasp without touching it ...
     EXPECT_TRUE(world.clearOfObjects(&at, 1, 0.0));
     // ... but one 4 cm nearer the robot stands in the palm.
@@ -89,7 +93,7 @@ TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
     // The held object at the grasp is clear of the shelf and of the arm.
     world.setConfiguration(g.q_grasp, &held);
     EXPECT_TRUE(world.heldValid(0.0));
-    EXPECT_TRUE(world.heldValid(s.safety_margin));
+    EXPECT_TRUE(world.heldValid(c.collision.safety_margin));
     // It stands exactly where the object stood (its shape starts kHeldClearance up).
     EXPECT_TRUE(world.heldCells(0.0).test(cell));
     // And with an object in its place elsewhere: the held cylinder touches a neighbour that
@@ -100,13 +104,14 @@ TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
 }
 
 TEST(Collision, TouchedCellBitsetAgreesWithExactCheck) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   const auto robot = test::robot();
-  CollisionWorld world(s, robot);
-  GraspGenerator gen(world);
+  CollisionWorld world(s, robot, c.ik);
+  GraspGenerator gen(world, c.grasp, c.collision);
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const RoadmapSettings& rm = s.roadmap;
+  const RoadmapSettings& rm = c.roadmap;
   std::vector<JointVector> configs;
   while (configs.size() < 500) configs.push_back(uniformConfiguration(*robot, rng));
   int attempts = 0;
@@ -115,14 +120,14 @@ TEST(Collision, TouchedCellBitsetAgreesWithExactCheck) {
     const Eigen::Vector3d p = rm.biased_region_min.array() +
                               (rm.biased_region_max - rm.biased_region_min).array() *
                                   Eigen::Array3d(u(rng), u(rng), u(rng));
-    const double yaw = s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()];
+    const double yaw = c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()];
     JointVector q;
     if (world.kinematics().solve(toolAt(world, p, yaw), uniformConfiguration(*robot, rng), rng, q, 5))
       configs.push_back(q);
   }
   ASSERT_EQ(configs.size(), 1000u);
   long disagreements = 0, touched = 0;
-  for (double margin : {0.0, s.safety_margin}) {
+  for (double margin : {0.0, c.collision.safety_margin}) {
     for (const JointVector& q : configs) {
       world.setConfiguration(q);
       const CellMask m = world.armCells(margin);

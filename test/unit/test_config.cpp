@@ -1,11 +1,12 @@
 // The shipped configuration (config/shelf_scene.yaml): the text the roadmap cache is keyed on is
 // pinned, so that moving settings between structs never invalidates the roadmaps users have
-// cached.
+// cached; and every settings struct's C++ defaults are the shipped file's values.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
+#include "shelf_rearrangement/task/config.h"
 #include "test_support.h"
 
 using namespace shelf;
@@ -43,10 +44,72 @@ constexpr std::size_t kShippedFingerprintSize = 12913;
 }  // namespace
 
 TEST(Config, RoadmapFingerprintOfTheShippedConfigIsPinned) {
-  const std::string f = test::scene().fingerprint();
+  const RoadmapInputs inputs = test::config().roadmapInputs();
+  const std::string f = roadmapFingerprint(inputs, *test::robot());
   const std::string head = kShippedFingerprintHead;
   EXPECT_EQ(f.substr(0, head.size()), head);
   EXPECT_EQ(f.compare(head.size(), 5, "<?xml"), 0) << "the URDF's text follows the settings";
   EXPECT_EQ(f.size(), kShippedFingerprintSize);
-  EXPECT_EQ(sourceHash(test::scene()), kShippedSourceHash);
+  EXPECT_EQ(sourceHash(inputs, *test::robot()), kShippedSourceHash);
+}
+
+// A component built from default-constructed settings behaves as the shipped config makes it
+// behave: field by field, the defaults are the file's values (angles converted exactly as the
+// readers convert them). RobotSettings has no defaults: all of it belongs to one robot.
+TEST(Config, SettingsDefaultsAreTheShippedValues) {
+  const Config& c = test::config();
+
+  const IkSettings ik;
+  EXPECT_EQ(c.ik.restarts, ik.restarts);
+  EXPECT_EQ(c.ik.max_iterations, ik.max_iterations);
+  EXPECT_EQ(c.ik.position_tolerance, ik.position_tolerance);
+  EXPECT_EQ(c.ik.orientation_tolerance, ik.orientation_tolerance);
+
+  const CollisionSettings collision;
+  EXPECT_EQ(c.collision.safety_margin, collision.safety_margin);
+  EXPECT_EQ(c.collision.check_step, collision.check_step);
+
+  const GraspSettings grasp;
+  EXPECT_EQ(c.grasp.approach_yaws, grasp.approach_yaws);
+  EXPECT_EQ(c.grasp.below_top, grasp.below_top);
+  EXPECT_EQ(c.grasp.pregrasp_distance, grasp.pregrasp_distance);
+  EXPECT_EQ(c.grasp.lift, grasp.lift);
+  EXPECT_EQ(c.grasp.tool_up_axis, grasp.tool_up_axis);
+
+  const RoadmapSettings roadmap;
+  EXPECT_EQ(c.roadmap.nodes, roadmap.nodes);
+  EXPECT_EQ(c.roadmap.biased_fraction, roadmap.biased_fraction);
+  EXPECT_EQ(c.roadmap.biased_region_min, roadmap.biased_region_min);
+  EXPECT_EQ(c.roadmap.biased_region_max, roadmap.biased_region_max);
+  EXPECT_EQ(c.roadmap.include_pregrasps, roadmap.include_pregrasps);
+  EXPECT_EQ(c.roadmap.k_scale, roadmap.k_scale);
+  EXPECT_EQ(c.roadmap.edge_step, roadmap.edge_step);
+  EXPECT_EQ(c.roadmap.seed, roadmap.seed);
+  EXPECT_EQ(c.roadmap.cache_dir, roadmap.cache_dir);
+
+  const RoadmapQuerySettings query;
+  EXPECT_EQ(c.roadmap_query.connect_neighbours, query.connect_neighbours);
+  EXPECT_EQ(c.roadmap_query.max_lazy_repairs, query.max_lazy_repairs);
+
+  const MotionSettings motion;
+  EXPECT_EQ(c.motion.shortcut_iterations, motion.shortcut_iterations);
+  EXPECT_EQ(c.motion.velocity_scale, motion.velocity_scale);
+  EXPECT_EQ(c.motion.trajectory_rate, motion.trajectory_rate);
+  EXPECT_EQ(c.motion.sampling_samples, motion.sampling_samples);
+  EXPECT_EQ(c.motion.sampling_queries_per_move, motion.sampling_queries_per_move);
+
+  const PlannerSettings planner;
+  EXPECT_EQ(c.planner.method, planner.method);
+  EXPECT_EQ(c.planner.time_limit, planner.time_limit);
+  EXPECT_EQ(c.planner.seed, planner.seed);
+  EXPECT_EQ(c.planner.perts_max_perturbations, planner.perts_max_perturbations);
+  EXPECT_EQ(c.planner.perts_improve_effort, planner.perts_improve_effort);
+  EXPECT_EQ(c.planner.perts_model_move_budget, planner.perts_model_move_budget);
+
+  const ValidatorSettings validator;
+  EXPECT_EQ(c.validator.step, validator.step);
+
+  const RobotSettings robot;
+  EXPECT_TRUE(robot.urdf_path.empty() && robot.planning_joints.empty() && robot.home.empty() &&
+              robot.max_joint_acceleration.empty());
 }

@@ -204,7 +204,7 @@ ExperimentConfig tinySoak(std::vector<std::string> methods) {
 
 TEST(Experiment, SoakOnTheSmallRoadmapValidatesEveryPlanWithoutCrashes) {
   const ExperimentConfig config = tinySoak({"CIRS"});
-  const auto records = runExperiment(test::smallScene(), test::robot(), test::smallRoadmap(), config,
+  const auto records = runExperiment(test::smallConfig(), test::robot(), test::smallRoadmap(), config,
                                      soakInstances(config), {});
   ASSERT_EQ(records.size(), 4u);
   for (const RunRecord& r : records) {
@@ -225,7 +225,7 @@ TEST(Experiment, SoakOnTheSmallRoadmapValidatesEveryPlanWithoutCrashes) {
 TEST(Experiment, SoakCountsAnExceptionInARunAsACrashAndGoesOn) {
   // The planner throws for a method it does not know: from inside the run, as any failure would.
   const ExperimentConfig config = tinySoak({"NoSuchSolver", "CIRS"});
-  const auto records = runExperiment(test::smallScene(), test::robot(), test::smallRoadmap(), config,
+  const auto records = runExperiment(test::smallConfig(), test::robot(), test::smallRoadmap(), config,
                                      soakInstances(config), {});
   ASSERT_EQ(records.size(), 4u);
   int crashed = 0;

@@ -17,8 +17,9 @@ namespace {
 class GraspsOfAllCells : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    world_ = std::make_unique<CollisionWorld>(test::scene(), test::robot());
-    gen_ = std::make_unique<GraspGenerator>(*world_);
+    const Config& c = test::config();
+    world_ = std::make_unique<CollisionWorld>(c.scene, test::robot(), c.ik);
+    gen_ = std::make_unique<GraspGenerator>(*world_, c.grasp, c.collision);
     all_ = std::make_unique<std::vector<PositionGrasps>>(gen_->forAllCells(1));
   }
   static void TearDownTestSuite() {
@@ -37,12 +38,13 @@ std::unique_ptr<std::vector<PositionGrasps>> GraspsOfAllCells::all_;
 }  // namespace
 
 TEST_F(GraspsOfAllCells, CoverageReachesTheFigures) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   ASSERT_EQ(static_cast<int>(all_->size()), s.grid.size());
   int with = 0, total = 0;
   std::string missing;
   for (const PositionGrasps& pg : *all_) {
-    EXPECT_LE(pg.grasps.size(), s.grasp.approach_yaws.size());
+    EXPECT_LE(pg.grasps.size(), c.grasp.approach_yaws.size());
     if (!pg.grasps.empty()) ++with;
     else {
       missing += " cell " + std::to_string(pg.cell) + " (" + pg.failure + ")";
@@ -58,27 +60,28 @@ TEST_F(GraspsOfAllCells, CoverageReachesTheFigures) {
 }
 
 TEST_F(GraspsOfAllCells, GraspAndPregraspPosesMatchTheirTargets) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   Kinematics& kin = world_->kinematics();
   for (const PositionGrasps& pg : *all_) {
     EXPECT_EQ(pg.cell, &pg - all_->data());
     for (const Grasp& g : pg.grasps) {
       const auto [dp, dr] = Kinematics::poseError(kin.toolPose(g.q_grasp), gen_->toolTarget(pg.xy, g.yaw, 0.0));
-      EXPECT_LE(dp, s.ik.position_tolerance + 1e-9);
-      EXPECT_LE(dr, s.ik.orientation_tolerance + 1e-9);
+      EXPECT_LE(dp, c.ik.position_tolerance + 1e-9);
+      EXPECT_LE(dr, c.ik.orientation_tolerance + 1e-9);
       const Eigen::Isometry3d pre_target = gen_->toolTarget(pg.xy, g.yaw, 0.05);
       const auto [pp, pr] = Kinematics::poseError(kin.toolPose(g.q_pregrasp), pre_target);
-      EXPECT_LE(pp, s.ik.position_tolerance + 1e-9);
-      EXPECT_LE(pr, s.ik.orientation_tolerance + 1e-9);
+      EXPECT_LE(pp, c.ik.position_tolerance + 1e-9);
+      EXPECT_LE(pr, c.ik.orientation_tolerance + 1e-9);
       // The pre-grasp is 0.05 back along the horizontal approach.
       const Eigen::Vector3d back = gen_->toolTarget(pg.xy, g.yaw, 0.0).translation() - pre_target.translation();
       EXPECT_NEAR(back.norm(), 0.05, 1e-12);
       EXPECT_NEAR(back.z(), 0.0, 1e-12);
       EXPECT_NEAR(std::atan2(back.y(), back.x()), g.yaw, 1e-9);
       EXPECT_NEAR((kin.toolPose(g.q_grasp).translation() - kin.toolPose(g.q_pregrasp).translation()).norm(), 0.05,
-                  2 * s.ik.position_tolerance);
+                  2 * c.ik.position_tolerance);
       // Grasp point: on the axis, below_top under the top.
-      EXPECT_NEAR(kin.toolPose(g.q_grasp).translation().z(), s.graspZ(), s.ik.position_tolerance);
+      EXPECT_NEAR(kin.toolPose(g.q_grasp).translation().z(), graspZ(s, c.grasp), c.ik.position_tolerance);
       EXPECT_TRUE(kin.robot().withinLimits(g.q_grasp));
       EXPECT_TRUE(kin.robot().withinLimits(g.q_pregrasp));
     }
@@ -86,7 +89,8 @@ TEST_F(GraspsOfAllCells, GraspAndPregraspPosesMatchTheirTargets) {
 }
 
 TEST_F(GraspsOfAllCells, OwnFootprintIsNeverAColliderAndGraspsAreValid) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   for (const PositionGrasps& pg : *all_) {
     ASSERT_GE(pg.cell, 0);
     EXPECT_TRUE(pg.footprint.test(pg.cell));
@@ -99,18 +103,19 @@ TEST_F(GraspsOfAllCells, OwnFootprintIsNeverAColliderAndGraspsAreValid) {
       EXPECT_FALSE(g.allCells().test(pg.cell));
       // Both configurations are valid against the shelf with the planner's margin.
       world_->setConfiguration(g.q_grasp);
-      EXPECT_TRUE(world_->robotValid(s.safety_margin));
+      EXPECT_TRUE(world_->robotValid(c.collision.safety_margin));
       world_->setConfiguration(g.q_pregrasp);
-      EXPECT_TRUE(world_->robotValid(s.safety_margin));
+      EXPECT_TRUE(world_->robotValid(c.collision.safety_margin));
     }
   }
 }
 
 TEST_F(GraspsOfAllCells, SameSeedGivesIdenticalGrasps) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   // A second, independent world and generator, on a sample of cells.
-  CollisionWorld other(s, test::robot());
-  GraspGenerator gen(other);
+  CollisionWorld other(s, test::robot(), c.ik);
+  GraspGenerator gen(other, c.grasp, c.collision);
   for (int c : {0, 10, 20, 31, 52, 73, 94, 115, 136, 146}) {
     const PositionGrasps again = gen.generate(s.grid.center(c), 1u * 7919u + c);
     const PositionGrasps& first = (*all_)[c];
@@ -139,7 +144,8 @@ TEST_F(GraspsOfAllCells, SeedingFromTheCellsAroundKeepsTheGraspsOfOffGridPositio
   // Off-grid starts get their grasps from generateAmong: IK from the postures of the cells
   // around, no random restarts, the full search where that finds none. Against the full search
   // at random start positions: the yaws it finds, and the validity of what it returns.
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   std::mt19937_64 rng(2026);
   std::uniform_real_distribution<double> x(s.sampling.x_min, s.sampling.x_max), y(s.sampling.y_min, s.sampling.y_max);
   int full_yaws = 0, lost = 0, gained = 0;
@@ -154,7 +160,7 @@ TEST_F(GraspsOfAllCells, SeedingFromTheCellsAroundKeepsTheGraspsOfOffGridPositio
         if (g.yaw == yaw) return true;
       return false;
     };
-    for (double yaw : s.grasp.approach_yaws) {
+    for (double yaw : c.grasp.approach_yaws) {
       full_yaws += has(full, yaw);
       lost += has(full, yaw) && !has(among, yaw);
       gained += !has(full, yaw) && has(among, yaw);
@@ -162,11 +168,11 @@ TEST_F(GraspsOfAllCells, SeedingFromTheCellsAroundKeepsTheGraspsOfOffGridPositio
     EXPECT_EQ(among.footprint, full.footprint);
     for (const Grasp& g : among.grasps) {
       const auto [dp, dr] = Kinematics::poseError(world_->kinematics().toolPose(g.q_grasp), gen_->toolTarget(p, g.yaw, 0.0));
-      EXPECT_LT(dp, s.ik.position_tolerance);
-      EXPECT_LT(dr, s.ik.orientation_tolerance);
+      EXPECT_LT(dp, c.ik.position_tolerance);
+      EXPECT_LT(dr, c.ik.orientation_tolerance);
       EXPECT_FALSE(intersects(g.allCells() | g.holding_cells, among.footprint));
       world_->setConfiguration(g.q_grasp);
-      EXPECT_TRUE(world_->robotValid(s.safety_margin));
+      EXPECT_TRUE(world_->robotValid(c.collision.safety_margin));
     }
   }
   RecordProperty("yaws_full_search", full_yaws);

@@ -28,7 +28,7 @@ namespace {
 class Planner : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    planner_ = new RearrangementPlanner(test::smallScene(), test::robot(), test::smallRoadmap());
+    planner_ = new RearrangementPlanner(test::smallConfig(), test::robot(), test::smallRoadmap());
   }
   static void TearDownTestSuite() {
     delete planner_;
@@ -44,7 +44,8 @@ class Planner : public ::testing::Test {
     return planner_->plan(inst, r);
   }
   static RearrangementPlanner* planner_;
-  const Scene& s = test::smallScene();
+  const Config& c = test::smallConfig();
+  const Scene& s = c.scene;
 };
 RearrangementPlanner* Planner::planner_ = nullptr;
 
@@ -185,8 +186,8 @@ TEST_F(Planner, PertsSolvesASwapWithExactlyOneBuffer) {
 // with object 1 nowhere.
 TEST_F(Planner, AnAbsentObjectIsOutOfTheWay) {
   const Instance inst = swapInstance(s);
-  CollisionWorld world(s, test::robot());
-  ManipulationPlanner oracle(test::smallRoadmap(), world, inst, 1);
+  CollisionWorld world(s, test::robot(), c.ik);
+  ManipulationPlanner oracle(test::smallRoadmap(), world, c.manipulation(), inst, 1);
   Arrangement a = Arrangement::start(inst);
   const int16_t goal0 = static_cast<int16_t>(inst.objects[0].goal_cell);
   Motion m;
@@ -197,7 +198,7 @@ TEST_F(Planner, AnAbsentObjectIsOutOfTheWay) {
   alone.objects.resize(1);
   Solution one;
   one.motions.push_back(m);
-  const ValidationReport v = validateSolution(s, test::robot(), alone, one);
+  const ValidationReport v = validateSolution(s, c.grasp, c.validator, test::robot(), alone, one);
   EXPECT_TRUE(v.valid) << v.message;
 }
 
@@ -258,16 +259,16 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
     if (plan.solved) break;
   }
   ASSERT_TRUE(plan.solved);
-  ASSERT_TRUE(validateSolution(s, test::robot(), inst, plan.solution).valid);
+  ASSERT_TRUE(validateSolution(s, c.grasp, c.validator, test::robot(), inst, plan.solution).valid);
   ASSERT_GE(plan.solution.motions.size(), 2u);
 
   // Find a motion m >= 1, a piece (w_i, w_i+1) of its transit and a grasp configuration (of any
   // cell) that penetrates one of the objects standing during motion m by the validator's own
   // check, while the straight pieces to and from it are clear of the shelf (so the first
   // failure can only be the object).
-  IndependentCollisionCheck shelf_only(s, test::robot(), inst.size());
+  IndependentCollisionCheck shelf_only(s, c.grasp, test::robot(), inst.size());
   const auto shelf_clear = [&](const JointVector& a, const JointVector& b) {
-    const int n = interpolationSegments(a, b, s.validator_step);
+    const int n = interpolationSegments(a, b, c.validator.step);
     for (int i = 0; i <= n; ++i)
       if (!shelf_only.collision(a + (b - a) * (static_cast<double>(i) / n)).empty()) return false;
     return true;
@@ -281,7 +282,7 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
     const Motion& prev = plan.solution.motions[mi - 1];
     before.where[prev.object] = prev.to;
     const int moved = plan.solution.motions[mi].object;
-    IndependentCollisionCheck with_objects(s, test::robot(), inst.size());
+    IndependentCollisionCheck with_objects(s, c.grasp, test::robot(), inst.size());
     for (int k = 0; k < inst.size(); ++k) with_objects.setObject(k, positionOf(s, inst, before, k), k != moved);
     const std::vector<JointVector>& wps = plan.solution.motions[mi].segments.front().waypoints;
     for (int i = 0; i + 1 < static_cast<int>(wps.size()) && contact.empty(); ++i)
@@ -307,7 +308,7 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
   ASSERT_FALSE(transit.holding);
   // The planted configuration between the transit's waypoints `piece` and `piece + 1`.
   transit.waypoints.insert(transit.waypoints.begin() + piece + 1, bad);
-  const ValidationReport v = validateSolution(s, test::robot(), inst, broken);
+  const ValidationReport v = validateSolution(s, c.grasp, c.validator, test::robot(), inst, broken);
   std::cout << "[validator] contact at the planted waypoint: " << contact << "; report: " << v.message << "\n";
   EXPECT_FALSE(v.valid);
   EXPECT_EQ(v.motion, m) << v.message;
@@ -336,14 +337,14 @@ TEST_F(Planner, SameSeedSamePlan) {
 // After every move of a plan the robot can get home among the objects as they then stand: it is
 // never left trapped, which is what keeps a move's outcome independent of the moves before it.
 TEST_F(Planner, RobotCanGetHomeAfterEveryMove) {
-  CollisionWorld world(s, test::robot());
+  CollisionWorld world(s, test::robot(), c.ik);
   int moves = 0;
   std::vector<Instance> instances{swapInstance(s)};
   for (const auto& [n, seed] : kMonotoneCandidates) instances.push_back(generateInstance(s, n, seed));
   for (const Instance& inst : instances) {
     const PlanResult r = run(inst, "CIRS", false, 30);
     if (!r.solved) continue;
-    RoadmapPlanner planner(test::smallRoadmap(), world);
+    RoadmapPlanner planner(test::smallRoadmap(), world, c.roadmap_query, c.collision, test::heldObject());
     std::vector<Eigen::Vector2d> starts;
     for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);
     planner.setOffGridObjects(starts);
@@ -366,7 +367,7 @@ TEST_F(Planner, RobotCanGetHomeAfterEveryMove) {
 // the search. Smoothing keeps every plan valid, every move's ends and the straight grasp motions
 // as they were, and never lengthens a roadmap path; on these plans it shortens some.
 TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
-  CollisionWorld world(s, test::robot());
+  CollisionWorld world(s, test::robot(), c.ik);
   const auto length = [](const std::vector<JointVector>& w) {
     double sum = 0.0;
     for (std::size_t i = 0; i + 1 < w.size(); ++i) sum += (w[i + 1] - w[i]).norm();
@@ -375,7 +376,7 @@ TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
   int plans = 0, shortened = 0, paths = 0;
   for (const auto& [n, seed] : kMonotoneCandidates) {
     const Instance inst = generateInstance(s, n, seed);
-    ManipulationPlanner oracle(test::smallRoadmap(), world, inst, 5);
+    ManipulationPlanner oracle(test::smallRoadmap(), world, c.manipulation(), inst, 5);
     CirsSolver cirs(oracle);
     SearchTree tree;
     const Arrangement start = Arrangement::start(inst);
@@ -390,8 +391,8 @@ TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
     for (std::size_t m = 0; m < raw.motions.size(); ++m)
       for (std::size_t g = 0; g < raw.motions[m].segments.size(); ++g)
         EXPECT_EQ(past_deadline.motions[m].segments[g].waypoints, raw.motions[m].segments[g].waypoints);
-    const ValidationReport before = validateSolution(s, test::robot(), inst, raw);
-    const ValidationReport after = validateSolution(s, test::robot(), inst, smoothed);
+    const ValidationReport before = validateSolution(s, c.grasp, c.validator, test::robot(), inst, raw);
+    const ValidationReport after = validateSolution(s, c.grasp, c.validator, test::robot(), inst, smoothed);
     EXPECT_TRUE(before.valid) << inst.source << ": " << before.message;
     EXPECT_TRUE(after.valid) << inst.source << ": " << after.message;
     ASSERT_EQ(raw.motions.size(), smoothed.motions.size());
@@ -427,12 +428,13 @@ TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
 // each such move replays clean against the validator's own collision check: every piece at the
 // validator's step, the other objects where they stand, the moved one in hand while held.
 TEST_F(Planner, ThoroughMovesReachWhatTheRoadmapMisses) {
-  CollisionWorld world(s, test::robot());
-  IndependentCollisionCheck check(s, test::robot(), kMaxObjects);
+  CollisionWorld world(s, test::robot(), c.ik);
+  IndependentCollisionCheck check(s, c.grasp, test::robot(), kMaxObjects);
   int plain_moves = 0, thorough_only = 0, pieces = 0;
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Instance inst = generateInstance(s, 10, seed);
-    ManipulationPlanner plain(test::smallRoadmap(), world, inst, seed), thorough(test::smallRoadmap(), world, inst, seed);
+    ManipulationPlanner plain(test::smallRoadmap(), world, c.manipulation(), inst, seed),
+        thorough(test::smallRoadmap(), world, c.manipulation(), inst, seed);
     thorough.setThorough(true);
     const Arrangement start = Arrangement::start(inst);
     for (int object = 0; object < inst.size(); ++object) {
@@ -452,7 +454,7 @@ TEST_F(Planner, ThoroughMovesReachWhatTheRoadmapMisses) {
         EXPECT_EQ(seg.waypoints.front(), at) << "segments do not join";
         for (std::size_t i = 0; i + 1 < seg.waypoints.size(); ++i) {
           const JointVector &a = seg.waypoints[i], &b = seg.waypoints[i + 1];
-          const int n = interpolationSegments(a, b, s.validator_step);
+          const int n = interpolationSegments(a, b, c.validator.step);
           for (int j = 0; j <= n; ++j) {
             const std::string hit = check.collision(a + (b - a) * (static_cast<double>(j) / n));
             EXPECT_TRUE(hit.empty()) << inst.source << ", object " << object << ", " << kindName(seg.kind) << ": " << hit;

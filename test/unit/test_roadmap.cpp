@@ -100,7 +100,10 @@ void expectSameRoadmap(const LabeledRoadmap& a, const LabeledRoadmap& b) {
 class Roadmap : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { test::smallRoadmap(); }
-  const Scene& s = test::smallScene();
+  // The cache key of the small roadmap.
+  static uint64_t smallSourceHash() { return sourceHash(test::smallConfig().roadmapInputs(), *test::robot()); }
+  const Config& c = test::smallConfig();
+  const Scene& s = c.scene;
   const LabeledRoadmap& rm = test::smallRoadmap();
 };
 
@@ -109,8 +112,8 @@ class Roadmap : public ::testing::Test {
 // An edge not labelled with a cell is collision-free, replayed at 0.5 deg, with an
 // object standing at that cell; the same for transfer labels with the standard held object.
 TEST_F(Roadmap, LabelsAreSound) {
-  CollisionWorld world(s, test::robot());
-  const HeldObject held = HeldObject::standard(s);
+  CollisionWorld world(s, test::robot(), c.ik);
+  const HeldObject held = test::heldObject();
   const double step = 0.5 * M_PI / 180.0;
   const int cells = s.grid.size();
   std::mt19937_64 rng(20261212);
@@ -154,7 +157,7 @@ TEST_F(Roadmap, LabelsAreSound) {
         ++configs;
         for (std::size_t u = 0; u < unlabelled.size(); ++u) {
           const Eigen::Vector2d xy = s.grid.center(unlabelled[u]);
-          if (!hit[u] && !world.clearOfObjects(&xy, 1, s.safety_margin)) hit[u] = 1;
+          if (!hit[u] && !world.clearOfObjects(&xy, 1, c.collision.safety_margin)) hit[u] = 1;
         }
       }
       for (std::size_t u = 0; u < unlabelled.size(); ++u)
@@ -241,10 +244,10 @@ TEST_F(Roadmap, CsrIsConsistent) {
       EXPECT_EQ(rm.nodeConfig(v), rm.cell_grasps[c].grasps[g].q_pregrasp);
     }
   }
-  CollisionWorld world(s, test::robot());
+  CollisionWorld world(s, test::robot(), c.ik);
   for (int v = 0; v < n; ++v) {
     world.setConfiguration(rm.nodeConfig(v));
-    EXPECT_TRUE(world.robotValid(s.safety_margin)) << "node " << v;
+    EXPECT_TRUE(world.robotValid(c.collision.safety_margin)) << "node " << v;
   }
 }
 
@@ -252,14 +255,15 @@ TEST_F(Roadmap, CsrIsConsistent) {
 // occupied cell, pass the exact check piecewise, and the non-labelled mode on the same roadmap
 // succeeds wherever the labelled one does.
 TEST_F(Roadmap, QueriesRespectMasks) {
-  CollisionWorld world(s, test::robot());
-  RoadmapPlanner labeled(rm, world), plain(rm, world);
+  CollisionWorld world(s, test::robot(), c.ik);
+  RoadmapPlanner labeled(rm, world, c.roadmap_query, c.collision, test::heldObject()),
+      plain(rm, world, c.roadmap_query, c.collision, test::heldObject());
   plain.setLabeled(false);
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> pick_node(0, rm.nodeCount() - 1), pick_cell(0, s.grid.size() - 1);
   std::map<std::vector<double>, int> node_of;
   for (int v = 0; v < rm.nodeCount(); ++v) node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
-  const int bound = 2 * (s.motion.max_lazy_repairs + 1);  // two passes: node alone, widened
+  const int bound = 2 * (c.roadmap_query.max_lazy_repairs + 1);  // two passes: node alone, widened
 
   int solved[2][2] = {{0, 0}, {0, 0}}, tried[2] = {0, 0}, labeled_only_fail = 0, edges_checked = 0;
   int pieces = 0, margin_violations = 0, plain_timeouts = 0;
@@ -311,11 +315,11 @@ TEST_F(Roadmap, QueriesRespectMasks) {
           // Robot against the shelf: roadmap edges are checked at the edge step (2 deg) only;
           // count pieces closer than the margin at 0.5 deg, and require no real contact.
           const JointVector &qa = (*p)[i], &qb = (*p)[i + 1];
-          const int n = interpolationSegments(qa, qb, s.motion.check_step);
+          const int n = interpolationSegments(qa, qb, c.collision.check_step);
           bool margin_ok = true, contact_free = true;
           for (int k = 0; k <= n; ++k) {
             world.setConfiguration(qa + (qb - qa) * (static_cast<double>(k) / n));
-            margin_ok = margin_ok && world.robotValid(s.safety_margin);
+            margin_ok = margin_ok && world.robotValid(c.collision.safety_margin);
             contact_free = contact_free && world.robotValid(0.0);
           }
           pieces += 1;
@@ -358,8 +362,9 @@ TEST_F(Roadmap, QueriesRespectMasks) {
 // exact check against all of them. Also reports how many more queries succeed than when every
 // off-grid object blocks all the cells it overlaps (the conservative reading of the labels).
 TEST_F(Roadmap, OffGridObjectsAreJudgedExactly) {
-  CollisionWorld world(s, test::robot());
-  RoadmapPlanner planner(rm, world), conservative(rm, world);
+  CollisionWorld world(s, test::robot(), c.ik);
+  RoadmapPlanner planner(rm, world, c.roadmap_query, c.collision, test::heldObject()),
+      conservative(rm, world, c.roadmap_query, c.collision, test::heldObject());
   const Instance inst = generateInstance(s, 8, 3);
   std::vector<Eigen::Vector2d> starts;
   for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);
@@ -416,10 +421,11 @@ TEST_F(Roadmap, OffGridObjectsAreJudgedExactly) {
 // configuration is free of objects but cannot be reached. The query fails, after no more A*
 // searches than the lazy-repair bound allows.
 TEST_F(Roadmap, BlockedGoalFailsWithinTheRepairBound) {
-  CollisionWorld world(s, test::robot());
-  RoadmapPlanner planner(rm, world);
-  const int bound = 2 * (s.motion.max_lazy_repairs + 1);  // two passes: node alone, widened
+  CollisionWorld world(s, test::robot(), c.ik);
+  RoadmapPlanner planner(rm, world, c.roadmap_query, c.collision, test::heldObject());
+  const int bound = 2 * (c.roadmap_query.max_lazy_repairs + 1);  // two passes: node alone, widened
   const JointVector home = rm.nodeConfig(rm.home_node);
+  const double margin = c.collision.safety_margin;
   int tested = 0;
   for (int c : {s.grid.index(3, 10), s.grid.index(2, 5), s.grid.index(4, 15)}) {
     ASSERT_FALSE(rm.cell_grasps[c].grasps.empty()) << "cell " << c;
@@ -441,7 +447,7 @@ TEST_F(Roadmap, BlockedGoalFailsWithinTheRepairBound) {
       const JointVector goal = variant == 0 ? g.q_grasp : g.q_pregrasp;
       if (variant == 0) {
         world.setConfiguration(goal);
-        EXPECT_TRUE(world.clearOfObjects(objects.xy, objects.count, s.safety_margin)) << "goal itself collides";
+        EXPECT_TRUE(world.clearOfObjects(objects.xy, objects.count, margin)) << "goal itself collides";
       }
       std::vector<JointVector> path;
       const long before = planner.counters().searches;
@@ -475,8 +481,8 @@ int labelComponentSize(const LabeledRoadmap& rm, int from, const CellMask& occup
 // side has nodes (A* and the flood from the goal side take turns), not after A* has gone through
 // everything it can reach from home.
 TEST_F(Roadmap, BoxedInGoalFailsOnItsOwnSide) {
-  CollisionWorld world(s, test::robot());
-  RoadmapPlanner planner(rm, world);
+  CollisionWorld world(s, test::robot(), c.ik);
+  RoadmapPlanner planner(rm, world, c.roadmap_query, c.collision, test::heldObject());
   std::map<std::vector<double>, int> node_of;
   for (int v = 0; v < rm.nodeCount(); ++v) node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
   const JointVector home = rm.nodeConfig(rm.home_node);
@@ -515,7 +521,7 @@ TEST_F(Roadmap, BoxedInGoalFailsOnItsOwnSide) {
 }
 
 TEST_F(Roadmap, CacheRoundTripIsBitIdentical) {
-  const uint64_t hash = sourceHash(s);
+  const uint64_t hash = smallSourceHash();
   const std::string p1 = test::tempPath("rt1.bin"), p2 = test::tempPath("rt2.bin");
   saveRoadmap(rm, hash, p1);
   LabeledRoadmap loaded;
@@ -531,7 +537,7 @@ TEST_F(Roadmap, CacheRoundTripIsBitIdentical) {
 }
 
 TEST_F(Roadmap, TruncatedAlteredAndStaleCachesAreRejected) {
-  const uint64_t hash = sourceHash(s);
+  const uint64_t hash = smallSourceHash();
   const std::string good = test::tempPath("good.bin");
   saveRoadmap(rm, hash, good);
   const std::vector<char> bytes = readBytes(good);
@@ -563,10 +569,11 @@ TEST_F(Roadmap, TruncatedAlteredAndStaleCachesAreRejected) {
   why.clear();
   EXPECT_FALSE(loadRoadmap(test::tempPath("stale.bin"), hash, rm.dof, out, why));
   EXPECT_NE(why.find("stale"), std::string::npos) << why;
-  // A scene that differs in a roadmap parameter has another hash.
-  EXPECT_NE(sourceHash(test::scene()), hash);
+  // A config that differs in a roadmap parameter has another hash.
+  const uint64_t default_hash = sourceHash(test::config().roadmapInputs(), *test::robot());
+  EXPECT_NE(default_hash, hash);
   why.clear();
-  EXPECT_FALSE(loadRoadmap(good, sourceHash(test::scene()), rm.dof, out, why));
+  EXPECT_FALSE(loadRoadmap(good, default_hash, rm.dof, out, why));
   EXPECT_NE(why.find("stale"), std::string::npos) << why;
 
   EXPECT_TRUE(loadRoadmap(good, hash, rm.dof, out, why)) << why;
@@ -575,7 +582,7 @@ TEST_F(Roadmap, TruncatedAlteredAndStaleCachesAreRejected) {
 // loadOrBuildRoadmap rebuilds when the cache is damaged: the rebuilt roadmap is the same
 // (deterministic build) and the cache is rewritten good. One rebuild of the small roadmap.
 TEST_F(Roadmap, DamagedCacheIsRebuilt) {
-  const uint64_t hash = sourceHash(s);
+  const uint64_t hash = smallSourceHash();
   const std::string path = test::tempPath("rebuild.bin");
   saveRoadmap(rm, hash, path);
   std::vector<char> bytes = readBytes(path);
@@ -585,21 +592,22 @@ TEST_F(Roadmap, DamagedCacheIsRebuilt) {
   RoadmapBuildInfo info;
   std::string log;
   const LabeledRoadmap again =
-      loadOrBuildRoadmap(s, test::robot(), path, false, 0, [&](const std::string& m) { log += m; }, info);
+      loadOrBuildRoadmap(c.roadmapInputs(), test::robot(), path, false, 0,
+                         [&](const std::string& m) { log += m; }, info);
   EXPECT_FALSE(info.loaded_from_cache);
   EXPECT_NE(info.cache_note.find("damaged"), std::string::npos) << info.cache_note;
   EXPECT_NE(log.find("warning"), std::string::npos);
   expectSameRoadmap(rm, again);
 
   RoadmapBuildInfo info2;
-  loadOrBuildRoadmap(s, test::robot(), path, false, 0, {}, info2);
+  loadOrBuildRoadmap(c.roadmapInputs(), test::robot(), path, false, 0, {}, info2);
   EXPECT_TRUE(info2.loaded_from_cache) << info2.cache_note;
 }
 
 // Any one byte of the 36-byte header altered: the file is rejected, never trusted and never
 // thrown at the caller (a damaged size field must not turn into a huge allocation).
 TEST_F(Roadmap, AlteredCacheHeaderIsRejected) {
-  const uint64_t hash = sourceHash(s);
+  const uint64_t hash = smallSourceHash();
   const std::string good = test::tempPath("header_good.bin");
   saveRoadmap(rm, hash, good);
   const std::vector<char> bytes = readBytes(good);
@@ -639,7 +647,7 @@ std::vector<fs::path> tempFilesOf(const fs::path& cache) {
 // it as soon as it sees a temporary file that has grown but is not yet whole. Each attempt starts
 // from an empty folder, so both outcomes (killed in the first write, or in a later one) occur.
 TEST_F(Roadmap, WriterKilledMidWriteLeavesNoTrustedPartialFile) {
-  const uint64_t hash = sourceHash(s);
+  const uint64_t hash = smallSourceHash();
   const auto whole = fs::file_size(test::smallRoadmapCachePath());
   int part_written = 0, no_cache = 0, good_cache = 0;
   for (int attempt = 0; attempt < 6; ++attempt) {
@@ -675,7 +683,7 @@ TEST_F(Roadmap, WriterKilledMidWriteLeavesNoTrustedPartialFile) {
       ASSERT_TRUE(loadRoadmap(cache.string(), hash, rm.dof, loaded, why)) << why;
       expectSameRoadmap(rm, loaded);
       RoadmapBuildInfo info;
-      expectSameRoadmap(rm, loadOrBuildRoadmap(s, test::robot(), cache.string(), false, 0, {}, info));
+      expectSameRoadmap(rm, loadOrBuildRoadmap(c.roadmapInputs(), test::robot(), cache.string(), false, 0, {}, info));
       EXPECT_TRUE(info.loaded_from_cache) << info.cache_note;
     } else {
       ++no_cache;
@@ -702,7 +710,7 @@ TEST_F(Roadmap, WriterKilledMidWriteLeavesNoTrustedPartialFile) {
 // a temporary file of its own, so neither fails, and a reader meanwhile only ever finds a whole,
 // good file under the cache's name.
 TEST_F(Roadmap, ConcurrentWritersNeitherFailNorShowAPartialFile) {
-  const uint64_t hash = sourceHash(s);
+  const uint64_t hash = smallSourceHash();
   const fs::path cache = fs::path(test::tempPath("concurrent")) / "roadmap.bin";
   std::vector<pid_t> writers;
   for (int w = 0; w < 2; ++w) {
@@ -751,7 +759,7 @@ TEST_F(Roadmap, ConcurrentWritersNeitherFailNorShowAPartialFile) {
 // A write that fails part-way (here the file size limit, like a full disk) throws, removes its
 // temporary file and leaves the cache that was there as it was.
 TEST_F(Roadmap, FailedCacheWriteLeavesTheOldCacheAndNoTemporaryFile) {
-  const uint64_t hash = sourceHash(s);
+  const uint64_t hash = smallSourceHash();
   const fs::path dir = test::tempPath("write_fails");
   const fs::path cache = dir / "roadmap.bin";
   saveRoadmap(rm, hash, cache.string());
@@ -785,11 +793,11 @@ TEST_F(Roadmap, FailedCacheWriteLeavesTheOldCacheAndNoTemporaryFile) {
 TEST_F(Roadmap, UnwritableCacheFolderStillPlans) {
   const std::string file = test::writeTemp("not_a_folder", "a regular file\n");
   const std::string cache = file + "/roadmap.bin";
-  EXPECT_THROW(saveRoadmap(rm, sourceHash(s), cache), std::exception);
-  EXPECT_THROW(saveRoadmap(rm, sourceHash(s), "/proc/shelf_rearrangement/roadmap.bin"), std::exception);
+  EXPECT_THROW(saveRoadmap(rm, smallSourceHash(), cache), std::exception);
+  EXPECT_THROW(saveRoadmap(rm, smallSourceHash(), "/proc/shelf_rearrangement/roadmap.bin"), std::exception);
 
   std::string log;
-  RearrangementPlanner planner(s, test::robot(), [&](const std::string& m) { log += m; }, cache);
+  RearrangementPlanner planner(c, test::robot(), [&](const std::string& m) { log += m; }, cache);
   EXPECT_FALSE(planner.roadmapInfo().loaded_from_cache);
   expectSameRoadmap(rm, planner.roadmap());
   std::size_t warnings = 0;
@@ -808,12 +816,13 @@ TEST_F(Roadmap, UnwritableCacheFolderStillPlans) {
 // grasps are generated by per-thread generators in whatever order the threads take the cells,
 // so a cell's grasps must not depend on what the generator did before.
 TEST(RoadmapDeterminism, CellGraspsDoNotDependOnTheGeneratorsHistory) {
-  const Scene& s = test::smallScene();
-  const unsigned seed = s.roadmap.seed;
+  const Config& config = test::smallConfig();
+  const Scene& s = config.scene;
+  const unsigned seed = config.roadmap.seed;
   int differing = 0, compared = 0;
   for (int c : {s.grid.index(0, 3), s.grid.index(2, 10), s.grid.index(3, 15), s.grid.index(1, 18)}) {
-    CollisionWorld fresh_world(s, test::robot()), used_world(s, test::robot());
-    GraspGenerator fresh(fresh_world), used(used_world);
+    CollisionWorld fresh_world(s, test::robot(), config.ik), used_world(s, test::robot(), config.ik);
+    GraspGenerator fresh(fresh_world, config.grasp, config.collision), used(used_world, config.grasp, config.collision);
     for (int other = 0; other < 6; ++other) used.generate(s.grid.center(s.grid.index(4, 2 * other + 1)), 99 + other);
     const PositionGrasps a = fresh.generate(s.grid.center(c), seed * 7919u + c);
     const PositionGrasps b = used.generate(s.grid.center(c), seed * 7919u + c);
@@ -837,13 +846,13 @@ TEST(RoadmapDeterminism, CellGraspsDoNotDependOnTheGeneratorsHistory) {
 // path, joins included, passes the exact check against all the objects, and each answer is the
 // one a fresh planner (nothing kept) gives to the same query.
 TEST_F(Roadmap, KeptJoinsAnswerLikeFreshOnes) {
-  CollisionWorld world(s, test::robot());
+  CollisionWorld world(s, test::robot(), c.ik);
   const Instance inst = generateInstance(s, 8, 5);
   std::vector<Eigen::Vector2d> starts;
   for (const ObjectSpec& o : inst.objects) starts.push_back(o.start);
-  RoadmapPlanner kept(rm, world);
+  RoadmapPlanner kept(rm, world, c.roadmap_query, c.collision, test::heldObject());
   kept.setOffGridObjects(starts);
-  GraspGenerator grasps(world);
+  GraspGenerator grasps(world, c.grasp, c.collision);
   std::vector<JointVector> ends;
   for (int k = 0; k < inst.size(); ++k)
     for (const Grasp& g : grasps.generate(starts[k], 31u + k).grasps) ends.push_back(g.q_pregrasp);
@@ -861,7 +870,7 @@ TEST_F(Roadmap, KeptJoinsAnswerLikeFreshOnes) {
     const MotionMode mode = q % 4 == 1 ? MotionMode::Transfer : MotionMode::Transit;
     std::vector<JointVector> path, fresh_path;
     const bool ok = kept.query(from, to, objects, mode, Deadline::in(30), path);
-    RoadmapPlanner fresh(rm, world);
+    RoadmapPlanner fresh(rm, world, c.roadmap_query, c.collision, test::heldObject());
     fresh.setOffGridObjects(starts);
     EXPECT_EQ(ok, fresh.query(from, to, objects, mode, Deadline::in(30), fresh_path)) << "query " << q;
     found += ok;

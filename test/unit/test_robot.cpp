@@ -91,7 +91,7 @@ TEST(Kinematics, ChainMatchesTheJointTable) {
 }
 
 TEST(Kinematics, ToolPoseMatchesHandComputedChain) {
-  Kinematics kin(test::robot(), test::scene().ik);
+  Kinematics kin(test::robot(), test::config().ik);
   for (const JointVector& q : fixedConfigurations()) {
     const Eigen::Isometry3d expected = handFk(q);
     const Eigen::Isometry3d got = kin.toolPose(q);
@@ -109,7 +109,7 @@ TEST(Kinematics, ToolPoseMatchesHandComputedChain) {
 TEST(Kinematics, ChainProductMatchesKdlForEveryLink) {
   // The collision checks' own chain product against KDL's recursive solver, which the
   // validator uses: every link, 1000 random configurations, also outside the joint limits.
-  Kinematics kin(test::robot(), test::scene().ik);
+  Kinematics kin(test::robot(), test::config().ik);
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> angle(-2 * M_PI, 2 * M_PI);
   std::vector<Eigen::Isometry3d> fast, reference;
@@ -136,7 +136,7 @@ TEST(Kinematics, HomeToolPointIsInFrontOfTheRobot) {
 }
 
 TEST(Kinematics, JacobianMatchesFiniteDifferences) {
-  Kinematics kin(test::robot(), test::scene().ik);
+  Kinematics kin(test::robot(), test::config().ik);
   const double h = 1e-6;
   for (const JointVector& q : fixedConfigurations()) {
     const Eigen::Matrix<double, 6, Eigen::Dynamic> J = kin.jacobian(q);
@@ -158,7 +158,7 @@ TEST(Kinematics, JacobianMatchesFiniteDifferences) {
 
 TEST(Kinematics, IkRoundTripOnThousandRandomConfigurations) {
   const auto robot = test::robot();
-  Kinematics kin(robot, test::scene().ik);
+  Kinematics kin(robot, test::config().ik);
   std::mt19937_64 rng(12345);
   int solved = 0;
   const int n = 1000;

@@ -60,11 +60,11 @@ std::vector<ShelfQuery> shelfQueries(const Scene& s, const LabeledRoadmap& rm, i
 // Every step of the path at the check step: within the joint limits and clear of shelf, arm
 // (with the held object) and the objects, by the collision world directly.
 bool replayValid(CollisionWorld& world, const std::vector<JointVector>& path, const ShelfQuery& q) {
-  const Scene& s = world.scene();
+  const CollisionSettings& s = test::config().collision;
   const RobotModel& robot = world.kinematics().robot();
-  const HeldObject held = HeldObject::standard(s);
+  const HeldObject held = test::heldObject();
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const int n = interpolationSegments(path[i], path[i + 1], s.motion.check_step);
+    const int n = interpolationSegments(path[i], path[i + 1], s.check_step);
     for (int k = 0; k <= n; ++k) {
       const JointVector c = path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n);
       if ((c - robot.lower()).minCoeff() < 0 || (robot.upper() - c).minCoeff() < 0) return false;
@@ -78,10 +78,11 @@ bool replayValid(CollisionWorld& world, const std::vector<JointVector>& path, co
 }  // namespace
 
 TEST(SamplingPlanner, AnswersShelfQueriesTheSmallRoadmapCannot) {
-  const Scene& s = test::smallScene();
+  const Config& c = test::smallConfig();
+  const Scene& s = c.scene;
   const LabeledRoadmap& rm = test::smallRoadmap();
-  CollisionWorld world(s, test::robot()), replay_world(s, test::robot());
-  RoadmapPlanner roadmap(rm, world);
+  CollisionWorld world(s, test::robot(), c.ik), replay_world(s, test::robot(), c.ik);
+  RoadmapPlanner roadmap(rm, world, c.roadmap_query, c.collision, test::heldObject());
   SamplingPathPlanner sampling(roadmap, 5), same_seed(roadmap, 5);
   constexpr int kQueries = 16;
   constexpr long kSamples = 20000;
@@ -110,10 +111,11 @@ TEST(SamplingPlanner, AnswersShelfQueriesTheSmallRoadmapCannot) {
 }
 
 TEST(SamplingPlanner, EndInCollisionFailsAtOnce) {
-  const Scene& s = test::smallScene();
+  const Config& c = test::smallConfig();
+  const Scene& s = c.scene;
   const LabeledRoadmap& rm = test::smallRoadmap();
-  CollisionWorld world(s, test::robot());
-  RoadmapPlanner roadmap(rm, world);
+  CollisionWorld world(s, test::robot(), c.ik);
+  RoadmapPlanner roadmap(rm, world, c.roadmap_query, c.collision, test::heldObject());
   SamplingPathPlanner sampling(roadmap, 1);
   ShelfQuery q = shelfQueries(s, rm, 1, 3).front();
   // An object inside the gripper's palm at the pre-grasp (8 cm behind the tool point, along the

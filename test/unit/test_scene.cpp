@@ -7,7 +7,8 @@
 using namespace shelf;
 
 TEST(Scene, DefaultSceneHasThePapersGrid) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   EXPECT_EQ(s.grid.size(), 147);
   EXPECT_EQ(s.goal_cells.size(), 12u);
   EXPECT_NEAR(s.grid.center(0).x(), 0.89, 1e-12);
@@ -16,7 +17,7 @@ TEST(Scene, DefaultSceneHasThePapersGrid) {
   // Object 6 goes to row 3, column 0.
   EXPECT_NEAR(s.grid.center(s.goal_cells[6]).x(), 1.07, 1e-12);
   EXPECT_NEAR(s.objectCenterZ(), 1.16, 1e-12);
-  EXPECT_NEAR(s.graspZ(), 1.255, 1e-12);
+  EXPECT_NEAR(graspZ(s, c.grasp), 1.255, 1e-12);
 }
 
 TEST(Scene, OffGridObjectOccupiesEveryOverlappingCell) {

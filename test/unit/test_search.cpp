@@ -18,6 +18,15 @@ namespace {
 using test::SyntheticGrasp;
 using test::SyntheticOracle;
 
+// PERTS as these tests run it unless they say otherwise: the first plan is returned, and no
+// grasp-model candidates are planned first (the shipped config asks for both).
+PlannerSettings firstPlanSettings() {
+  PlannerSettings s;
+  s.perts_improve_effort = 0.0;
+  s.perts_model_move_budget = 0;
+  return s;
+}
+
 CellMask cells(std::initializer_list<int> cs) {
   CellMask m;
   for (int c : cs) m.set(static_cast<std::size_t>(c));
@@ -244,9 +253,8 @@ TEST(PertsTest, OneBufferInstanceSolvedWithOneBuffer) {
       if (method == 1) local = std::make_unique<DfsDpSolver>(hb.oracle);
       if (method == 2) local = std::make_unique<MrsSolver>(hb.oracle);
       SCOPED_TRACE(std::string(local->name()) + " seed " + std::to_string(seed));
-      PertsOptions opt;
-      opt.seed = seed;
-      Perts perts(hb.scene, hb.inst, hb.oracle, *local, opt);
+      PlannerSettings opt = firstPlanSettings();
+      Perts perts(hb.scene, hb.inst, hb.oracle, *local, opt, seed);
       const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
       const PertsResult r = perts.solve(start, goal, hb.oracle.home(), Deadline::in(5.0));
       ASSERT_TRUE(r.solved);
@@ -288,7 +296,7 @@ TEST(PertsTest, DropBuffersRemovesVisitsThePlanDoesNotNeed) {
   Instance inst = test::syntheticInstance(scene, 3);
   SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
   CirsSolver cirs(oracle);
-  Perts perts(scene, inst, oracle, cirs);
+  Perts perts(scene, inst, oracle, cirs, firstPlanSettings(), 1);
   const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
   Solution s = planOf(oracle, start, {{0, 5}, {1, 6}, {1, 1}, {2, 2}, {0, 0}});
   long moves = 0;
@@ -302,7 +310,7 @@ TEST(PertsTest, DropBuffersKeepsTheVisitTheInstanceNeeds) {
   // The one-buffer instance with a second, needless visit (object 2's): only that one goes.
   OneBuffer hb;
   CirsSolver cirs(hb.oracle);
-  Perts perts(hb.scene, hb.inst, hb.oracle, cirs);
+  Perts perts(hb.scene, hb.inst, hb.oracle, cirs, firstPlanSettings(), 1);
   const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
   Solution s = planOf(hb.oracle, start, {{2, 4}, {1, 5}, {0, 0}, {1, 1}, {2, 2}});
   ASSERT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), s));
@@ -335,11 +343,10 @@ TEST(PertsTest, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
     ++tried;
     SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
     CirsSolver cirs(o);
-    PertsOptions opt;
-    opt.seed = seed;
-    opt.drop_buffers = false;  // the search alone
-    opt.improve_effort = 20.0;
-    Perts perts(scene, inst, o, cirs, opt);
+    PlannerSettings opt = firstPlanSettings();
+    opt.perts_drop_buffers = false;  // the search alone
+    opt.perts_improve_effort = 20.0;
+    Perts perts(scene, inst, o, cirs, opt, seed);
     const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
     if (!r.solved) continue;
     EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
@@ -372,11 +379,10 @@ TEST(PertsTest, SearchAfterTheFirstPlanEndsWhenNothingIsLeftToTry) {
     const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
     SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
     CirsSolver cirs(o);
-    PertsOptions opt;
-    opt.seed = seed;
-    opt.improve_effort = 1e9;  // never the budget
-    opt.drop_buffers = false;
-    Perts perts(scene, inst, o, cirs, opt);
+    PlannerSettings opt = firstPlanSettings();
+    opt.perts_improve_effort = 1e9;  // never the budget
+    opt.perts_drop_buffers = false;
+    Perts perts(scene, inst, o, cirs, opt, seed);
     // PERTS finds no plan for some of these instances, and before a first plan only the deadline
     // ends its search: a short first run leaves them out.
     if (!perts.solve(start, goal, o.home(), Deadline::in(1.0)).solved) continue;
@@ -396,7 +402,7 @@ TEST(PertsTest, ProvablyUnsolvableEndsAtOnce) {
   SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, false);
   oracle.setGrasps(0, Arrangement::kAtStart, {});  // object 0 can never be picked
   CirsSolver cirs(oracle);
-  Perts perts(scene, inst, oracle, cirs);
+  Perts perts(scene, inst, oracle, cirs, firstPlanSettings(), 1);
   const PertsResult r = perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(60.0));
   EXPECT_FALSE(r.solved);
   EXPECT_FALSE(r.timed_out);
@@ -411,7 +417,7 @@ TEST(PertsTest, UnsolvableEndsAtDeadline) {
   for (int16_t c = static_cast<int16_t>(hb.inst.size()); c < hb.scene.grid.size(); ++c)
     for (int k = 0; k < hb.inst.size(); ++k) hb.oracle.setGrasps(k, c, {});
   CirsSolver cirs(hb.oracle);
-  Perts perts(hb.scene, hb.inst, hb.oracle, cirs);
+  Perts perts(hb.scene, hb.inst, hb.oracle, cirs, firstPlanSettings(), 1);
   const double limit = 1.0;
   const auto t0 = std::chrono::steady_clock::now();
   const PertsResult r =
@@ -442,10 +448,9 @@ TEST(PertsTest, SameSeedSamePlan) {
     for (int rep = 0; rep < 2; ++rep) {
       SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
       CirsSolver cirs(o);
-      PertsOptions opt;
-      opt.seed = 7;
-      opt.max_perturbations = 300;
-      Perts perts(scene, inst, o, cirs, opt);
+      PlannerSettings opt = firstPlanSettings();
+      opt.perts_max_perturbations = 300;
+      Perts perts(scene, inst, o, cirs, opt, 7);
       const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(10.0));
       solved[rep] = r.solved;
       for (const Motion& m : r.solution.motions) plans[rep].push_back({m.object, m.to});
@@ -479,10 +484,9 @@ TEST(PertsTest, RandomNonMonotoneInstances) {
       SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
       std::unique_ptr<MonotoneSolver> local = makeMonotoneSolver(method == 0 ? "CIRS" : "DFS_DP", o);
       ASSERT_TRUE(local);
-      PertsOptions opt;
-      opt.seed = seed;
-      opt.max_perturbations = 400;
-      Perts perts(scene, inst, o, *local, opt);
+      PlannerSettings opt = firstPlanSettings();
+      opt.perts_max_perturbations = 400;
+      Perts perts(scene, inst, o, *local, opt, seed);
       const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
       EXPECT_EQ(r.moves_tried, static_cast<long>(o.stats().moves_planned));
       (method == 0 ? cirs_moves : dfs_moves) += r.moves_tried;
@@ -526,10 +530,9 @@ TEST(PertsTest, SearchAfterTheFirstPlanIsReproducible) {
     for (PertsResult& r : runs) {
       SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
       CirsSolver cirs(o);
-      PertsOptions opt;
-      opt.seed = seed;
-      opt.improve_effort = 3.0;
-      Perts perts(scene, inst, o, cirs, opt);
+      PlannerSettings opt = firstPlanSettings();
+      opt.perts_improve_effort = 3.0;
+      Perts perts(scene, inst, o, cirs, opt, seed);
       r = perts.solve(start, goal, o.home(), Deadline::in(60.0));
     }
     if (!runs[0].solved || runs[0].first_plan_buffers == 0) continue;  // monotone: nothing to search on for
@@ -640,10 +643,9 @@ TEST(GraspModelTest, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
     EXPECT_TRUE(feasiblePlan(o, start, goal, plan)) << "seed " << seed;
     EXPECT_EQ(bufferVisits(plan, goal), buffers) << "seed " << seed;
     CirsSolver cirs(o);
-    PertsOptions opt;
-    opt.seed = seed;
-    opt.improve_effort = 20.0;
-    Perts perts(scene, inst, o, cirs, opt);
+    PlannerSettings opt = firstPlanSettings();
+    opt.perts_improve_effort = 20.0;
+    Perts perts(scene, inst, o, cirs, opt, seed);
     const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
     if (!r.solved) continue;
     EXPECT_LE(buffers, r.buffers) << "seed " << seed;
@@ -684,10 +686,9 @@ TEST(PertsTest, ReportsTheGraspModelsFewestBuffers) {
     int optimum = std::max(1, mc.bound.remaining(mc.start));
     if (fewestBuffers(model, mc.inst.size(), optimum, plan) != GraspModelSearch::Outcome::Found) return false;
     CirsSolver cirs(mc.oracle);
-    PertsOptions opt;
-    opt.seed = seed;
-    opt.model_move_budget = 100000;
-    Perts perts(scene, mc.inst, mc.oracle, cirs, opt);
+    PlannerSettings opt = firstPlanSettings();
+    opt.perts_model_move_budget = 100000;
+    Perts perts(scene, mc.inst, mc.oracle, cirs, opt, seed);
     const PertsResult r = perts.solve(mc.start, mc.goal, mc.oracle.home(), Deadline::in(10.0));
     EXPECT_TRUE(r.solved) << "seed " << seed;
     if (!r.solved || r.model_buffer_bound < 0) return false;  // monotone: the model was not asked
@@ -784,9 +785,9 @@ TEST(PertsTest, GraspModelCandidatesComeBeforePerturbations) {
   ASSERT_GE(hb.mover, 0);
   const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
   CirsSolver cirs(hb.oracle);
-  PertsOptions opt;
-  opt.model_move_budget = 1000;
-  Perts perts(hb.scene, hb.inst, hb.oracle, cirs, opt);
+  PlannerSettings opt = firstPlanSettings();
+  opt.perts_model_move_budget = 1000;
+  Perts perts(hb.scene, hb.inst, hb.oracle, cirs, opt, 1);
   const PertsResult r = perts.solve(start, goal, hb.oracle.home(), Deadline::in(10.0));
   ASSERT_TRUE(r.solved);
   EXPECT_GE(r.model_plan_buffers, 1);
@@ -810,11 +811,11 @@ TEST(PertsTest, AFailedMonotoneSearchProvesOneBuffer) {
   oracle.addHiddenBlock(0, goal.where[0], 1, Arrangement::kAtStart);
   oracle.addHiddenBlock(1, goal.where[1], 0, Arrangement::kAtStart);
   CirsSolver cirs(oracle);
-  PertsOptions opt;
-  opt.model_move_budget = 1000;
-  opt.improve_effort = 1e9;  // never the budget
-  opt.drop_buffers = false;
-  Perts perts(scene, inst, oracle, cirs, opt);
+  PlannerSettings opt = firstPlanSettings();
+  opt.perts_model_move_budget = 1000;
+  opt.perts_improve_effort = 1e9;  // never the budget
+  opt.perts_drop_buffers = false;
+  Perts perts(scene, inst, oracle, cirs, opt, 1);
   const PertsResult r = perts.solve(start, goal, oracle.home(), Deadline::in(10.0));
   ASSERT_TRUE(r.solved);
   EXPECT_EQ(r.buffer_lower_bound, 1);

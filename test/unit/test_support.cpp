@@ -10,15 +10,19 @@
 
 namespace shelf::test {
 
-const Scene& scene() {
-  static const Scene s = loadScene(defaultScenePath());
-  return s;
+const Config& config() {
+  static const Config c = loadConfig(defaultScenePath());
+  return c;
 }
 
+const Scene& scene() { return config().scene; }
+
 std::shared_ptr<const RobotModel> robot() {
-  static const std::shared_ptr<const RobotModel> r = RobotModel::load(scene());
+  static const std::shared_ptr<const RobotModel> r = RobotModel::load(config().robot);
   return r;
 }
+
+HeldObject heldObject() { return standardHeldObject(config().scene, config().grasp); }
 
 std::string tempPath(const std::string& name) {
   static const std::string dir = [] {

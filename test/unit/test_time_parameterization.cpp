@@ -184,8 +184,9 @@ TEST(TimeParameterization, DegeneratePaths) {
 
 // A real plan on the small roadmap, timed with the scene's limits.
 TEST(TimeParameterization, RealPlanKeepsTheLimitsAndReplaysCleanInTheValidator) {
-  const Scene& s = test::smallScene();
-  RearrangementPlanner planner(s, test::robot(), test::smallRoadmap());
+  const Config& c = test::smallConfig();
+  const Scene& s = c.scene;
+  RearrangementPlanner planner(c, test::robot(), test::smallRoadmap());
   PlanResult plan;
   Instance inst;
   const std::vector<std::pair<int, unsigned>> candidates = {{5, 2}, {5, 3}, {4, 1}, {4, 3}};
@@ -198,7 +199,7 @@ TEST(TimeParameterization, RealPlanKeepsTheLimitsAndReplaysCleanInTheValidator) 
     if (plan.solved) break;
   }
   ASSERT_TRUE(plan.solved) << plan.message;
-  const TimingLimits limits = timingLimits(s, *test::robot());
+  const TimingLimits limits = timingLimits(c.motion, *test::robot());
   const std::vector<TrajectorySample> x = timeParameterize(plan.solution, limits);
   EXPECT_EQ(plan.execution_seconds, x.back().t);
   expectWithinLimits(x, limits);
@@ -240,7 +241,7 @@ TEST(TimeParameterization, RealPlanKeepsTheLimitsAndReplaysCleanInTheValidator) 
         w.push_back(x.back().q);
     }
   ASSERT_EQ(i, x.size()) << "samples out of the plan's order";
-  const ValidationReport v = validateSolution(s, test::robot(), inst, timed);
+  const ValidationReport v = validateSolution(s, c.grasp, c.validator, test::robot(), inst, timed);
   std::cout << "[timing] " << plan.solution.motions.size() << " motions, execution " << plan.execution_seconds
             << " s; timed replay: " << v.message << "\n";
   EXPECT_TRUE(v.valid) << v.message;

@@ -29,11 +29,12 @@ namespace {
 // True when the straight joint-space line a -> b is clear of the shelf (CollisionWorld, with
 // the planner's margin) at the validator step.
 bool straightLineClear(CollisionWorld& world, const JointVector& a, const JointVector& b, const HeldObject* held = nullptr) {
-  const Scene& s = world.scene();
-  const int n = interpolationSegments(a, b, s.validator_step);
+  const Config& c = test::config();
+  const int n = interpolationSegments(a, b, c.validator.step);
+  const double margin = c.collision.safety_margin;
   for (int i = 0; i <= n; ++i) {
     world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), held);
-    if (!world.robotValid(s.safety_margin) || (held && !world.heldValid(s.safety_margin))) return false;
+    if (!world.robotValid(margin) || (held && !world.heldValid(margin))) return false;
   }
   return true;
 }
@@ -80,9 +81,10 @@ struct HandMade {
 class Validator : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const Scene& s = test::scene();
-    world_ = new CollisionWorld(s, test::robot());
-    GraspGenerator gen(*world_);
+    const Config& c = test::config();
+    const Scene& s = c.scene;
+    world_ = new CollisionWorld(s, test::robot(), c.ik);
+    GraspGenerator gen(*world_, c.grasp, c.collision);
     const JointVector home = test::robot()->home();
     for (int col : {10, 8, 12, 6, 14, 4, 16}) {
       for (int row : {0, 1, 2}) {
@@ -113,7 +115,8 @@ class Validator : public ::testing::Test {
     return sol;
   }
   static ValidationReport validate(const Instance& inst, const Solution& sol) {
-    return validateSolution(test::scene(), test::robot(), inst, sol);
+    const Config& c = test::config();
+    return validateSolution(c.scene, c.grasp, c.validator, test::robot(), inst, sol);
   }
 
   static CollisionWorld* world_;
@@ -148,9 +151,10 @@ TEST_F(Validator, EmptySolutionOfANonTrivialInstanceIsInvalid) {
 }
 
 TEST_F(Validator, WaypointMovedIntoAnObjectIsRejectedAndLocated) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   const JointVector home = test::robot()->home();
-  GraspGenerator gen(*world_);
+  GraspGenerator gen(*world_, c.grasp, c.collision);
   // A second object that stands 3 cm nearer the robot than a cell B far from the plan's cell:
   // at B's grasp configuration X, the palm is inside it. X is inserted into the transit
   // (home -> X -> pre-grasp), which is otherwise clear.
@@ -204,7 +208,8 @@ TEST_F(Validator, WaypointMovedIntoAnObjectIsRejectedAndLocated) {
 TEST_F(Validator, ObjectInTheGripperPathIsRejected) {
   // A second object standing just in front of the plan's cell (touching-distance plus 5 mm,
   // on the approach line): the palm runs into it on the approach.
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   const Eigen::Vector2d approach(std::cos(plan_->grasp.yaw), std::sin(plan_->grasp.yaw));
   Instance two = oneObject();
   two.objects.push_back(objectAt(1, s.grid.center(plan_->cell) - 0.065 * approach, s.grid.index(6, 0)));
@@ -262,7 +267,8 @@ TEST_F(Validator, DiscontinuityIsRejected) {
 }
 
 TEST_F(Validator, WrongFinalArrangementIsRejected) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   Instance inst = oneObject();
   // The goal is another cell; the plan puts the object back where it stood.
   const int other = s.grid.index(6, s.grid.colOf(plan_->cell));
@@ -274,7 +280,8 @@ TEST_F(Validator, WrongFinalArrangementIsRejected) {
 }
 
 TEST_F(Validator, InconsistentMotionsAreRejected) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   {  // Claims to place at another cell while the tool releases at the plan's cell.
     Solution bad = validPlan();
     bad.motions[0].to = static_cast<int16_t>(s.grid.index(6, 0));
@@ -305,8 +312,9 @@ TEST_F(Validator, InconsistentMotionsAreRejected) {
 TEST_F(Validator, HeldObjectIsCheckedAgainstTheShelf) {
   // Carrying the object down into the support: the transfer holds it while the tool goes
   // 5 cm lower than the grasp (the held cylinder enters the shelf's support box).
-  const Scene& s = test::scene();
-  GraspGenerator gen(*world_);
+  const Config& c = test::config();
+  const Scene& s = c.scene;
+  GraspGenerator gen(*world_, c.grasp, c.collision);
   Eigen::Isometry3d low = gen.toolTarget(s.grid.center(plan_->cell), plan_->grasp.yaw, 0.0);
   low.translation().z() -= 0.05;
   std::mt19937_64 rng(3);
@@ -342,7 +350,7 @@ struct FirstContact {
 };
 
 FirstContact firstContact(CollisionWorld& world, const TrajectorySegment& seg, const Eigen::Vector2d& xy) {
-  const double step = world.scene().validator_step;
+  const double step = test::config().validator.step;
   const auto touches = [&](const JointVector& q) {
     world.setConfiguration(q);
     return !world.clearOfObjects(&xy, 1, 0.0);
@@ -364,11 +372,12 @@ FirstContact firstContact(CollisionWorld& world, const TrajectorySegment& seg, c
 class ValidatorMovedObject : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const Scene& s = test::smallScene();
-    world_ = new CollisionWorld(s, test::robot());
+    const Config& c = test::smallConfig();
+    const Scene& s = c.scene;
+    world_ = new CollisionWorld(s, test::robot(), c.ik);
     for (const auto& [n, seed] : std::vector<std::pair<int, unsigned>>{{4, 1}, {4, 3}, {5, 2}, {5, 3}, {3, 1}}) {
       const Instance inst = generateInstance(s, n, seed);
-      ManipulationPlanner oracle(test::smallRoadmap(), *world_, inst, 1);
+      ManipulationPlanner oracle(test::smallRoadmap(), *world_, c.manipulation(), inst, 1);
       CirsSolver cirs(oracle);
       SearchTree tree;
       const Arrangement start = Arrangement::start(inst);
@@ -389,7 +398,8 @@ class ValidatorMovedObject : public ::testing::Test {
   void SetUp() override { ASSERT_FALSE(plans_.empty()) << "CIRS solved none of the candidate instances"; }
 
   static ValidationReport validate(const RealPlan& p, const Solution& sol) {
-    return validateSolution(test::smallScene(), test::robot(), p.instance, sol);
+    const Config& c = test::smallConfig();
+    return validateSolution(c.scene, c.grasp, c.validator, test::robot(), p.instance, sol);
   }
   static Arrangement before(const RealPlan& p, int m) {
     Arrangement a = Arrangement::start(p.instance);
@@ -400,10 +410,11 @@ class ValidatorMovedObject : public ::testing::Test {
   // other object of motion m (the validator's own check, the moved object left out): then the
   // moved object is the only thing it can hit.
   static bool clearButForTheMovedObject(const RealPlan& p, int m, const TrajectorySegment& seg) {
-    const Scene& s = test::smallScene();
+    const Config& c = test::smallConfig();
+    const Scene& s = c.scene;
     const auto robot = test::robot();
     const Arrangement a = before(p, m);
-    IndependentCollisionCheck check(s, robot, p.instance.size());
+    IndependentCollisionCheck check(s, c.grasp, robot, p.instance.size());
     for (int k = 0; k < p.instance.size(); ++k)
       check.setObject(k, positionOf(s, p.instance, a, k), k != p.solution.motions[m].object);
     check.setHolding(seg.holding);
@@ -411,7 +422,7 @@ class ValidatorMovedObject : public ::testing::Test {
       if ((q.array() < robot->lower().array()).any() || (q.array() > robot->upper().array()).any()) return false;
     for (std::size_t w = 0; w + 1 < seg.waypoints.size(); ++w) {
       const JointVector &a0 = seg.waypoints[w], &b0 = seg.waypoints[w + 1];
-      const int pieces = interpolationSegments(a0, b0, s.validator_step);
+      const int pieces = interpolationSegments(a0, b0, c.validator.step);
       for (int i = 0; i <= pieces; ++i)
         if (!check.collision(a0 + (b0 - a0) * (static_cast<double>(i) / pieces)).empty()) return false;
     }
@@ -493,7 +504,7 @@ TEST_F(ValidatorMovedObject, ApproachWithTheWristTurnedIsRejected) {
     const int last = static_cast<int>(turned.size()) - 1;
     turned[last] += turned[last] + M_PI / 2 <= test::robot()->upper()[last] ? M_PI / 2 : -M_PI / 2;
     seg.waypoints.insert(seg.waypoints.end() - 1, turned);
-    xy = positionOf(test::smallScene(), p.instance, before(p, m), mo.object);
+    xy = positionOf(test::smallConfig().scene, p.instance, before(p, m), mo.object);
     return 1;
   });
 }
@@ -509,7 +520,7 @@ TEST_F(ValidatorMovedObject, RetreatThroughThePlacedObjectIsRejected) {
     if (!in) return -1;
     seg = mo.segments[4];
     seg.waypoints.insert(seg.waypoints.begin() + 1, {*in, seg.waypoints.front()});
-    xy = test::smallScene().grid.center(mo.to);
+    xy = test::smallConfig().scene.grid.center(mo.to);
     return 4;
   });
 }
@@ -524,7 +535,7 @@ TEST_F(ValidatorMovedObject, TransitThroughTheObjectToPickIsRejected) {
     if (!in) return -1;
     seg = mo.segments[0];
     seg.waypoints.insert(seg.waypoints.end(), {*in, seg.waypoints.back()});
-    xy = positionOf(test::smallScene(), p.instance, before(p, m), mo.object);
+    xy = positionOf(test::smallConfig().scene, p.instance, before(p, m), mo.object);
     return 0;
   });
 }
@@ -544,11 +555,12 @@ struct Agreement {
 const Agreement& agreement() {
   static const Agreement a = [] {
     Agreement r;
-    const Scene& s = test::scene();
+    const Config& c = test::config();
+    const Scene& s = c.scene;
     const auto robot = test::robot();
-    CollisionWorld world(s, robot);
-    GraspGenerator gen(world);
-    IndependentCollisionCheck check(s, robot, 12);
+    CollisionWorld world(s, robot, c.ik);
+    GraspGenerator gen(world, c.grasp, c.collision);
+    IndependentCollisionCheck check(s, c.grasp, robot, 12);
     std::vector<Eigen::Vector2d> objects;
     for (int k = 0; k < 12; ++k) {
       objects.push_back(s.grid.center(s.goal_cells[k]));
@@ -560,11 +572,11 @@ const Agreement& agreement() {
     std::vector<JointVector> configs;
     while (static_cast<int>(configs.size()) < r.n / 2) configs.push_back(uniformConfiguration(*robot, rng));
     for (int tries = 0; static_cast<int>(configs.size()) < r.n && tries < 20 * r.n; ++tries) {
-      const Eigen::Vector3d p = s.roadmap.biased_region_min.array() +
-                                (s.roadmap.biased_region_max - s.roadmap.biased_region_min).array() *
+      const Eigen::Vector3d p = c.roadmap.biased_region_min.array() +
+                                (c.roadmap.biased_region_max - c.roadmap.biased_region_min).array() *
                                     Eigen::Array3d(u(rng), u(rng), u(rng));
       Eigen::Isometry3d t =
-          gen.toolTarget(p.head<2>(), s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()], 0.0);
+          gen.toolTarget(p.head<2>(), c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()], 0.0);
       t.translation() = p;
       JointVector q;
       if (world.kinematics().solve(t, uniformConfiguration(*robot, rng), rng, q, 5)) configs.push_back(q);
@@ -580,7 +592,7 @@ const Agreement& agreement() {
         ++r.cw_contact;
         if (hit.empty()) r.contact_missed.push_back("validator finds no penetration" + where.str());
       }
-      if (world.valid(objects.data(), 12, s.safety_margin)) {
+      if (world.valid(objects.data(), 12, c.collision.safety_margin)) {
         ++r.cw_clear;
         if (!hit.empty()) r.margin_violated.push_back(hit + where.str());
       }
@@ -621,13 +633,14 @@ TEST(IndependentCollisionCheck, SafetyMarginClearMeansNoPenetration) {
 // object 2 at (0.89, -0.125), the 12 goal objects standing): the exact box-cylinder test finds
 // it, and without the objects nothing penetrates.
 TEST(IndependentCollisionCheck, FindsLinkBoxInObjectBulletMissed) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   const auto robot = test::robot();
   JointVector q(robot->dof());
   ASSERT_EQ(q.size(), 8);
   q << 0.58574432083411432, 2.9714787599395982, -1.2396207525320184, 0.97392905587458589,
       -0.20070625552928986, 0.50363972155352721, 0.72413254520028625, 0.50309381576480439;
-  IndependentCollisionCheck check(s, robot, 12);
+  IndependentCollisionCheck check(s, c.grasp, robot, 12);
   for (int k = 0; k < 12; ++k) check.setObject(k, s.grid.center(s.goal_cells[k]));
   ASSERT_LT((s.grid.center(s.goal_cells[2]) - Eigen::Vector2d(0.89, -0.125)).norm(), 1e-3);
   const std::string hit = check.collision(q);
@@ -677,12 +690,13 @@ double satOverlap(const Eigen::Isometry3d& a, const Eigen::Vector3d& ha, const E
 // oracle: on 2000 configurations (half uniform, half reaching into the shelf) the validator
 // finds penetration exactly when some checked pair overlaps (beyond 0.01 mm either way).
 TEST(IndependentCollisionCheck, MatchesExactBoxOracleAgainstShelfAndSelf) {
-  const Scene& s = test::scene();
+  const Config& c = test::config();
+  const Scene& s = c.scene;
   const auto robot = test::robot();
-  Kinematics kin(robot, s.ik);
-  CollisionWorld world(s, robot);
-  GraspGenerator gen(world);
-  IndependentCollisionCheck check(s, robot, 0);
+  Kinematics kin(robot, c.ik);
+  CollisionWorld world(s, robot, c.ik);
+  GraspGenerator gen(world, c.grasp, c.collision);
+  IndependentCollisionCheck check(s, c.grasp, robot, 0);
   const auto& links = robot->links();
   for (const LinkInfo& l : links)
     for (const Primitive& p : l.collision) ASSERT_EQ(p.type, Primitive::Type::Box) << l.name;
@@ -690,7 +704,7 @@ TEST(IndependentCollisionCheck, MatchesExactBoxOracleAgainstShelfAndSelf) {
   std::vector<int> body(links.size(), 0);
   for (std::size_t i = 1; i < links.size(); ++i)
     body[i] = body[i - 1] + (robot->chain().getSegment(i - 1).getJoint().getType() != KDL::Joint::None);
-  ASSERT_TRUE(s.robot.disabled_collision_pairs.empty());
+  ASSERT_TRUE(c.robot.disabled_collision_pairs.empty());
 
   std::mt19937_64 rng(4242);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -699,7 +713,8 @@ TEST(IndependentCollisionCheck, MatchesExactBoxOracleAgainstShelfAndSelf) {
   for (int tries = 0; configs.size() < 2000 && tries < 40000; ++tries) {
     // Tool anywhere in the shelf's interior and around its walls and ceiling.
     const Eigen::Vector3d p(0.80 + 0.56 * u(rng), -0.80 + 1.6 * u(rng), 1.04 + 0.55 * u(rng));
-    Eigen::Isometry3d t = gen.toolTarget(p.head<2>(), s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()], 0.0);
+    Eigen::Isometry3d t =
+        gen.toolTarget(p.head<2>(), c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()], 0.0);
     t.translation() = p;
     JointVector q;
     if (kin.solve(t, uniformConfiguration(*robot, rng), rng, q, 5)) configs.push_back(q);

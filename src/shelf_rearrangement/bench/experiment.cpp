@@ -23,10 +23,10 @@ struct Job {
   bool labeled = true;
 };
 
-std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                             const LabeledRoadmap& roadmap, int jobs) {
   std::vector<std::unique_ptr<RearrangementPlanner>> out;
-  for (int j = 0; j < jobs; ++j) out.push_back(std::make_unique<RearrangementPlanner>(scene, robot, roadmap));
+  for (int j = 0; j < jobs; ++j) out.push_back(std::make_unique<RearrangementPlanner>(setup, robot, roadmap));
   return out;
 }
 
@@ -40,12 +40,12 @@ std::string soakSummaryMarkdown(const std::vector<RunRecord>& records, const Exp
 
 }  // namespace
 
-std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<ClassifiedInstance> selectInstances(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                 const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                                 const Progress::Sink& progress, std::map<int, SelectionCounts>* counts) {
   const bool want_monotone = config.kind != "nonmonotone";
   const int jobs = std::max(1, config.jobs);
-  auto pool = planners(scene, robot, roadmap, jobs);
+  auto pool = planners(setup, robot, roadmap, jobs);
   std::vector<ClassifiedInstance> chosen;
   Progress bar("classifying", static_cast<long>(config.objects.size()) * config.instances, progress);
   for (int n : config.objects) {
@@ -61,7 +61,7 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
         req.method = "CIRS";
         req.local_only = true;
         req.time_limit = config.classify_time_limit;
-        const PlanResult r = pool[t]->plan(generateInstance(scene, n, seed), req);
+        const PlanResult r = pool[t]->plan(generateInstance(setup.scene, n, seed), req);
         verdict[i] = r.unsolvable ? 2 : r.solved ? 1 : (r.message == "no monotone solution" ? 0 : -1);
       });
       for (int i = 0; i < jobs && static_cast<int>(found.size()) < config.instances; ++i) {
@@ -83,7 +83,7 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
   return chosen;
 }
 
-std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<RunRecord> runExperiment(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                      const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                      const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress) {
   std::vector<Job> jobs;
@@ -93,7 +93,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
       if (config.kind == "ablation") jobs.push_back({inst, m, false});
     }
   const int threads = std::max(1, config.jobs);
-  auto pool = planners(scene, robot, roadmap, threads);
+  auto pool = planners(setup, robot, roadmap, threads);
   std::vector<RunRecord> records(jobs.size());
   Progress bar(config.kind, static_cast<long>(jobs.size()), progress);
   parallelFor(static_cast<int>(jobs.size()), threads, [&](int t, int i) {
@@ -108,7 +108,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     std::string error;
     bool crashed = true;
     try {
-      r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
+      r = pool[t]->plan(generateInstance(setup.scene, job.instance.objects, job.instance.seed), req);
       crashed = false;
     } catch (const std::exception& e) {
       error = e.what();

@@ -63,13 +63,13 @@ struct ClassifiedInstance {
 
 // Classifies seeds until `instances` of the wanted class are found for each object count (or
 // config.max_seeds are used up); `counts` (optional) receives the tallies per object count.
-std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<ClassifiedInstance> selectInstances(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                 const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                                 const Progress::Sink& progress,
                                                 std::map<int, SelectionCounts>* counts = nullptr);
 
 // Runs every (instance, method[, labels on/off]) of the experiment on config.jobs threads.
-std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<RunRecord> runExperiment(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                      const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                      const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress);
 

@@ -27,11 +27,12 @@ Arrangement randomArrangement(const Instance& inst, std::mt19937_64& rng) {
 
 }  // namespace
 
-std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                  const LabeledRoadmap& roadmap, int samples, unsigned seed) {
+  const Scene& scene = setup.scene;
   std::mt19937_64 rng(seed);
-  CollisionWorld world(scene, robot);
-  RoadmapPlanner planner(roadmap, world);
+  CollisionWorld world(scene, robot, setup.ik);
+  RoadmapPlanner planner(roadmap, world, setup.roadmap_query, setup.collision, standardHeldObject(scene, setup.grasp));
   std::vector<int> pregrasps;
   for (const auto& cell : roadmap.pregrasp_node)
     for (int v : cell)
@@ -80,7 +81,7 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
     const JointVector q = roadmap.nodeConfig(static_cast<int>(rng() % roadmap.nodeCount()));
     t0 = Clock::now();
     world.setConfiguration(q);
-    volatile bool ok = world.valid(xy.data(), n, scene.safety_margin);
+    volatile bool ok = world.valid(xy.data(), n, setup.collision.safety_margin);
     (void)ok;
     checks.push_back(micros(t0, Clock::now()));
 
@@ -97,7 +98,7 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
     for (int k = 0; k < inst.size() && object < 0; ++k)
       if (a.where[k] == Arrangement::kAtStart) object = k;
     if (object >= 0) {
-      ManipulationPlanner mp(roadmap, world, inst, seed + i);
+      ManipulationPlanner mp(roadmap, world, setup.manipulation(), inst, seed + i);
       Motion motion;
       // Start grasps are made once per instance by the planner; time the move itself.
       mp.graspsAt(object, Arrangement::kAtStart);
@@ -110,7 +111,7 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
     // The lower bound on buffers PERTS builds once per instance (its exact checks of every grasp
     // against every other start, and the table), on the first few instances only.
     if (i < kBoundSamples) {
-      ManipulationPlanner mp(roadmap, world, inst, seed + i);
+      ManipulationPlanner mp(roadmap, world, setup.manipulation(), inst, seed + i);
       for (int k = 0; k < inst.size(); ++k) mp.graspsAt(k, Arrangement::kAtStart);  // made by the planner first
       BufferBound bound;
       t0 = Clock::now();

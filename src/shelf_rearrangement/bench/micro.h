@@ -3,6 +3,7 @@
 #include <string>
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace shelf {
 
@@ -11,7 +12,7 @@ namespace shelf {
 // astar_labeled_us_median, astar_nonlabeled_us_median, collision_check_us_median,
 // ik_us_median, move_ms_median, buffer_bound_ms_median (PERTS's lower bound on buffers, built
 // for the instance), plus counts and success fractions.
-std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                  const LabeledRoadmap& roadmap, int samples, unsigned seed);
 
 }  // namespace shelf

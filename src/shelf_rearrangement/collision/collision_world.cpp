@@ -86,18 +86,8 @@ bool boxesSeparated(const btTransform& ta, const btVector3& ha, const btTransfor
 
 }  // namespace
 
-HeldObject HeldObject::standard(const Scene& scene) {
-  // In the tool frame the cylinder's axis is the up axis; its centre lies below the tool point
-  // by the grasp height above the centre.
-  const Eigen::Vector3d up = scene.grasp.tool_up_axis;
-  HeldObject h;
-  h.tool_T_object.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up).toRotationMatrix();
-  h.tool_T_object.translation() = -(scene.graspZ() - scene.objectCenterZ() - kHeldClearance / 2) * up;
-  return h;
-}
-
-CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot)
-    : scene_(scene), robot_(std::move(robot)), kin_(robot_, scene.ik) {
+CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot, const IkSettings& ik)
+    : scene_(scene), robot_(std::move(robot)), kin_(robot_, ik) {
   const auto& links = robot_->links();
   for (std::size_t l = 0; l < links.size(); ++l)
     for (const Primitive& p : links[l].collision) {
@@ -123,7 +113,7 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
     static_shapes_.push_back(std::move(s));
   }
   // The held cylinder is carried just clear of the surface it stands on: its collision shape
-  // starts kHeldClearance above its true bottom (see HeldObject::standard).
+  // starts kHeldClearance above its true bottom (see standardHeldObject).
   held_.shape = std::make_unique<btCylinderShapeZ>(
       btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2));
   held_.shape->setMargin(kShapeMargin);
@@ -132,20 +122,16 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
   // exact and conservative; Bullet's GJK misjudged some box-cylinder contacts).
   held_.is_box = true;
 
-  // Reach: the chain's joint offsets, the farthest shape corner of any link, the held object.
-  double chain = 0.0, farthest = 0.0;
+  // Reach (reachBound): the chain's joint offsets, the farthest shape corner of any link.
   for (std::size_t i = 0; i < robot_->chain().getNrOfSegments(); ++i)
-    chain += robot_->chain().getSegment(i).getFrameToTip().p.Norm();
+    chain_reach_ += robot_->chain().getSegment(i).getFrameToTip().p.Norm();
   for (const Shape& s : robot_shapes_)
-    farthest = std::max(farthest, static_cast<double>(s.local.getOrigin().length() + s.half_extents.length()));
-  const Eigen::Isometry3d held_pose = HeldObject::standard(scene).tool_T_object;
-  farthest = std::max(farthest, held_pose.translation().norm() + std::hypot(scene.object_radius * std::sqrt(2.0),
-                                                                            scene.object_height / 2));
-  reach_bound_ = chain + farthest;
+    farthest_shape_ =
+        std::max(farthest_shape_, static_cast<double>(s.local.getOrigin().length() + s.half_extents.length()));
 
   const std::vector<int> body = rigidBodyOf(*robot_);
   auto disabled = [&](int a, int b) {
-    for (const auto& p : scene.robot.disabled_collision_pairs) {
+    for (const auto& p : robot_->disabledCollisionPairs()) {
       const int la = robot_->linkIndex(p.first), lb = robot_->linkIndex(p.second);
       if ((la == a && lb == b) || (la == b && lb == a)) return true;
     }
@@ -162,6 +148,12 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
   }
   link_poses_.reserve(links.size());
   setConfiguration(robot_->home());
+}
+
+double CollisionWorld::reachBound(const HeldObject& held) const {
+  const double held_reach = held.tool_T_object.translation().norm() +
+                            std::hypot(scene_.object_radius * std::sqrt(2.0), scene_.object_height / 2);
+  return chain_reach_ + std::max(farthest_shape_, held_reach);
 }
 
 void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* held) {

@@ -6,25 +6,13 @@
 #include <memory>
 #include <vector>
 
+#include "shelf_rearrangement/collision/held_object.h"
 #include "shelf_rearrangement/collision/swept_cells.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/scene/cell_mask.h"
 #include "shelf_rearrangement/scene/scene.h"
 
 namespace shelf {
-
-// A grasped object slides over the shelf surface it stood on; its collision shape leaves out
-// the bottom kHeldClearance (more than any safety margin), so resting on the surface is no
-// contact, while everything else about it (walls, ceiling, objects, the arm) is checked.
-constexpr double kHeldClearance = 0.004;
-
-// A grasped cylinder: the pose of its (shortened) collision shape in the tool frame.
-struct HeldObject {
-  Eigen::Isometry3d tool_T_object = Eigen::Isometry3d::Identity();
-  // The grasp of the scene's grasp rule: the tool's up axis along the cylinder's axis, the tool
-  // point on the axis `below_top` under the top.
-  static HeldObject standard(const Scene& scene);
-};
 
 // Collision checking on Bullet's convex shapes (transforms, bounding boxes, GJK/EPA), after an
 // axis-aligned bounding-box cull. Box against box (all links and the shelf) is decided by the
@@ -41,7 +29,7 @@ struct HeldObject {
 // not supported). Objects are the scene's upright cylinders standing on the shelf surface.
 class CollisionWorld {
  public:
-  CollisionWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot);
+  CollisionWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot, const IkSettings& ik);
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
@@ -67,9 +55,9 @@ class CollisionWorld {
   // Corners of every robot shape's box (cylinders and spheres: their bounding boxes) and of the
   // held object's bounding box, at the last configuration set: the input of SweptCellLabeler.
   void boxCorners(std::vector<BoxCorners>& robot, BoxCorners& held) const;
-  // A bound on the distance of any robot point (held object included) from the base: the R of
-  // the chord bound R * (sum |dq|)^2 / 8 on how far a joint-linear motion strays from the chord.
-  double reachBound() const { return reach_bound_; }
+  // A bound on the distance of any robot point (`held` included) from the base: the R of the
+  // chord bound R * (sum |dq|)^2 / 8 on how far a joint-linear motion strays from the chord.
+  double reachBound(const HeldObject& held) const;
 
   // Tool pose of the last configuration set.
   const Eigen::Isometry3d& toolPose() const { return link_poses_.back(); }
@@ -107,7 +95,8 @@ class CollisionWorld {
   std::vector<std::pair<int, int>> self_pairs_;  // indices into robot_shapes_
   std::vector<int> held_check_shapes_;           // robot shapes the held object may hit
   std::vector<Eigen::Isometry3d> link_poses_;
-  double reach_bound_ = 0.0;
+  double chain_reach_ = 0.0;     // the chain's joint offsets summed
+  double farthest_shape_ = 0.0;  // the farthest shape corner of any link from its link frame
   long config_stamp_ = 0;
   bool held_upright_ = false;
   // The box around every shape (held object included) that reaches the objects' height band

@@ -8,9 +8,8 @@
 namespace shelf {
 
 Eigen::Isometry3d GraspGenerator::toolTarget(const Eigen::Vector2d& xy, double yaw, double back) const {
-  const Scene& s = world_.scene();
   const Eigen::Vector3d approach(std::cos(yaw), std::sin(yaw), 0.0);
-  const Eigen::Vector3d up_tool = s.grasp.tool_up_axis;
+  const Eigen::Vector3d up_tool = grasp_.tool_up_axis;
   const Eigen::Vector3d z_tool = Eigen::Vector3d::UnitZ();
   // Tool basis (up, z x up, z) maps to world (+z, approach x +z, approach).
   Eigen::Matrix3d tool, world;
@@ -18,7 +17,7 @@ Eigen::Isometry3d GraspGenerator::toolTarget(const Eigen::Vector2d& xy, double y
   world << Eigen::Vector3d::UnitZ(), approach.cross(Eigen::Vector3d::UnitZ()), approach;
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = world * tool.transpose();
-  t.translation() = Eigen::Vector3d(xy.x(), xy.y(), s.graspZ()) - back * approach;
+  t.translation() = Eigen::Vector3d(xy.x(), xy.y(), graspZ(world_.scene(), grasp_)) - back * approach;
   return t;
 }
 
@@ -34,8 +33,8 @@ bool GraspGenerator::solveIk(const Eigen::Isometry3d& target, const JointVector&
 
 bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm,
                            CellMask& holding) {
-  const Scene& s = world_.scene();
-  const int n = interpolationSegments(from, to, s.motion.check_step);
+  const CollisionSettings& s = collision_;
+  const int n = interpolationSegments(from, to, s.check_step);
   for (int i = 0; i <= n; ++i) {
     const JointVector q = from + (to - from) * (static_cast<double>(i) / n);
     world_.setConfiguration(q, held);
@@ -75,11 +74,11 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
   out.cell = s.grid.cellAt(xy, 1e-6);
   out.footprint = s.grid.overlapping(xy, s.object_radius);
   std::mt19937_64 rng(seed);
-  const HeldObject held = HeldObject::standard(s);
+  const HeldObject held = standardHeldObject(s, grasp_);
   int unreachable = 0, blocked = 0;
   JointVector hint = world_.kinematics().robot().home();
   std::vector<JointVector> seeds;
-  for (double yaw : s.grasp.approach_yaws) {
+  for (double yaw : grasp_.approach_yaws) {
     // IK may land on an arm posture that hits the shelf while another posture reaches the same
     // pose cleanly, so each attempt starts from a new seed: the last success, then random ones.
     // Between grid cells, the postures of this yaw's grasps at the cells around take the place
@@ -90,7 +89,7 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
         for (const Grasp& g : p->grasps)
           if (g.yaw == yaw) seeds.push_back(g.q_grasp);
     if (seeds.empty()) seeds.push_back(hint);
-    const int attempts = static_cast<int>(seeds.size()) + (around ? 0 : s.ik.restarts);
+    const int attempts = static_cast<int>(seeds.size()) + (around ? 0 : world_.kinematics().settings().restarts);
     bool reached = false, found = false;
     // The full search's random restarts take up to a second where no grasp exists.
     for (int attempt = 0; attempt < attempts && !found && !deadline.expired(); ++attempt) {
@@ -101,16 +100,16 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
                                      : uniformConfiguration(world_.kinematics().robot(), rng);
       if (!solveIk(toolTarget(xy, yaw, 0.0), seed_q, rng, 0, g.q_grasp)) continue;
       // The pre-grasp from the grasp itself: the approach stays a short motion.
-      if (!solveIk(toolTarget(xy, yaw, s.grasp.pregrasp_distance), g.q_grasp, rng, 0, g.q_pregrasp)) continue;
+      if (!solveIk(toolTarget(xy, yaw, grasp_.pregrasp_distance), g.q_grasp, rng, 0, g.q_pregrasp)) continue;
       reached = true;
       CellMask unused;
       if (!sweep(g.q_pregrasp, g.q_grasp, nullptr, g.approach_cells, unused) ||
           !sweep(g.q_pregrasp, g.q_grasp, &held, unused, g.holding_cells))
         continue;
       world_.setConfiguration(g.q_grasp);
-      g.grasp_cells = world_.armCells(s.safety_margin) & ~out.footprint;
+      g.grasp_cells = world_.armCells(collision_.safety_margin) & ~out.footprint;
       world_.setConfiguration(g.q_pregrasp);
-      g.pregrasp_cells = world_.armCells(s.safety_margin) & ~out.footprint;
+      g.pregrasp_cells = world_.armCells(collision_.safety_margin) & ~out.footprint;
       g.approach_cells &= ~out.footprint;
       g.holding_cells &= ~out.footprint;
       hint = g.q_grasp;

@@ -2,7 +2,9 @@
 #include <random>
 #include <vector>
 
+#include "shelf_rearrangement/collision/collision_settings.h"
 #include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/grasps/grasp_settings.h"
 #include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
@@ -30,12 +32,14 @@ struct PositionGrasps {
   std::string failure;
 };
 
-// Makes grasps by the scene's grasp rule: for each approach yaw, IK for the grasp pose, IK for
-// the pre-grasp seeded from it, both valid against the shelf, the straight approach between
-// them valid with and without the object in hand.
+// Makes grasps by the grasp rule: for each approach yaw, IK for the grasp pose, IK for the
+// pre-grasp seeded from it, both valid against the shelf, the straight approach between them
+// valid with and without the object in hand (checked as `collision` says). The full search
+// makes world.kinematics().settings().restarts random attempts after the first.
 class GraspGenerator {
  public:
-  explicit GraspGenerator(CollisionWorld& world) : world_(world) {}
+  GraspGenerator(CollisionWorld& world, const GraspSettings& grasp, const CollisionSettings& collision)
+      : world_(world), grasp_(grasp), collision_(collision) {}
 
   // Deterministic for a given (position, seed).
   PositionGrasps generate(const Eigen::Vector2d& xy, unsigned seed);
@@ -67,6 +71,8 @@ class GraspGenerator {
              CellMask& holding);
 
   CollisionWorld& world_;
+  GraspSettings grasp_;
+  CollisionSettings collision_;
   long ik_calls_ = 0;
   std::vector<double> ik_millis_;
 };

@@ -17,15 +17,17 @@ TrajectorySegment segment(TrajectorySegment::Kind kind, bool holding, std::vecto
 }  // namespace
 
 ManipulationPlanner::ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
-                                         const Instance& instance, unsigned seed,
-                                         std::shared_ptr<StaticEdgeVerdicts> statics)
+                                         const ManipulationSettings& settings, const Instance& instance,
+                                         unsigned seed, std::shared_ptr<StaticEdgeVerdicts> statics)
     : roadmap_(roadmap),
       world_(world),
+      motion_(settings.motion),
       instance_(instance),
       seed_(seed),
-      roadmap_planner_(roadmap, world, std::move(statics)),
+      roadmap_planner_(roadmap, world, settings.roadmap_query, settings.collision,
+                       standardHeldObject(world.scene(), settings.grasp), std::move(statics)),
       sampling_planner_(roadmap_planner_, seed),
-      grasp_generator_(world),
+      grasp_generator_(world, settings.grasp, settings.collision),
       start_grasps_(instance.size()),
       start_grasps_ready_(instance.size(), 0),
       rng_(seed) {
@@ -107,7 +109,7 @@ bool ManipulationPlanner::sampledPath(const JointVector& from, const JointVector
                                       bool holding, const Deadline& deadline, std::vector<JointVector>& path) {
   if (!thorough_ || sampling_left_ <= 0 || deadline.expired()) return false;
   --sampling_left_;
-  return sampling_planner_.plan(from, to, objects, holding, world_.scene().motion.sampling_samples, deadline, path);
+  return sampling_planner_.plan(from, to, objects, holding, motion_.sampling_samples, deadline, path);
 }
 
 ManipulationPlanner::MoveScene::MoveScene(const Scene& scene, const Instance& instance, const Arrangement& before,
@@ -132,7 +134,7 @@ ManipulationPlanner::MoveScene::MoveScene(const Scene& scene, const Instance& in
 }
 
 void ManipulationPlanner::smooth(Solution& s, const Arrangement& start, const Deadline& deadline) {
-  const int iterations = world_.scene().motion.shortcut_iterations;
+  const int iterations = motion_.shortcut_iterations;
   Arrangement a = start;
   for (Motion& m : s.motions) {
     const MoveScene ms(world_.scene(), instance_, a, m.object, m.to);
@@ -161,7 +163,7 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
     if (why) *why = stage;
     return false;
   };
-  sampling_left_ = scene.motion.sampling_queries_per_move;
+  sampling_left_ = motion_.sampling_queries_per_move;
   const MoveScene ms(scene, instance_, before, object, target);
   const SceneObjects &with_self = ms.with_self, &without_self = ms.without_self, &after = ms.after;
   const CellMask& occupied = ms.occupied;

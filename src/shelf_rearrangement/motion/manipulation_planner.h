@@ -3,6 +3,7 @@
 #include <random>
 #include <vector>
 
+#include "shelf_rearrangement/motion/motion_settings.h"
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/motion/sampling_path_planner.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
@@ -15,14 +16,14 @@ namespace shelf {
 // the straight placing motion and the retreat without it. Every segment is checked exactly
 // against the objects at their true positions; the roadmap paths of a finished plan are
 // shortcut by smooth(). Thorough moves (setThorough) ask the sampling planner for the transit
-// and transfer paths the roadmap has not got, a few per move (motion.sampling_*). A move never
-// leaves the robot where the roadmap does not lead home (see move()), so whether a move
-// succeeds does not depend on the moves before it.
+// and transfer paths the roadmap has not got, a few per move (MotionSettings::sampling_*). A
+// move never leaves the robot where the roadmap does not lead home (see move()), so whether a
+// move succeeds does not depend on the moves before it.
 class ManipulationPlanner : public MoveOracle {
  public:
   // `statics`: fine-check verdicts of the roadmap's edges kept from earlier plans (null: none).
-  ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world, const Instance& instance, unsigned seed,
-                      std::shared_ptr<StaticEdgeVerdicts> statics = nullptr);
+  ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world, const ManipulationSettings& settings,
+                      const Instance& instance, unsigned seed, std::shared_ptr<StaticEdgeVerdicts> statics = nullptr);
 
   void setLabeled(bool labeled) { roadmap_planner_.setLabeled(labeled); }
   void setThorough(bool thorough) override { thorough_ = thorough; }
@@ -65,6 +66,7 @@ class ManipulationPlanner : public MoveOracle {
 
   const LabeledRoadmap& roadmap_;
   CollisionWorld& world_;
+  MotionSettings motion_;
   const Instance& instance_;
   unsigned seed_;
   RoadmapPlanner roadmap_planner_;

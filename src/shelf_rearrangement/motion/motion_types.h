@@ -13,7 +13,7 @@ namespace shelf {
 struct TrajectorySegment {
   enum class Kind { Transit, Approach, Transfer, Place, Retreat };
   Kind kind = Kind::Transit;
-  bool holding = false;  // the moved object is in the gripper (HeldObject::standard)
+  bool holding = false;  // the moved object is in the gripper (standardHeldObject)
   std::vector<JointVector> waypoints;
 };
 const char* kindName(TrajectorySegment::Kind k);

@@ -172,12 +172,11 @@ std::vector<TrajectorySample> restAt(const JointVector& q, bool holding, int mot
 
 }  // namespace
 
-TimingLimits timingLimits(const Scene& scene, const RobotModel& robot) {
+TimingLimits timingLimits(const MotionSettings& motion, const RobotModel& robot) {
   TimingLimits l;
-  l.velocity = robot.maxVelocity() * scene.motion.velocity_scale;
-  const std::vector<double>& a = scene.motion.max_joint_acceleration;
-  l.acceleration = Eigen::Map<const Eigen::VectorXd>(a.data(), static_cast<Eigen::Index>(a.size()));
-  l.sample_period = 1.0 / scene.motion.trajectory_rate;
+  l.velocity = robot.maxVelocity() * motion.velocity_scale;
+  l.acceleration = robot.maxAcceleration();
+  l.sample_period = 1.0 / motion.trajectory_rate;
   return l;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 #include <vector>
 
+#include "shelf_rearrangement/motion/motion_settings.h"
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/robot/robot_model.h"
-#include "shelf_rearrangement/scene/scene.h"
 
 namespace shelf {
 
@@ -14,9 +14,10 @@ struct TimingLimits {
   JointVector acceleration;
   double sample_period = 0.02;  // s
 };
-// The URDF's velocity limits scaled by motion.velocity_scale, motion.max_joint_acceleration,
-// and one sample at least every 1 / motion.trajectory_rate seconds.
-TimingLimits timingLimits(const Scene& scene, const RobotModel& robot);
+// The URDF's velocity limits scaled by motion.velocity_scale, the robot's acceleration limits
+// (RobotSettings::max_joint_acceleration), and one sample at least every 1 / motion.trajectory_rate
+// seconds.
+TimingLimits timingLimits(const MotionSettings& motion, const RobotModel& robot);
 
 // One sample of a timed trajectory. `holding`, `motion` and `segment` describe the path from
 // this sample to the next (indices into Solution::motions and Motion::segments).

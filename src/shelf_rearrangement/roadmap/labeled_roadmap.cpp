@@ -14,9 +14,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <random>
+#include <sstream>
 #include <thread>
 
+#include "shelf_rearrangement/util/file_paths.h"
 #include "shelf_rearrangement/util/interpolation.h"
 #include "shelf_rearrangement/util/parallel.h"
 
@@ -43,8 +46,8 @@ std::mt19937_64 rngFor(unsigned seed, uint64_t stream, uint64_t index) {
 
 // Samples one node: with the tool in the shelf above the objects (biased) or uniform in the
 // joint limits; valid against robot and shelf. False when no valid sample was found.
-bool sampleNode(CollisionWorld& world, GraspGenerator& grasps, bool biased, std::mt19937_64& rng, JointVector& q) {
-  const Scene& s = world.scene();
+bool sampleNode(const RoadmapInputs& s, CollisionWorld& world, GraspGenerator& grasps, bool biased,
+                std::mt19937_64& rng, JointVector& q) {
   const RobotModel& robot = world.kinematics().robot();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int attempt = 0; attempt < kSampleAttempts; ++attempt) {
@@ -60,7 +63,7 @@ bool sampleNode(CollisionWorld& world, GraspGenerator& grasps, bool biased, std:
       q = uniformConfiguration(robot, rng);
     }
     world.setConfiguration(q);
-    if (world.robotValid(s.safety_margin)) return true;
+    if (world.robotValid(s.collision.safety_margin)) return true;
   }
   return false;
 }
@@ -73,31 +76,37 @@ struct EdgeLabel {
 
 // Per-thread state of the edge labelling.
 struct EdgeLabeler {
-  EdgeLabeler(CollisionWorld& w) : world(w), swept(w.scene()), held(HeldObject::standard(w.scene())) {}
+  EdgeLabeler(const RoadmapInputs& in, CollisionWorld& w)
+      : world(w),
+        swept(w.scene()),
+        held(standardHeldObject(in.scene, in.grasp)),
+        reach(w.reachBound(held)),
+        edge_step(in.roadmap.edge_step),
+        margin(in.collision.safety_margin) {}
   CollisionWorld& world;
   SweptCellLabeler swept;
   HeldObject held;
+  double reach, edge_step, margin;
   std::vector<BoxCorners> robot_prev, robot_now;
   BoxCorners held_prev, held_now;
 
   // Checks the edge against robot and shelf at the edge step and labels the whole sweep between
   // consecutive waypoints (SweptCellLabeler), so the labels hold at any finer step.
   EdgeLabel label(const JointVector& a, const JointVector& b) {
-    const Scene& s = world.scene();
     EdgeLabel out;
-    const int n = interpolationSegments(a, b, s.roadmap.edge_step);
+    const int n = interpolationSegments(a, b, edge_step);
     const double dq = (b - a).cwiseAbs().sum() / n;
-    const double deviation = world.reachBound() * dq * dq / 8.0;
+    const double deviation = reach * dq * dq / 8.0;
     CellMask held_cells;
     for (int i = 0; i <= n; ++i) {
       world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), &held);
-      if (!world.robotValid(s.safety_margin)) return out;
-      if (out.holdable && !world.heldValid(s.safety_margin)) out.holdable = false;
+      if (!world.robotValid(margin)) return out;
+      if (out.holdable && !world.heldValid(margin)) out.holdable = false;
       world.boxCorners(robot_now, held_now);
       if (i > 0) {
         for (std::size_t k = 0; k < robot_now.size(); ++k)
-          swept.add(robot_prev[k], robot_now[k], s.safety_margin, deviation, out.transit);
-        swept.add(held_prev, held_now, s.safety_margin, deviation, held_cells);
+          swept.add(robot_prev[k], robot_now[k], margin, deviation, out.transit);
+        swept.add(held_prev, held_now, margin, deviation, held_cells);
       }
       std::swap(robot_prev, robot_now);
       std::swap(held_prev, held_now);
@@ -223,67 +232,43 @@ struct TempFile {
 
 }  // namespace
 
-uint64_t sourceHash(const Scene& scene) {
-  const std::string f = scene.fingerprint();
+std::string roadmapFingerprint(const RoadmapInputs& in, const RobotModel& robot) {
+  const Scene& scene = in.scene;
+  const RoadmapSettings& roadmap = in.roadmap;
+  std::ostringstream out;
+  out << std::setprecision(17);
+  for (const Box& b : scene.obstacles) out << b.name << b.size.transpose() << b.center.transpose() << ';';
+  out << scene.surface_z << scene.object_radius << scene.object_height << scene.grid.rows() << scene.grid.cols()
+      << scene.grid.step() << scene.grid.center(0).transpose() << ';';
+  // The planning joints, base and tool link (the chain's ends) and the link pairs left unchecked.
+  for (const auto& j : robot.jointNames()) out << j << ',';
+  out << robot.links().front().name << robot.links().back().name << ';';
+  for (const auto& p : robot.disabledCollisionPairs()) out << p.first << '-' << p.second << ',';
+  for (double y : in.grasp.approach_yaws) out << y << ',';
+  out << in.grasp.below_top << in.grasp.pregrasp_distance << in.grasp.tool_up_axis.transpose() << ';';
+  out << in.ik.restarts << in.ik.max_iterations << in.ik.position_tolerance << in.ik.orientation_tolerance;
+  out << roadmap.nodes << roadmap.biased_fraction << roadmap.biased_region_min.transpose()
+      << roadmap.biased_region_max.transpose() << roadmap.include_pregrasps << roadmap.k_scale << roadmap.edge_step
+      << in.collision.check_step << roadmap.seed << in.collision.safety_margin << ';';
+  // The URDF's text itself, so an edited robot invalidates every cache built from it.
+  std::ifstream urdf(robot.urdfPath());
+  out << urdf.rdbuf();
+  return out.str();
+}
+
+uint64_t sourceHash(const RoadmapInputs& inputs, const RobotModel& robot) {
+  const std::string f = roadmapFingerprint(inputs, robot);
   return fnv1a(f.data(), f.size());
 }
 
-std::string defaultCachePath(const Scene& scene) { return scene.roadmap.cache_dir + "/roadmap.bin"; }
+std::string defaultCachePath(const RoadmapSettings& roadmap) { return expandHome(roadmap.cache_dir) + "/roadmap.bin"; }
 
-LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot, int threads,
-                            const Progress::Sink& progress) {
-  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::unique_ptr<CollisionWorld>> worlds;
-  std::vector<std::unique_ptr<GraspGenerator>> generators;
-  for (int t = 0; t < threads; ++t) {
-    worlds.push_back(std::make_unique<CollisionWorld>(scene, robot));
-    generators.push_back(std::make_unique<GraspGenerator>(*worlds.back()));
-  }
-  LabeledRoadmap rm;
-  rm.dof = robot->dof();
-  const unsigned seed = scene.roadmap.seed;
+namespace {
 
-  // 1. Grasps of every cell.
-  rm.cell_grasps.resize(scene.grid.size());
-  {
-    Progress bar("grasps", scene.grid.size(), progress);
-    parallelFor(scene.grid.size(), threads, [&](int t, int c) {
-      rm.cell_grasps[c] = generators[t]->generate(scene.grid.center(c), seed * 7919u + c);
-      bar.tick();
-    });
-    bar.finish();
-  }
-
-  // 2. Nodes: home, pre-grasps, biased and uniform samples.
-  std::vector<JointVector> nodes{robot->home()};
-  rm.pregrasp_node.resize(scene.grid.size());
-  for (int c = 0; c < scene.grid.size(); ++c)
-    for (const Grasp& g : rm.cell_grasps[c].grasps) {
-      rm.pregrasp_node[c].push_back(scene.roadmap.include_pregrasps ? static_cast<int>(nodes.size()) : -1);
-      if (scene.roadmap.include_pregrasps) nodes.push_back(g.q_pregrasp);
-    }
-  const int samples = scene.roadmap.nodes;
-  const int biased = static_cast<int>(std::lround(samples * scene.roadmap.biased_fraction));
-  std::vector<JointVector> sampled(samples);
-  std::vector<uint8_t> ok(samples, 0);
-  {
-    Progress bar("nodes", samples, progress);
-    parallelFor(samples, threads, [&](int t, int i) {
-      std::mt19937_64 rng = rngFor(seed, 1, i);
-      ok[i] = sampleNode(*worlds[t], *generators[t], i < biased, rng, sampled[i]);
-      bar.tick();
-    });
-    bar.finish();
-  }
-  for (int i = 0; i < samples; ++i)
-    if (ok[i]) nodes.push_back(sampled[i]);
-  const int n = static_cast<int>(nodes.size());
-  rm.configs.resize(static_cast<std::size_t>(n) * rm.dof);
-  for (int v = 0; v < n; ++v)
-    for (int j = 0; j < rm.dof; ++j) rm.configs[static_cast<std::size_t>(v) * rm.dof + j] = nodes[v][j];
-
-  // 3. k nearest neighbours (OMPL's GNAT), k = k_scale * e * (1 + 1/d) * ln n.
-  const int k = std::min(n - 1, static_cast<int>(std::floor(scene.roadmap.k_scale * M_E * (1.0 + 1.0 / rm.dof) *
+// The node pairs to try as edges among the n nodes of rm.configs: each node with its k nearest
+// (OMPL's GNAT), k = k_scale * e * (1 + 1/d) * ln n; sorted, each pair once.
+std::vector<std::pair<int, int>> candidateEdges(const LabeledRoadmap& rm, int n, double k_scale) {
+  const int k = std::min(n - 1, static_cast<int>(std::floor(k_scale * M_E * (1.0 + 1.0 / rm.dof) *
                                                             std::log(static_cast<double>(n)))));
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
   nn.setDistanceFunction([&](const int& a, const int& b) { return (rm.node(a) - rm.node(b)).norm(); });
@@ -299,21 +284,13 @@ LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel
   }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  return candidates;
+}
 
-  // 4. Check and label every edge.
-  std::vector<EdgeLabeler> labelers;
-  for (auto& w : worlds) labelers.emplace_back(*w);
-  std::vector<EdgeLabel> labels(candidates.size());
-  {
-    Progress bar("edges", static_cast<long>(candidates.size()), progress);
-    parallelFor(static_cast<int>(candidates.size()), threads, [&](int t, int e) {
-      labels[e] = labelers[t].label(nodes[candidates[e].first], nodes[candidates[e].second]);
-      bar.tick();
-    });
-    bar.finish();
-  }
-
-  // 5. CSR adjacency of the valid edges.
+// The valid candidate edges between `nodes` with their labels, and the CSR adjacency over them.
+void addEdges(const std::vector<JointVector>& nodes, const std::vector<std::pair<int, int>>& candidates,
+              const std::vector<EdgeLabel>& labels, LabeledRoadmap& rm) {
+  const int n = static_cast<int>(nodes.size());
   std::vector<int> degree(n, 0);
   for (std::size_t e = 0; e < candidates.size(); ++e) {
     if (!labels[e].valid) continue;
@@ -338,6 +315,81 @@ LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel
     rm.targets[fill[b]] = a;
     rm.edge_of[fill[b]++] = e;
   }
+}
+
+}  // namespace
+
+LabeledRoadmap buildRoadmap(const RoadmapInputs& in, std::shared_ptr<const RobotModel> robot, int threads,
+                            const Progress::Sink& progress) {
+  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const Scene& scene = in.scene;
+  std::vector<std::unique_ptr<CollisionWorld>> worlds;
+  std::vector<std::unique_ptr<GraspGenerator>> generators;
+  for (int t = 0; t < threads; ++t) {
+    worlds.push_back(std::make_unique<CollisionWorld>(scene, robot, in.ik));
+    generators.push_back(std::make_unique<GraspGenerator>(*worlds.back(), in.grasp, in.collision));
+  }
+  LabeledRoadmap rm;
+  rm.dof = robot->dof();
+  const unsigned seed = in.roadmap.seed;
+
+  // 1. Grasps of every cell.
+  rm.cell_grasps.resize(scene.grid.size());
+  {
+    Progress bar("grasps", scene.grid.size(), progress);
+    parallelFor(scene.grid.size(), threads, [&](int t, int c) {
+      rm.cell_grasps[c] = generators[t]->generate(scene.grid.center(c), seed * 7919u + c);
+      bar.tick();
+    });
+    bar.finish();
+  }
+
+  // 2. Nodes: home, pre-grasps, biased and uniform samples.
+  std::vector<JointVector> nodes{robot->home()};
+  rm.pregrasp_node.resize(scene.grid.size());
+  for (int c = 0; c < scene.grid.size(); ++c)
+    for (const Grasp& g : rm.cell_grasps[c].grasps) {
+      rm.pregrasp_node[c].push_back(in.roadmap.include_pregrasps ? static_cast<int>(nodes.size()) : -1);
+      if (in.roadmap.include_pregrasps) nodes.push_back(g.q_pregrasp);
+    }
+  const int samples = in.roadmap.nodes;
+  const int biased = static_cast<int>(std::lround(samples * in.roadmap.biased_fraction));
+  std::vector<JointVector> sampled(samples);
+  std::vector<uint8_t> ok(samples, 0);
+  {
+    Progress bar("nodes", samples, progress);
+    parallelFor(samples, threads, [&](int t, int i) {
+      std::mt19937_64 rng = rngFor(seed, 1, i);
+      ok[i] = sampleNode(in, *worlds[t], *generators[t], i < biased, rng, sampled[i]);
+      bar.tick();
+    });
+    bar.finish();
+  }
+  for (int i = 0; i < samples; ++i)
+    if (ok[i]) nodes.push_back(sampled[i]);
+  const int n = static_cast<int>(nodes.size());
+  rm.configs.resize(static_cast<std::size_t>(n) * rm.dof);
+  for (int v = 0; v < n; ++v)
+    for (int j = 0; j < rm.dof; ++j) rm.configs[static_cast<std::size_t>(v) * rm.dof + j] = nodes[v][j];
+
+  // 3. Candidate edges to the nearest neighbours.
+  const std::vector<std::pair<int, int>> candidates = candidateEdges(rm, n, in.roadmap.k_scale);
+
+  // 4. Check and label every edge.
+  std::vector<EdgeLabeler> labelers;
+  for (auto& w : worlds) labelers.emplace_back(in, *w);
+  std::vector<EdgeLabel> labels(candidates.size());
+  {
+    Progress bar("edges", static_cast<long>(candidates.size()), progress);
+    parallelFor(static_cast<int>(candidates.size()), threads, [&](int t, int e) {
+      labels[e] = labelers[t].label(nodes[candidates[e].first], nodes[candidates[e].second]);
+      bar.tick();
+    });
+    bar.finish();
+  }
+
+  // 5. CSR adjacency of the valid edges.
+  addEdges(nodes, candidates, labels, rm);
   rm.home_node = 0;
   rm.indexHalfEdges();
   return rm;
@@ -549,11 +601,11 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
   }
 }
 
-LabeledRoadmap loadOrBuildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+LabeledRoadmap loadOrBuildRoadmap(const RoadmapInputs& inputs, std::shared_ptr<const RobotModel> robot,
                                   const std::string& cache_path, bool force_rebuild, int threads,
                                   const Progress::Sink& progress, RoadmapBuildInfo& info) {
   const auto t0 = std::chrono::steady_clock::now();
-  const uint64_t hash = sourceHash(scene);
+  const uint64_t hash = sourceHash(inputs, *robot);
   info.cache_path = cache_path;
   LabeledRoadmap rm;
   if (!force_rebuild && loadRoadmap(cache_path, hash, robot->dof(), rm, info.cache_note)) {
@@ -561,7 +613,7 @@ LabeledRoadmap loadOrBuildRoadmap(const Scene& scene, std::shared_ptr<const Robo
   } else {
     if (force_rebuild) info.cache_note = "rebuild requested";
     if (progress) progress("warning: building the roadmap: " + info.cache_note + "\n");
-    rm = buildRoadmap(scene, robot, threads, progress);
+    rm = buildRoadmap(inputs, robot, threads, progress);
     try {
       saveRoadmap(rm, hash, cache_path);
     } catch (const std::exception& e) {

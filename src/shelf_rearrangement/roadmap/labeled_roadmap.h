@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/grasps/grasp_set.h"
+#include "shelf_rearrangement/roadmap/roadmap_settings.h"
 #include "shelf_rearrangement/util/progress.h"
 
 namespace shelf {
@@ -51,23 +52,27 @@ struct RoadmapBuildInfo {
 };
 
 // Builds the roadmap on `threads` threads (0: all cores), one CollisionWorld per thread.
-// Deterministic for a given scene (roadmap.seed), whatever the thread count.
-LabeledRoadmap buildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot, int threads,
+// Deterministic for given inputs (roadmap.seed), whatever the thread count.
+LabeledRoadmap buildRoadmap(const RoadmapInputs& inputs, std::shared_ptr<const RobotModel> robot, int threads,
                             const Progress::Sink& progress);
 
+// Text that changes whenever anything a roadmap depends on changes: the inputs (but the cache
+// folder), the robot's chain and the URDF's text.
+std::string roadmapFingerprint(const RoadmapInputs& inputs, const RobotModel& robot);
+
 // The cache file: a format version, a hash of everything the roadmap was built from
-// (Scene::fingerprint, which includes the URDF text) and a checksum of the payload.
-std::string defaultCachePath(const Scene& scene);
+// (roadmapFingerprint) and a checksum of the payload.
+std::string defaultCachePath(const RoadmapSettings& roadmap);  // roadmap.bin in cache_dir
 void saveRoadmap(const LabeledRoadmap& roadmap, uint64_t source_hash, const std::string& path);
 // Returns false (with the reason) when the file is missing, truncated, damaged or stale.
 bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why);
 // The same from a stream; `path` names it in the reason.
 bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
                  std::string& why);
-uint64_t sourceHash(const Scene& scene);
+uint64_t sourceHash(const RoadmapInputs& inputs, const RobotModel& robot);
 
 // Load when the cache matches, otherwise build (warning through `progress` why) and save.
-LabeledRoadmap loadOrBuildRoadmap(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+LabeledRoadmap loadOrBuildRoadmap(const RoadmapInputs& inputs, std::shared_ptr<const RobotModel> robot,
                                   const std::string& cache_path, bool force_rebuild, int threads,
                                   const Progress::Sink& progress, RoadmapBuildInfo& info);
 

@@ -43,10 +43,13 @@ SceneObjects objectsOf(const Scene& scene, const Instance& instance, const Arran
 }
 
 RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
-                               std::shared_ptr<StaticEdgeVerdicts> statics)
+                               const RoadmapQuerySettings& query, const CollisionSettings& collision,
+                               const HeldObject& held, std::shared_ptr<StaticEdgeVerdicts> statics)
     : roadmap_(roadmap),
       world_(world),
-      held_(HeldObject::standard(world.scene())),
+      query_(query),
+      collision_(collision),
+      held_(held),
       statics_(statics ? std::move(statics) : std::make_shared<StaticEdgeVerdicts>(roadmap.edgeCount())) {
   if (roadmap_.half_transit.size() != roadmap_.targets.size() || roadmap_.half_transfer.size() != roadmap_.targets.size())
     throw std::invalid_argument("RoadmapPlanner: the roadmap's half-edge labels are not set (indexHalfEdges)");
@@ -99,7 +102,7 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
     const int objects = static_cast<int>(off_grid_xy_.size());
     uint32_t touched = 0;
     const uint32_t all = objects >= 32 ? ~0u : (1u << objects) - 1;
-    const int n = interpolationSegments(qa, qb, world_.scene().motion.check_step);
+    const int n = interpolationSegments(qa, qb, collision_.check_step);
     for (int i = 0; i <= n && touched != all; ++i) {
       world_.setConfiguration(qa + (qb - qa) * (static_cast<double>(i) / n), mode == MotionMode::Transfer ? &held_ : nullptr);
       ++counters_.collision_checks;
@@ -113,13 +116,13 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
 
 void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
   for (std::size_t j = 0; j < off_grid_xy_.size(); ++j)
-    if (!(touched >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, world_.scene().safety_margin))
+    if (!(touched >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, collision_.safety_margin))
       touched |= 1u << j;
 }
 
 bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
                                   bool holding, Statics statics, bool a_checked) {
-  const int n = interpolationSegments(a, b, world_.scene().motion.check_step);
+  const int n = interpolationSegments(a, b, collision_.check_step);
   return coarseToFine(n, !a_checked, [&](int i) {
     return configurationValid(a + (b - a) * (static_cast<double>(i) / n), objects, holding, statics);
   });
@@ -127,7 +130,7 @@ bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, co
 
 bool RoadmapPlanner::configurationValid(const JointVector& q, const SceneObjects& objects, bool holding,
                                         Statics statics) {
-  const Scene& s = world_.scene();
+  const CollisionSettings& s = collision_;
   world_.setConfiguration(q, holding ? &held_ : nullptr);
   ++counters_.collision_checks;
   if (statics == Statics::All && !world_.robotValid(s.safety_margin)) return false;
@@ -146,7 +149,7 @@ RoadmapPlanner::JoinSet& RoadmapPlanner::joinSet(const JointVector& q) {
   js.q = q;
   js.next = it->second;
   probe_ = q;
-  nn_.nearestK(-1, world_.scene().motion.connect_neighbours, near_);
+  nn_.nearestK(-1, query_.connect_neighbours, near_);
   for (int u : near_) js.near.push_back({u, (roadmap_.nodeConfig(u) - q).norm()});
   for (auto& v : js.verdicts) v.resize(js.near.size());
   it->second = static_cast<int>(joins_.size());
@@ -163,10 +166,10 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
     // One pass along the straight motion: on the first, shelf and arm and every off-grid
     // object; on each, the cells asked about for the first time -- what the exact check
     // against these objects would find. (q itself is checked by every query that joins it.)
-    const Scene& s = world_.scene();
+    const CollisionSettings& s = collision_;
     const bool first = v.state == 0;
     CellMask open = ask;  // asked cells not found touched yet
-    const int n = interpolationSegments(js.q, qu, s.motion.check_step);
+    const int n = interpolationSegments(js.q, qu, s.check_step);
     const bool clear = coarseToFine(n, false, [&](int k) {
       world_.setConfiguration(js.q + (qu - js.q) * (static_cast<double>(k) / n), holding ? &held_ : nullptr);
       ++counters_.collision_checks;
@@ -174,7 +177,7 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
         return false;
       if (first) addTouchedOffGrid(v.off_grid);
       for (std::size_t c = open._Find_first(); c < open.size(); c = open._Find_next(c)) {
-        const Eigen::Vector2d centre = s.grid.center(static_cast<int>(c));
+        const Eigen::Vector2d centre = world_.scene().grid.center(static_cast<int>(c));
         if (!world_.clearOfObjects(&centre, 1, s.safety_margin)) {
           v.touched.set(c);
           open.reset(c);
@@ -418,7 +421,7 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
 
 bool RoadmapPlanner::searchLazily(const JointVector& from, const JointVector& to, const SceneObjects& objects,
                                   MotionMode mode, const Deadline& deadline, std::vector<JointVector>& path) {
-  const int repairs = world_.scene().motion.max_lazy_repairs;
+  const int repairs = query_.max_lazy_repairs;
   for (int attempt = 0; attempt <= repairs; ++attempt) {
     if (deadline.expired()) return false;
     const auto t0 = std::chrono::steady_clock::now();

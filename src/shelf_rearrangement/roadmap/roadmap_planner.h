@@ -63,8 +63,10 @@ struct QueryCounters {
 // goal join the roadmap through straight motions checked exactly against everything.
 class RoadmapPlanner {
  public:
-  // `statics`: verdicts shared with earlier planners on the same roadmap (null: a fresh set).
-  RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
+  // `held`: the object in hand in transfer mode. `statics`: verdicts shared with earlier planners
+  // on the same roadmap (null: a fresh set).
+  RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world, const RoadmapQuerySettings& query,
+                 const CollisionSettings& collision, const HeldObject& held,
                  std::shared_ptr<StaticEdgeVerdicts> statics = nullptr);
 
   void setLabeled(bool labeled) { labeled_ = labeled; }
@@ -81,8 +83,8 @@ class RoadmapPlanner {
   bool offGridClear(int edge, MotionMode mode, int k);
   bool labeled() const { return labeled_; }
 
-  // A collision-free path from `from` to `to` (both included), or false. Holding: the standard
-  // held object is attached (transfer mode).
+  // A collision-free path from `from` to `to` (both included), or false. Holding: the held
+  // object is attached (transfer mode).
   bool query(const JointVector& from, const JointVector& to, const SceneObjects& objects, MotionMode mode,
              const Deadline& deadline, std::vector<JointVector>& path);
 
@@ -164,6 +166,8 @@ class RoadmapPlanner {
 
   const LabeledRoadmap& roadmap_;
   CollisionWorld& world_;
+  RoadmapQuerySettings query_;
+  CollisionSettings collision_;
   HeldObject held_;
   bool labeled_ = true;
   QueryCounters counters_;

@@ -20,6 +20,7 @@ class Kinematics {
   Kinematics(std::shared_ptr<const RobotModel> robot, const IkSettings& ik);
 
   const RobotModel& robot() const { return *robot_; }
+  const IkSettings& settings() const { return settings_; }
   // Pose of every link of the chain (index as RobotModel::links()) in the base frame.
   void linkPoses(const JointVector& q, std::vector<Eigen::Isometry3d>& poses);
   // The same poses from KDL's recursive solver: independent of linkPoses' product, and about

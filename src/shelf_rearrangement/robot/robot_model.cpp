@@ -61,12 +61,19 @@ std::vector<Primitive> collisionOf(const urdf::Link& link, const std::string& fi
   return out;
 }
 
+// Values the settings give per planning joint (the home pose, the accelerations) as a joint vector.
+JointVector perJoint(const RobotSettings& settings, const std::vector<double>& values, int dof, const char* key) {
+  if (values.size() != static_cast<std::size_t>(dof))
+    throw InputError(settings.source_file, key, "expected " + std::to_string(dof) + " numbers");
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), dof);
+}
+
 }  // namespace
 
-std::shared_ptr<const RobotModel> RobotModel::load(const Scene& scene) {
-  const std::string& file = scene.robot.urdf_path;
+std::shared_ptr<const RobotModel> RobotModel::load(const RobotSettings& settings) {
+  const std::string& file = settings.urdf_path;
   std::ifstream in(file);
-  if (!in) throw InputError(scene.source_file, "robot.urdf", "cannot open URDF file " + file);
+  if (!in) throw InputError(settings.source_file, "robot.urdf", "cannot open URDF file " + file);
   std::stringstream text;
   text << in.rdbuf();
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
@@ -74,19 +81,19 @@ std::shared_ptr<const RobotModel> RobotModel::load(const Scene& scene) {
 
   auto robot = std::make_shared<RobotModel>();
   robot->urdf_path_ = file;
-  if (!model->getLink(scene.robot.base_link))
-    throw InputError(scene.source_file, "robot.base_link", "no link '" + scene.robot.base_link + "' in " + file);
-  urdf::LinkConstSharedPtr tip = model->getLink(scene.robot.tool_link);
-  if (!tip) throw InputError(scene.source_file, "robot.tool_link", "no link '" + scene.robot.tool_link + "' in " + file);
+  if (!model->getLink(settings.base_link))
+    throw InputError(settings.source_file, "robot.base_link", "no link '" + settings.base_link + "' in " + file);
+  urdf::LinkConstSharedPtr tip = model->getLink(settings.tool_link);
+  if (!tip) throw InputError(settings.source_file, "robot.tool_link", "no link '" + settings.tool_link + "' in " + file);
 
   // Walk from the tool up to the base, then build the chain base -> tool.
   std::vector<urdf::LinkConstSharedPtr> path;
   for (urdf::LinkConstSharedPtr l = tip; l; l = l->getParent()) {
     path.push_back(l);
-    if (l->name == scene.robot.base_link) break;
+    if (l->name == settings.base_link) break;
   }
-  if (path.back()->name != scene.robot.base_link)
-    throw InputError(scene.source_file, "robot.tool_link", "tool link is not below the base link in " + file);
+  if (path.back()->name != settings.base_link)
+    throw InputError(settings.source_file, "robot.tool_link", "tool link is not below the base link in " + file);
   std::reverse(path.begin(), path.end());
 
   std::vector<double> lo, hi, vel;
@@ -116,10 +123,10 @@ std::shared_ptr<const RobotModel> RobotModel::load(const Scene& scene) {
     if (robot->chain_.getSegment(i - 1).getJoint().getType() != KDL::Joint::None) break;
   }
 
-  if (robot->joint_names_ != scene.robot.planning_joints) {
+  if (robot->joint_names_ != settings.planning_joints) {
     std::string found;
     for (const auto& n : robot->joint_names_) found += n + " ";
-    throw InputError(scene.source_file, "robot.planning_joints",
+    throw InputError(settings.source_file, "robot.planning_joints",
                      "do not match the moving joints from base to tool in the URDF: " + found);
   }
   const int n = robot->dof();
@@ -127,13 +134,15 @@ std::shared_ptr<const RobotModel> RobotModel::load(const Scene& scene) {
   robot->lower_ = Eigen::Map<const Eigen::VectorXd>(lo.data(), n);
   robot->upper_ = Eigen::Map<const Eigen::VectorXd>(hi.data(), n);
   robot->max_velocity_ = Eigen::Map<const Eigen::VectorXd>(vel.data(), n);
-  robot->home_ = Eigen::Map<const Eigen::VectorXd>(scene.robot.home.data(), n);
+  robot->home_ = perJoint(settings, settings.home, n, "robot.home");
   if (!robot->withinLimits(robot->home_))
-    throw InputError(scene.source_file, "robot.home", "outside the URDF's joint limits");
-  for (const auto& pair : scene.robot.disabled_collision_pairs)
+    throw InputError(settings.source_file, "robot.home", "outside the URDF's joint limits");
+  robot->max_acceleration_ = perJoint(settings, settings.max_joint_acceleration, n, "motion.max_joint_acceleration");
+  for (const auto& pair : settings.disabled_collision_pairs)
     for (const std::string& name : {pair.first, pair.second})
       if (robot->linkIndex(name) < 0)
-        throw InputError(scene.source_file, "robot.disabled_collision_pairs", "no link '" + name + "' on the chain");
+        throw InputError(settings.source_file, "robot.disabled_collision_pairs", "no link '" + name + "' on the chain");
+  robot->disabled_collision_pairs_ = settings.disabled_collision_pairs;
   return robot;
 }
 

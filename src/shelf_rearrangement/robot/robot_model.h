@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/robot/robot_settings.h"
 
 namespace shelf {
 
@@ -34,28 +34,34 @@ struct LinkInfo {
 // is the child of KDL segment i-1, link 0 is the base.
 class RobotModel {
  public:
-  // Throws InputError naming the URDF file (or the scene key) on a missing or broken model.
-  static std::shared_ptr<const RobotModel> load(const Scene& scene);
+  // Throws InputError naming the URDF file (or the config key) on a missing or broken model.
+  static std::shared_ptr<const RobotModel> load(const RobotSettings& settings);
 
   int dof() const { return static_cast<int>(joint_names_.size()); }
   const std::vector<std::string>& jointNames() const { return joint_names_; }
   const JointVector& lower() const { return lower_; }
   const JointVector& upper() const { return upper_; }
   const JointVector& maxVelocity() const { return max_velocity_; }
+  const JointVector& maxAcceleration() const { return max_acceleration_; }  // from the settings
   const JointVector& home() const { return home_; }
   bool withinLimits(const JointVector& q, double tolerance = 1e-9) const;
   const KDL::Chain& chain() const { return chain_; }
   const std::vector<LinkInfo>& links() const { return links_; }
   int linkIndex(const std::string& name) const;  // -1 when not on the chain
   int toolLink() const { return static_cast<int>(links_.size()) - 1; }
+  // Link pairs never checked against each other (beyond those one moving joint apart).
+  const std::vector<std::pair<std::string, std::string>>& disabledCollisionPairs() const {
+    return disabled_collision_pairs_;
+  }
   const std::string& urdfPath() const { return urdf_path_; }
 
  private:
   std::string urdf_path_;
   KDL::Chain chain_;
   std::vector<std::string> joint_names_;
-  JointVector lower_, upper_, max_velocity_, home_;
+  JointVector lower_, upper_, max_velocity_, max_acceleration_, home_;
   std::vector<LinkInfo> links_;
+  std::vector<std::pair<std::string, std::string>> disabled_collision_pairs_;
 };
 
 }  // namespace shelf

@@ -17,8 +17,14 @@ constexpr int kMaxIdleDraws = 20000;
 }  // namespace
 
 Perts::Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
-             PertsOptions options)
-    : scene_(scene), instance_(instance), oracle_(oracle), local_(local), options_(options), rng_(options.seed) {}
+             const PlannerSettings& settings, unsigned seed)
+    : scene_(scene),
+      instance_(instance),
+      oracle_(oracle),
+      local_(local),
+      settings_(settings),
+      seed_(seed),
+      rng_(seed) {}
 
 void Perts::bufferCells(const Arrangement& a, const Arrangement& goal, int object, std::vector<int>& cells) const {
   CellMask blocked = occupiedCells(scene_, instance_, a, object);
@@ -108,7 +114,8 @@ int Perts::selectNode(const Arrangement& goal, int max_key) {
   const std::vector<int>* g = nullptr;
   int chosen = -1;
   for (auto it = by_key_.begin(); it != end && !g; ++it)
-    if (attempts_[it->first] < static_cast<long>(options_.attempts_per_node) * static_cast<long>(it->second.size())) {
+    if (attempts_[it->first] <
+        static_cast<long>(settings_.perts_attempts_per_node) * static_cast<long>(it->second.size())) {
       g = &it->second;
       chosen = it->first;
     }
@@ -117,7 +124,7 @@ int Perts::selectNode(const Arrangement& goal, int max_key) {
     std::vector<double> weights;
     std::vector<std::pair<int, const std::vector<int>*>> groups;
     for (auto it = by_key_.begin(); it != end; ++it) {
-      weights.push_back(std::pow(options_.level_decay, it->first - lowest));
+      weights.push_back(std::pow(settings_.perts_level_decay, it->first - lowest));
       groups.push_back({it->first, &it->second});
     }
     std::discrete_distribution<int> pick_key(weights.begin(), weights.end());
@@ -141,7 +148,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   attempts_.clear();
   failed_.clear();
   scanned_ = 0;
-  rng_.seed(options_.seed);
+  rng_.seed(seed_);
   bound_.build(oracle_, start, goal, deadline);
   if (bound_.available()) res.buffer_lower_bound = bound_.remaining(start);
   const int root = tree_.addRoot(start, q_start, 0);
@@ -161,9 +168,9 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
   Solution model_plan;
   int model_level = std::numeric_limits<int>::max();
-  if (goal_node < 0 && options_.model_move_budget > 0 && bound_.available() &&
-      planWithModel(start, goal, q_start, std::max(1, res.buffer_lower_bound), options_.model_move_budget, deadline,
-                    model_plan, res))
+  if (goal_node < 0 && settings_.perts_model_move_budget > 0 && bound_.available() &&
+      planWithModel(start, goal, q_start, std::max(1, res.buffer_lower_bound), settings_.perts_model_move_budget,
+                    deadline, model_plan, res))
     model_level = res.model_plan_buffers;
   auto best_level = [&] { return goal_node >= 0 ? std::min(tree_.node(goal_node).level, model_level) : model_level; };
 
@@ -177,7 +184,8 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   while (!deadline.expired() && (move_budget < 0 || res.moves_tried < move_budget)) {
     if (best_level() < std::numeric_limits<int>::max() && move_budget < 0) {
       res.first_plan_buffers = best_level();
-      move_budget = res.moves_tried + static_cast<long>(options_.improve_effort * static_cast<double>(res.moves_tried));
+      move_budget =
+          res.moves_tried + static_cast<long>(settings_.perts_improve_effort * static_cast<double>(res.moves_tried));
       tree_.allowRevisitsAtLowerLevels(true);
       bound_keys_ = true;  // every node sorted again, by the bound
       by_key_.clear();
@@ -185,7 +193,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
       scanned_ = 0;
       continue;
     }
-    if (options_.max_perturbations > 0 && res.perturbations >= options_.max_perturbations) break;
+    if (settings_.perts_max_perturbations > 0 && res.perturbations >= settings_.perts_max_perturbations) break;
     const int max_key = move_budget >= 0 ? best_level() - 1 : std::numeric_limits<int>::max();
     const int sel = selectNode(goal, max_key);
     if (sel < 0 || (move_budget >= 0 && ++idle_draws > kMaxIdleDraws)) break;
@@ -225,7 +233,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
     res.solved = true;
     res.solution = goal_node >= 0 && tree_.node(goal_node).level < model_level ? tree_.traceBack(goal_node)
                                                                               : std::move(model_plan);
-    if (options_.drop_buffers)
+    if (settings_.perts_drop_buffers)
       res.buffers_dropped = dropBuffers(res.solution, start, goal, q_start, deadline, res.moves_tried);
     int to_move = 0;
     for (int k = 0; k < start.count; ++k)

@@ -9,35 +9,11 @@
 #include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/planner_settings.h"
 #include "shelf_rearrangement/task/search_tree.h"
 #include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
-
-struct PertsOptions {
-  unsigned seed = 1;
-  // Successful perturbations allowed (0: unlimited, the deadline alone ends the search).
-  int max_perturbations = 0;
-  // Node selection promotes few buffers. Nodes are grouped by a key: until the first plan, the
-  // paper's perturbation level; after it, the fewest buffers a plan through a perturbation of the
-  // node can have, its level plus max(1, BufferBound::remaining). The lowest key whose
-  // perturbation attempts are below attempts_per_node x (its node count) is chosen; when every
-  // key has used its allowance, a key is drawn with weight level_decay^(key - lowest). A node is
-  // then drawn uniformly among those with the key. (Ordered by the bound from the start, the
-  // search found plans with fewer buffers but ran out of time on more instances: measured.)
-  int attempts_per_node = 8;
-  double level_decay = 0.25;
-  // Once a plan is found, the search may go on, among the nodes from which a plan with fewer
-  // buffers can come, until it has planned (1 + improve_effort) times the moves it planned to
-  // find the first (0: return the first plan).
-  double improve_effort = 0.0;
-  // When the first subtree holds no plan, candidate plans are drawn from GraspModelSearch and
-  // planned (see planWithModel) before any perturbation, for up to this many moves planned
-  // (0: not at all). Perturbations take over when none succeeds.
-  long model_move_budget = 0;
-  // Then the buffer visits the best plan can do without are dropped (see dropBuffers).
-  bool drop_buffers = true;
-};
 
 struct PertsResult {
   bool solved = false;
@@ -68,14 +44,15 @@ struct PertsResult {
 // selected (seeded RNG, low perturbation levels first), perturbed (an object not at its goal moved
 // to a free buffer cell; mostly one whose buffer visit begins a plan of the relaxation with the
 // fewest buffers) and a new subtree grown from the perturbed node, at one level more. Nodes from
-// which the relaxation proves no plan exists are never selected. Optionally (model_move_budget),
-// when the first subtree holds no plan, the candidates of GraspModelSearch are planned first: a
-// plan found so counts as the first plan, and perturbations then search for one with fewer
-// buffers.
+// which the relaxation proves no plan exists are never selected. Optionally
+// (perts_model_move_budget), when the first subtree holds no plan, the candidates of
+// GraspModelSearch are planned first: a plan found so counts as the first plan, and
+// perturbations then search for one with fewer buffers.
 class Perts {
  public:
+  // The perts_* settings are PERTS's; `seed` drives its node selection and perturbations.
   Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
-        PertsOptions options = {});
+        const PlannerSettings& settings, unsigned seed);
   PertsResult solve(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
                     const Deadline& deadline);
   const SearchTree& tree() const { return tree_; }
@@ -110,7 +87,8 @@ class Perts {
   bool replan(const std::vector<Action>& actions, Solution& s, const Arrangement& start, const JointVector& q_start,
               const Deadline& deadline, long& moves_tried);
 
-  // A node to perturb whose key (see PertsOptions) is max_key or lower (-1: none).
+  // A node to perturb whose key (see PlannerSettings::perts_attempts_per_node) is max_key or lower
+  // (-1: none).
   int selectNode(const Arrangement& goal, int max_key);
   bool informedPerturbation(const Arrangement& cur, const Arrangement& goal, int& object, int& cell);
   const std::vector<CellMask>& graspMasks(int object, int16_t where);
@@ -124,7 +102,8 @@ class Perts {
   const Instance& instance_;
   MoveOracle& oracle_;
   MonotoneSolver& local_;
-  PertsOptions options_;
+  PlannerSettings settings_;
+  unsigned seed_;
   SearchTree tree_;
   std::mt19937 rng_;
   BufferBound bound_;

@@ -10,19 +10,20 @@
 
 namespace shelf {
 
-RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot, Log log,
+RearrangementPlanner::RearrangementPlanner(const Config& config, std::shared_ptr<const RobotModel> robot, Log log,
                                            const std::string& cache_path)
-    : scene_(scene), robot_(std::move(robot)) {
-  roadmap_ = loadOrBuildRoadmap(scene_, robot_, cache_path.empty() ? defaultCachePath(scene_) : cache_path, false, 0,
-                                log, roadmap_info_);
-  world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+    : config_(config), robot_(std::move(robot)) {
+  roadmap_ = loadOrBuildRoadmap(config_.roadmapInputs(), robot_,
+                                cache_path.empty() ? defaultCachePath(config_.roadmap) : cache_path, false, 0, log,
+                                roadmap_info_);
+  world_ = std::make_unique<CollisionWorld>(config_.scene, robot_, config_.ik);
   statics_ = std::make_shared<StaticEdgeVerdicts>(roadmap_.edgeCount());
 }
 
-RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+RearrangementPlanner::RearrangementPlanner(const Config& config, std::shared_ptr<const RobotModel> robot,
                                            LabeledRoadmap roadmap)
-    : scene_(scene), robot_(std::move(robot)), roadmap_(std::move(roadmap)) {
-  world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+    : config_(config), robot_(std::move(robot)), roadmap_(std::move(roadmap)) {
+  world_ = std::make_unique<CollisionWorld>(config_.scene, robot_, config_.ik);
   statics_ = std::make_shared<StaticEdgeVerdicts>(roadmap_.edgeCount());
 }
 
@@ -31,7 +32,7 @@ RearrangementPlanner::~RearrangementPlanner() = default;
 PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
   const Deadline deadline = Deadline::in(request.time_limit);
-  ManipulationPlanner oracle(roadmap_, *world_, instance, request.seed, statics_);
+  ManipulationPlanner oracle(roadmap_, *world_, config_.manipulation(), instance, request.seed, statics_);
   oracle.setLabeled(request.labeled);
   std::unique_ptr<MonotoneSolver> solver = makeMonotoneSolver(request.method, oracle);
   if (!solver) throw InputError("request", "method", "unknown method '" + request.method + "' (CIRS, DFSDP or mRS)");
@@ -71,12 +72,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
     r.pruned_moves = s.pruned_moves;
     r.message = found ? "solved monotonically" : (s.timed_out ? "time limit reached" : "no monotone solution");
   } else {
-    PertsOptions options;
-    options.seed = request.seed;
-    options.max_perturbations = scene_.planner.perts_max_perturbations;
-    options.improve_effort = scene_.planner.perts_improve_effort;
-    options.model_move_budget = scene_.planner.perts_model_move_budget;
-    Perts perts(scene_, instance, oracle, *solver, options);
+    Perts perts(config_.scene, instance, oracle, *solver, config_.planner, request.seed);
     const PertsResult p = perts.solve(start, goal, oracle.home(), deadline);
     found = p.solved;
     if (found) r.solution = p.solution;
@@ -99,7 +95,8 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   r.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.found = found;
   if (found) {
-    const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution);
+    const ValidationReport v = validateSolution(config_.scene, config_.grasp, config_.validator, robot_, instance,
+                                                r.solution);
     r.validated = v.valid;
     r.solved = v.valid;
     if (!v.valid) r.message = "planner's solution rejected by the validator: " + v.message;
@@ -118,7 +115,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
 }
 
 std::vector<RearrangementPlanner::TimedPoint> RearrangementPlanner::timeParameterize(const Solution& s) const {
-  return shelf::timeParameterize(s, timingLimits(scene_, *robot_));
+  return shelf::timeParameterize(s, timingLimits(config_.motion, *robot_));
 }
 
 }  // namespace shelf

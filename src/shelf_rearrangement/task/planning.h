@@ -8,6 +8,7 @@
 #include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace shelf {
 
@@ -53,27 +54,28 @@ struct PlanResult {
 class RearrangementPlanner {
  public:
   using Log = std::function<void(const std::string&)>;
-  // Loads or builds the roadmap at `cache_path` (empty: the scene's default cache file).
-  RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot, Log log = {},
+  // Loads or builds the roadmap at `cache_path` (empty: the config's default cache file). The
+  // config must outlive the planner.
+  RearrangementPlanner(const Config& config, std::shared_ptr<const RobotModel> robot, Log log = {},
                        const std::string& cache_path = "");
-  RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot, LabeledRoadmap roadmap);
+  RearrangementPlanner(const Config& config, std::shared_ptr<const RobotModel> robot, LabeledRoadmap roadmap);
   ~RearrangementPlanner();
 
   // Throws InputError for an unknown method; otherwise always returns (solved or not).
   PlanResult plan(const Instance& instance, const PlanRequest& request);
 
-  // The solution timed within the scene's joint velocity and acceleration limits
+  // The solution timed within the robot's joint velocity and acceleration limits
   // (timingLimits), stopping at its corners; see motion/time_parameterization.h.
   using TimedPoint = TrajectorySample;
   std::vector<TimedPoint> timeParameterize(const Solution& solution) const;
 
-  const Scene& scene() const { return scene_; }
+  const Config& config() const { return config_; }
   const RobotModel& robot() const { return *robot_; }
   const LabeledRoadmap& roadmap() const { return roadmap_; }
   const RoadmapBuildInfo& roadmapInfo() const { return roadmap_info_; }
 
  private:
-  const Scene& scene_;
+  const Config& config_;
   std::shared_ptr<const RobotModel> robot_;
   LabeledRoadmap roadmap_;
   RoadmapBuildInfo roadmap_info_;

@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "shelf_rearrangement/collision/collision_world.h"  // HeldObject, kHeldClearance only
+#include "shelf_rearrangement/collision/held_object.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/util/interpolation.h"
@@ -140,13 +140,13 @@ class ReplayWorld {
  public:
   enum class Kind { Link, Static, Object, Held };
 
-  ReplayWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot, int objects)
+  ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::shared_ptr<const RobotModel> robot, int objects)
       : scene_(scene),
         robot_(std::move(robot)),
         dispatcher_(&config_),
         world_(&dispatcher_, &broadphase_, &config_),
-        kin_(robot_, scene.ik),
-        held_(HeldObject::standard(scene)) {
+        kin_(robot_, IkSettings()),  // forward kinematics only: the IK settings play no part
+        held_(standardHeldObject(scene, grasp)) {
     const auto& links = robot_->links();
     for (std::size_t l = 0; l < links.size(); ++l)
       for (std::size_t p = 0; p < links[l].collision.size(); ++p) {
@@ -201,7 +201,7 @@ class ReplayWorld {
     link_pairs_.assign(nl, std::vector<char>(nl, 0));
     for (int a = 0; a < nl; ++a)
       for (int b = 0; b < nl; ++b) link_pairs_[a][b] = std::abs(body[a] - body[b]) > 1;
-    for (const auto& p : scene.robot.disabled_collision_pairs) {
+    for (const auto& p : robot_->disabledCollisionPairs()) {
       const int a = robot_->linkIndex(p.first), b = robot_->linkIndex(p.second);
       if (a >= 0 && b >= 0) link_pairs_[a][b] = link_pairs_[b][a] = 0;
     }
@@ -410,9 +410,9 @@ class ReplayWorld {
   std::vector<Eigen::Isometry3d> poses_;
 };
 
-IndependentCollisionCheck::IndependentCollisionCheck(const Scene& scene, std::shared_ptr<const RobotModel> robot,
-                                                     int objects)
-    : world_(std::make_unique<ReplayWorld>(scene, std::move(robot), objects)) {}
+IndependentCollisionCheck::IndependentCollisionCheck(const Scene& scene, const GraspSettings& grasp,
+                                                     std::shared_ptr<const RobotModel> robot, int objects)
+    : world_(std::make_unique<ReplayWorld>(scene, grasp, std::move(robot), objects)) {}
 IndependentCollisionCheck::~IndependentCollisionCheck() = default;
 void IndependentCollisionCheck::setObject(int k, const Eigen::Vector2d& xy, bool present) {
   world_->setObject(k, xy, present);
@@ -426,8 +426,9 @@ std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" :
 
 }  // namespace
 
-ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const RobotModel> robot,
-                                  const Instance& instance, const Solution& solution) {
+ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
+                                  std::shared_ptr<const RobotModel> robot, const Instance& instance,
+                                  const Solution& solution) {
   ValidationReport rep;
   auto fail = [&rep](int m, int s, int w, const std::string& msg) {
     rep.valid = false;
@@ -450,15 +451,15 @@ ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const Robo
     return rep;
   }
 
-  ReplayWorld world(scene, robot, n);
+  ReplayWorld world(scene, grasp, robot, n);
   Kinematics& kin = world.kinematics();
   const int dof = robot->dof();
-  const double step = scene.validator_step;
-  const Eigen::Vector3d up_tool = scene.grasp.tool_up_axis.normalized();
-  // Whether the tool, at q, grasps an object standing at xy (the scene's grasp rule).
+  const double step = validator.step;
+  const Eigen::Vector3d up_tool = grasp.tool_up_axis.normalized();
+  // Whether the tool, at q, grasps an object standing at xy (the grasp rule).
   auto graspsAt = [&](const JointVector& q, const Eigen::Vector2d& xy, std::string& why) {
     const Eigen::Isometry3d t = kin.toolPose(q);
-    const double dp = (t.translation() - Eigen::Vector3d(xy.x(), xy.y(), scene.graspZ())).norm();
+    const double dp = (t.translation() - Eigen::Vector3d(xy.x(), xy.y(), graspZ(scene, grasp))).norm();
     const double tilt = std::acos(std::min(1.0, std::max(-1.0, (t.linear() * up_tool).dot(Eigen::Vector3d::UnitZ()))));
     why = "tool point " + fmt(dp * 1000.0, 1) + " mm from the grasp point, tilted " + fmt(tilt, 3) + " rad";
     return dp <= kGraspPositionTolerance && tilt <= kGraspTiltTolerance;

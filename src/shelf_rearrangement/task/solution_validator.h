@@ -2,10 +2,12 @@
 #include <memory>
 #include <string>
 
+#include "shelf_rearrangement/grasps/grasp_settings.h"
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/validator_settings.h"
 
 namespace shelf {
 
@@ -36,18 +38,19 @@ struct ValidationReport {
 // and the robot itself it matches an exact separating-axis oracle to 0.01 mm (tests); it also
 // decides the held cylinder against shelf and links, and a tilted held cylinder against objects.
 // Link pairs are skipped as CollisionWorld skips them (one rigid body, one moving joint apart,
-// scene.robot.disabled_collision_pairs), the held object against links rigid with the tool.
+// RobotModel::disabledCollisionPairs), the held object against links rigid with the tool.
 // Also checks joint limits at every
 // waypoint, continuity (the first motion starts at the robot's home, every motion where the last
 // ended, every segment where the last ended), that each object is grasped where it stands and
-// released at its target cell, and that the final arrangement is the instance's goal.
-// Every straight piece is replayed at scene.validator_step with interpolationSegments().
+// released at its target cell (by the grasp rule), and that the final arrangement is the
+// instance's goal. Every straight piece is replayed at validator.step with interpolationSegments().
 // The validator's collision check of single configurations, for tests and diagnostics: `objects`
 // cylinder slots (all absent until set), the held object attached when holding.
 class ReplayWorld;
 class IndependentCollisionCheck {
  public:
-  IndependentCollisionCheck(const Scene& scene, std::shared_ptr<const RobotModel> robot, int objects);
+  IndependentCollisionCheck(const Scene& scene, const GraspSettings& grasp, std::shared_ptr<const RobotModel> robot,
+                            int objects);
   ~IndependentCollisionCheck();
   void setObject(int index, const Eigen::Vector2d& xy, bool present = true);
   void setHolding(bool holding);
@@ -58,7 +61,8 @@ class IndependentCollisionCheck {
   std::unique_ptr<ReplayWorld> world_;
 };
 
-ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const RobotModel> robot,
-                                  const Instance& instance, const Solution& solution);
+ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
+                                  std::shared_ptr<const RobotModel> robot, const Instance& instance,
+                                  const Solution& solution);
 
 }  // namespace shelf

@@ -33,6 +33,10 @@ void YamlReader::fail(const std::string& name, const std::string& what) const {
   throw InputError(file_, name.empty() ? key_ : keyOf(name), what);
 }
 
+void YamlReader::requirePositive(const std::string& name, double value) const {
+  if (!(value > 0.0)) fail(name, "must be positive");
+}
+
 bool YamlReader::has(const std::string& name) const {
   if (!node_.IsMap()) return false;
   (*read_)[key_].insert(name);  // a known key, even when its value is null
@@ -154,6 +158,11 @@ std::vector<double> YamlReader::numbers(const std::string& name, std::size_t exp
     fail(name, "expected " + std::to_string(expected_size) + " numbers, got " +
                    std::to_string(v.size()));
   return v;
+}
+
+Eigen::Vector3d YamlReader::vector3(const std::string& name) const {
+  const auto v = fixedNumbers<3>(name);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 std::vector<std::string> YamlReader::texts(const std::string& name) const {

@@ -1,6 +1,8 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
+
 #include <array>
 #include <map>
 #include <memory>
@@ -44,6 +46,7 @@ class YamlReader {
     for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
     return out;
   }
+  Eigen::Vector3d vector3(const std::string& name) const;  // [x, y, z]
 
   // Reads this node itself as a number / a sequence of numbers.
   double asNumber() const;
@@ -55,6 +58,8 @@ class YamlReader {
   void rejectUnknownKeys() const;
 
   [[noreturn]] void fail(const std::string& name, const std::string& what) const;
+  // Fails naming `name` unless value > 0 (a value read from it, perhaps converted).
+  void requirePositive(const std::string& name, double value) const;
   const std::string& file() const { return file_; }
   std::string keyOf(const std::string& name) const;
   const std::string& key() const { return key_; }

@@ -4,7 +4,7 @@
 
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/instance.h"
-#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/config.h"
 #include "shelf_rearrangement/task/planning.h"
 
 int main(int argc, char** argv) {
@@ -12,14 +12,14 @@ int main(int argc, char** argv) {
     std::cerr << "usage: plan_one ROADMAP_CACHE_FILE\n";
     return 2;
   }
-  shelf::Scene scene = shelf::loadScene(shelf::defaultScenePath());
-  scene.roadmap.nodes = 300;  // builds in seconds
-  const auto robot = shelf::RobotModel::load(scene);
-  shelf::RearrangementPlanner planner(scene, robot, {}, argv[1]);
+  shelf::Config config = shelf::loadConfig(shelf::defaultScenePath());
+  config.roadmap.nodes = 300;  // builds in seconds
+  const auto robot = shelf::RobotModel::load(config.robot);
+  shelf::RearrangementPlanner planner(config, robot, {}, argv[1]);
   shelf::PlanRequest request;
   request.time_limit = 60;
-  const shelf::PlanResult result = planner.plan(shelf::generateInstance(scene, 3, 1), request);
-  std::cout << "scene " << scene.source_file << ": " << (result.solved ? "solved" : "not solved") << ", "
+  const shelf::PlanResult result = planner.plan(shelf::generateInstance(config.scene, 3, 1), request);
+  std::cout << "scene " << config.scene.source_file << ": " << (result.solved ? "solved" : "not solved") << ", "
             << result.actions << " actions, validated " << (result.validated ? "yes" : "no") << "\n";
   return result.solved && result.validated ? 0 : 1;
 }

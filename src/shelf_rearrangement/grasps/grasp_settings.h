@@ -1,0 +1,34 @@
+#pragma once
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "shelf_rearrangement/collision/held_object.h"
+#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/util/units.h"
+
+namespace shelf {
+
+class YamlReader;
+
+// The side-grasp rule (section grasp:): the tool approaches horizontally from each yaw, its up
+// axis along the cylinder's axis, and closes on the axis `below_top` under the object's top.
+struct GraspSettings {
+  std::vector<double> approach_yaws = {0 * kDegToRad,   15 * kDegToRad, -15 * kDegToRad, 30 * kDegToRad,
+                                       -30 * kDegToRad, 45 * kDegToRad, -45 * kDegToRad};  // rad, from +x
+  double below_top = 0.03;          // m
+  double pregrasp_distance = 0.05;  // m back along the approach
+  double lift = 0.05;               // m
+  Eigen::Vector3d tool_up_axis = Eigen::Vector3d::UnitX();  // unit, in the tool frame
+};
+
+// Height of the tool point when it grasps an object standing on the scene's surface.
+double graspZ(const Scene& scene, const GraspSettings& grasp);
+// The object as this rule holds it: its axis along the tool's up axis, the tool point on the axis
+// below_top under its top.
+HeldObject standardHeldObject(const Scene& scene, const GraspSettings& grasp);
+
+// Throws InputError naming the file and key (below_top is checked against the scene's objects).
+GraspSettings readGraspSettings(const YamlReader& root, const Scene& scene);
+
+}  // namespace shelf

@@ -1,0 +1,24 @@
+#include "shelf_rearrangement/task/config.h"
+
+#include "shelf_rearrangement/util/yaml_reader.h"
+
+namespace shelf {
+
+Config loadConfig(const std::string& path) {
+  const YamlReader root = YamlReader::parseFile(path);
+  Config c;
+  c.scene = readScene(root);
+  c.robot = readRobotSettings(root);
+  c.ik = readIkSettings(root);
+  c.grasp = readGraspSettings(root, c.scene);
+  c.roadmap = readRoadmapSettings(root);
+  c.collision = readCollisionSettings(root);
+  c.roadmap_query = readRoadmapQuerySettings(root);
+  c.motion = readMotionSettings(root);
+  c.planner = readPlannerSettings(root);
+  c.validator = readValidatorSettings(root);
+  root.rejectUnknownKeys();
+  return c;
+}
+
+}  // namespace shelf

@@ -1,0 +1,15 @@
+#include "shelf_rearrangement/task/validator_settings.h"
+
+#include "shelf_rearrangement/util/yaml_reader.h"
+
+namespace shelf {
+
+ValidatorSettings readValidatorSettings(const YamlReader& root) {
+  const YamlReader v = root.child("validator");
+  ValidatorSettings s;
+  s.step = v.number("step_deg") * kDegToRad;
+  v.requirePositive("step_deg", s.step);
+  return s;
+}
+
+}  // namespace shelf
