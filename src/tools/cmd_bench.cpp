@@ -53,7 +53,7 @@ std::string plotScript() {
 
 // The --micro benchmarks, printed or as one JSON line.
 int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap) {
-  const auto m = runMicroBenchmarks(ctx.scene, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
+  const auto m = runMicroBenchmarks(ctx.config, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
   Json j;
   for (const auto& [k, v] : m) j.add(k, v);
   j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());
@@ -66,7 +66,8 @@ int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap
 }
 
 // --experiment's configuration, with each kind's defaults.
-ExperimentConfig experimentConfig(const Args& args, const Scene& scene) {
+ExperimentConfig experimentConfig(const Args& args, const Config& config) {
+  const Scene& scene = config.scene;
   ExperimentConfig cfg;
   const std::optional<ExperimentKind> kind = experimentNamed(args.text("experiment"));
   if (!kind) throw UsageError("--experiment must be ablation, monotone, nonmonotone or soak");
@@ -81,7 +82,7 @@ ExperimentConfig experimentConfig(const Args& args, const Scene& scene) {
       throw UsageError("--objects must lie in 1.." + std::to_string(scene.goal_cells.size()));
   cfg.instances = args.integer("instances", 20);
   cfg.time_limit =
-      args.number("time-limit", soak ? scene.planner.time_limit : cfg.kind == ExperimentKind::NonMonotone ? 360 : 180);
+      args.number("time-limit", soak ? config.planner.time_limit : cfg.kind == ExperimentKind::NonMonotone ? 360 : 180);
   cfg.classify_time_limit = args.number("classify-time-limit", 60);
   cfg.methods = args.list("methods", soak ? "CIRS" : "CIRS,DFSDP,mRS");
   cfg.jobs = args.integer("jobs", 2);
@@ -127,18 +128,19 @@ int run(int argc, char** argv) {
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
-  const LabeledRoadmap roadmap = loadOrBuildRoadmap(ctx.scene, ctx.robot, args.text("cache", defaultCachePath(ctx.scene)),
-                                                    false, 0, Progress::stderrSink(), info);
+  const LabeledRoadmap roadmap =
+      loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, args.text("cache", defaultCachePath(ctx.config.roadmap)),
+                         false, 0, Progress::stderrSink(), info);
   if (args.flag("micro")) return runMicro(args, ctx, roadmap);
-  const ExperimentConfig cfg = experimentConfig(args, ctx.scene);
+  const ExperimentConfig cfg = experimentConfig(args, ctx.config);
   const bool soak = cfg.kind == ExperimentKind::Soak;
   const std::string out = args.text("out", std::string("bench_out/") + experimentName(cfg.kind));
   std::system(("mkdir -p '" + out + "'").c_str());
 
   std::map<int, SelectionCounts> counts;
   const auto instances =
-      soak ? soakInstances(cfg) : selectInstances(ctx.scene, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
-  const auto records = runExperiment(ctx.scene, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
+      soak ? soakInstances(cfg) : selectInstances(ctx.config, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
+  const auto records = runExperiment(ctx.config, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
   if (soak)
     writeSoakCsv(records, cfg.time_limit, out + "/results.csv");
   else

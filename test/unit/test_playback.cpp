@@ -94,43 +94,44 @@ TEST(Playback, CarriesFollowTheHoldingPieces) {
 }
 
 TEST(Playback, StateShowsTheHeldObjectInTheGripperAndTheOthersWhereTheyStand) {
-  const Scene& scene = test::scene();
-  Kinematics kin(test::robot(), scene.ik);
+  const Config& c = test::config();
+  const Scene& scene = c.scene;
+  Kinematics kin(test::robot(), c.ik);
   const TwoMoves plan;
   const Playback playback = built(plan);
   const Eigen::Vector2d start0 = plan.instance.objects[0].start, start1 = plan.instance.objects[1].start;
   PlaybackState state;
 
-  playback.stateAt(0.5, scene, kin, state);  // before the first pick
+  playback.stateAt(0.5, scene, c.grasp, kin, state);  // before the first pick
   EXPECT_EQ(state.objects.held, -1);
   ASSERT_EQ(state.objects.positions.size(), 2u);
   EXPECT_EQ(state.objects.positions[0], start0);
   EXPECT_EQ(state.objects.positions[1], start1);
 
-  playback.stateAt(1.5, scene, kin, state);  // object 1 in the gripper
+  playback.stateAt(1.5, scene, c.grasp, kin, state);  // object 1 in the gripper
   EXPECT_EQ(state.objects.held, 1);
   JointVector q;
   configurationAt(plan.samples, 1.5, q);
   EXPECT_EQ(state.q, q);
-  EXPECT_TRUE(state.objects.held_pose.isApprox(heldObjectPose(scene, kin.toolPose(q)), 1e-12));
+  EXPECT_TRUE(state.objects.held_pose.isApprox(heldObjectPose(scene, c.grasp, kin.toolPose(q)), 1e-12));
   EXPECT_EQ(state.objects.positions[0], start0);
 
-  playback.stateAt(3.0, scene, kin, state);  // object 1 put down on cell 3
+  playback.stateAt(3.0, scene, c.grasp, kin, state);  // object 1 put down on cell 3
   EXPECT_EQ(state.objects.held, -1);
   EXPECT_EQ(state.objects.positions[1], scene.grid.center(3));
   EXPECT_EQ(state.objects.positions[0], start0);
 
-  playback.stateAt(4.0, scene, kin, state);  // object 0 leaves the surface
+  playback.stateAt(4.0, scene, c.grasp, kin, state);  // object 0 leaves the surface
   EXPECT_EQ(state.objects.held, 0);
   EXPECT_EQ(state.objects.positions[1], scene.grid.center(3));
 
-  playback.stateAt(100.0, scene, kin, state);  // after the end: all put down, the last configuration
+  playback.stateAt(100.0, scene, c.grasp, kin, state);  // after the end: all put down, the last configuration
   EXPECT_EQ(state.objects.held, -1);
   EXPECT_EQ(state.objects.positions[0], scene.grid.center(5));
   EXPECT_EQ(state.objects.positions[1], scene.grid.center(3));
   EXPECT_EQ(state.q, plan.samples.back().q);
 
-  playback.stateAt(-1.0, scene, kin, state);  // a state filled before is overwritten whole
+  playback.stateAt(-1.0, scene, c.grasp, kin, state);  // a state filled before is overwritten whole
   EXPECT_EQ(state.objects.positions[0], start0);
   EXPECT_EQ(state.objects.positions[1], start1);
   EXPECT_EQ(state.q, plan.samples.front().q);
@@ -166,11 +167,12 @@ TEST(Playback, RefusesPlansItCannotShow) {
 // Held the way the grasps take it (the tool's up axis vertical, the tool point at the grasp
 // height), the object's centre is where it stands.
 TEST(Playback, HeldObjectAtTheGraspHeightStandsOnTheSurface) {
-  const Scene& scene = test::scene();
+  const Config& c = test::config();
+  const Scene& scene = c.scene;
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
-  tool.linear() = Eigen::Quaterniond::FromTwoVectors(scene.grasp.tool_up_axis, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  tool.translation() = Eigen::Vector3d(0.7, 0.05, scene.graspZ());
-  const Eigen::Isometry3d held = heldObjectPose(scene, tool);
+  tool.linear() = Eigen::Quaterniond::FromTwoVectors(c.grasp.tool_up_axis, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  tool.translation() = Eigen::Vector3d(0.7, 0.05, graspZ(scene, c.grasp));
+  const Eigen::Isometry3d held = heldObjectPose(scene, c.grasp, tool);
   EXPECT_TRUE(held.translation().isApprox(Eigen::Vector3d(0.7, 0.05, scene.objectCenterZ()), 1e-12));
   EXPECT_TRUE((held.rotation() * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
 }
@@ -179,8 +181,9 @@ TEST(Playback, HeldObjectAtTheGraspHeightStandsOnTheSurface) {
 // over its target cell (within the 1 cm the node warns beyond), and at the end every object
 // stands at its goal.
 TEST(Playback, RealPlanCarriesObjectsWithoutJumps) {
-  const Scene& s = test::smallScene();
-  RearrangementPlanner planner(s, test::robot(), test::smallRoadmap());
+  const Config& c = test::smallConfig();
+  const Scene& s = c.scene;
+  RearrangementPlanner planner(c, test::robot(), test::smallRoadmap());
   PlanResult plan;
   Instance inst;
   for (unsigned seed : {2u, 3u, 1u}) {
@@ -197,13 +200,13 @@ TEST(Playback, RealPlanCarriesObjectsWithoutJumps) {
   ASSERT_TRUE(Playback::build(plan.solution, planner.timeParameterize(plan.solution), inst, playback, why)) << why;
   ASSERT_EQ(playback.carries().size(), plan.solution.motions.size());
 
-  Kinematics kin(test::robot(), s.ik);
-  for (const Playback::CarryOffset& c : playback.carryOffsets(s, kin)) {
-    EXPECT_LT(c.at_pick, 0.01) << "object " << c.object << " jumps at its pick";
-    EXPECT_LT(c.at_place, 0.01) << "object " << c.object << " jumps at its place";
+  Kinematics kin(test::robot(), c.ik);
+  for (const Playback::CarryOffset& o : playback.carryOffsets(s, c.grasp, kin)) {
+    EXPECT_LT(o.at_pick, 0.01) << "object " << o.object << " jumps at its pick";
+    EXPECT_LT(o.at_place, 0.01) << "object " << o.object << " jumps at its place";
   }
   PlaybackState state;
-  playback.stateAt(playback.duration(), s, kin, state);
+  playback.stateAt(playback.duration(), s, c.grasp, kin, state);
   EXPECT_EQ(state.objects.held, -1);
   for (int k = 0; k < inst.size(); ++k)
     EXPECT_TRUE(state.objects.positions[k].isApprox(inst.objects[k].goal, 1e-9)) << "object " << k;

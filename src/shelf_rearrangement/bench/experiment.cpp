@@ -13,7 +13,7 @@
 #include <sstream>
 #include <utility>
 
-#include "shelf_rearrangement/roadmap/parallel.h"
+#include "shelf_rearrangement/util/parallel.h"
 
 namespace shelf {
 namespace {
@@ -24,10 +24,10 @@ struct Job {
   bool labeled = true;
 };
 
-std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                             const LabeledRoadmap& roadmap, int jobs) {
   std::vector<std::unique_ptr<RearrangementPlanner>> out;
-  for (int j = 0; j < jobs; ++j) out.push_back(std::make_unique<RearrangementPlanner>(scene, robot, roadmap));
+  for (int j = 0; j < jobs; ++j) out.push_back(std::make_unique<RearrangementPlanner>(setup, robot, roadmap));
   return out;
 }
 
@@ -78,13 +78,13 @@ void tally(SelectionCounts& c, SeedVerdict v) {
 
 }  // namespace
 
-std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<ClassifiedInstance> selectInstances(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                 const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                                 const Progress::Sink& progress, std::map<int, SelectionCounts>* counts) {
   const SeedVerdict wanted =
       config.kind == ExperimentKind::NonMonotone ? SeedVerdict::NonMonotone : SeedVerdict::Monotone;
   const int jobs = std::max(1, config.jobs);
-  auto pool = planners(scene, robot, roadmap, jobs);
+  auto pool = planners(setup, robot, roadmap, jobs);
   std::vector<ClassifiedInstance> chosen;
   Progress bar("classifying", static_cast<long>(config.objects.size()) * config.instances, progress);
   for (int n : config.objects) {
@@ -100,7 +100,7 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
         req.method = "CIRS";
         req.local_only = true;
         req.time_limit = config.classify_time_limit;
-        verdict[i] = classifySeed(pool[t]->plan(generateInstance(scene, n, seed), req));
+        verdict[i] = classifySeed(pool[t]->plan(generateInstance(setup.scene, n, seed), req));
       });
       for (int i = 0; i < jobs && static_cast<int>(found.size()) < config.instances; ++i) {
         if (!verdict[i]) continue;
@@ -117,7 +117,7 @@ std::vector<ClassifiedInstance> selectInstances(const Scene& scene, std::shared_
   return chosen;
 }
 
-std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::vector<RunRecord> runExperiment(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                      const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                      const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress) {
   const bool ablation = config.kind == ExperimentKind::Ablation;
@@ -128,7 +128,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
       if (ablation) jobs.push_back({inst, m, false});
     }
   const int threads = std::max(1, config.jobs);
-  auto pool = planners(scene, robot, roadmap, threads);
+  auto pool = planners(setup, robot, roadmap, threads);
   std::vector<RunRecord> records(jobs.size());
   Progress bar(experimentName(config.kind), static_cast<long>(jobs.size()), progress);
   parallelFor(static_cast<int>(jobs.size()), threads, [&](int t, int i) {
@@ -147,7 +147,7 @@ std::vector<RunRecord> runExperiment(const Scene& scene, std::shared_ptr<const R
     // An exception escaping one run is recorded as that run's crash (status Error); the other
     // runs go on.
     try {
-      const PlanResult r = pool[t]->plan(generateInstance(scene, job.instance.objects, job.instance.seed), req);
+      const PlanResult r = pool[t]->plan(generateInstance(setup.scene, job.instance.objects, job.instance.seed), req);
       rec.method = r.method;
       rec.status = r.status;
       rec.stats = r.stats;

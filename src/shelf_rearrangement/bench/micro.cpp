@@ -64,12 +64,12 @@ void timeQueries(const LabeledRoadmap& roadmap, RoadmapPlanner& planner, const s
 
 // One exact check of a roadmap configuration against shelf, itself and the objects at xy, and
 // one IK solve of its tool pose from a random seed.
-void timeCheckAndIk(const Scene& scene, const RobotModel& robot, const LabeledRoadmap& roadmap, CollisionWorld& world,
+void timeCheckAndIk(const CollisionSettings& collision, const RobotModel& robot, const LabeledRoadmap& roadmap, CollisionWorld& world,
                     const Eigen::Vector2d* xy, int n, std::mt19937_64& rng, MicroSamples& out) {
   const JointVector q = roadmap.nodeConfig(static_cast<int>(rng() % roadmap.nodeCount()));
   auto t0 = Clock::now();
   world.setConfiguration(q);
-  volatile bool ok = world.valid(xy, n, scene.safety_margin);
+  volatile bool ok = world.valid(xy, n, collision.safety_margin);
   (void)ok;
   out.checks.push_back(micros(t0, Clock::now()));
 
@@ -82,13 +82,13 @@ void timeCheckAndIk(const Scene& scene, const RobotModel& robot, const LabeledRo
 }
 
 // One complete pick-and-place of an object not yet at its goal (none: nothing measured).
-void timeMove(const LabeledRoadmap& roadmap, CollisionWorld& world, const Instance& inst, const Arrangement& a,
-              unsigned seed, MicroSamples& out) {
+void timeMove(const LabeledRoadmap& roadmap, CollisionWorld& world, const ManipulationSettings& settings,
+              const Instance& inst, const Arrangement& a, unsigned seed, MicroSamples& out) {
   int object = -1;
   for (int k = 0; k < inst.size() && object < 0; ++k)
     if (a.where[k] == Arrangement::kAtStart) object = k;
   if (object < 0) return;
-  ManipulationPlanner mp(roadmap, world, inst, seed);
+  ManipulationPlanner mp(roadmap, world, settings, inst, seed);
   Motion motion;
   // Start grasps are made once per instance by the planner; time the move itself.
   mp.graspsAt(object, Arrangement::kAtStart);
@@ -100,9 +100,9 @@ void timeMove(const LabeledRoadmap& roadmap, CollisionWorld& world, const Instan
 
 // The lower bound on buffers PERTS builds once per instance (its exact checks of every grasp
 // against every other start, and the table).
-void timeBufferBound(const LabeledRoadmap& roadmap, CollisionWorld& world, const Instance& inst, unsigned seed,
-                     MicroSamples& out) {
-  ManipulationPlanner mp(roadmap, world, inst, seed);
+void timeBufferBound(const LabeledRoadmap& roadmap, CollisionWorld& world, const ManipulationSettings& settings,
+                     const Instance& inst, unsigned seed, MicroSamples& out) {
+  ManipulationPlanner mp(roadmap, world, settings, inst, seed);
   for (int k = 0; k < inst.size(); ++k) mp.graspsAt(k, Arrangement::kAtStart);  // made by the planner first
   BufferBound bound;
   const auto t0 = Clock::now();
@@ -129,11 +129,12 @@ std::map<std::string, double> medians(const MicroSamples& m, int samples) {
 
 }  // namespace
 
-std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                  const LabeledRoadmap& roadmap, int samples, unsigned seed) {
+  const Scene& scene = setup.scene;
   std::mt19937_64 rng(seed);
-  CollisionWorld world(scene, robot);
-  RoadmapPlanner planner(roadmap, world);
+  CollisionWorld world(scene, robot, setup.ik);
+  RoadmapPlanner planner(roadmap, world, setup.roadmap_query, setup.collision, standardHeldObject(scene, setup.grasp));
   std::vector<int> pregrasps;
   for (const auto& cell : roadmap.pregrasp_node)
     for (int v : cell)
@@ -150,10 +151,10 @@ std::map<std::string, double> runMicroBenchmarks(const Scene& scene, std::shared
     std::array<Eigen::Vector2d, kMaxObjects> xy;
     const SceneObjects objects = objectsOf(scene, inst, a, -1, xy);
     timeQueries(roadmap, planner, pregrasps, objects, rng, path, out);
-    timeCheckAndIk(scene, *robot, roadmap, world, xy.data(), objects.count, rng, out);
-    timeMove(roadmap, world, inst, a, seed + i, out);
+    timeCheckAndIk(setup.collision, *robot, roadmap, world, xy.data(), objects.count, rng, out);
+    timeMove(roadmap, world, setup.manipulation(), inst, a, seed + i, out);
     // On the first few instances only.
-    if (i < kBoundSamples) timeBufferBound(roadmap, world, inst, seed + i, out);
+    if (i < kBoundSamples) timeBufferBound(roadmap, world, setup.manipulation(), inst, seed + i, out);
   }
   return medians(out, samples);
 }

@@ -3,26 +3,27 @@
 #include <chrono>
 
 #include "shelf_rearrangement/motion/manipulation_planner.h"
-#include "shelf_rearrangement/scene/input_error.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/perts.h"
 #include "shelf_rearrangement/task/solution_validator.h"
+#include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf {
 
-RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot, Log log,
+RearrangementPlanner::RearrangementPlanner(const Config& config, std::shared_ptr<const RobotModel> robot, Log log,
                                            const std::string& cache_path)
-    : scene_(scene), robot_(std::move(robot)) {
-  roadmap_ = loadOrBuildRoadmap(scene_, robot_, cache_path.empty() ? defaultCachePath(scene_) : cache_path, false, 0,
-                                log, roadmap_info_);
-  world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+    : config_(config), robot_(std::move(robot)) {
+  roadmap_ = loadOrBuildRoadmap(config_.roadmapInputs(), robot_,
+                                cache_path.empty() ? defaultCachePath(config_.roadmap) : cache_path, false, 0, log,
+                                roadmap_info_);
+  world_ = std::make_unique<CollisionWorld>(config_.scene, robot_, config_.ik);
   statics_ = std::make_shared<StaticEdgeVerdicts>(roadmap_.edgeCount());
 }
 
-RearrangementPlanner::RearrangementPlanner(const Scene& scene, std::shared_ptr<const RobotModel> robot,
+RearrangementPlanner::RearrangementPlanner(const Config& config, std::shared_ptr<const RobotModel> robot,
                                            LabeledRoadmap roadmap)
-    : scene_(scene), robot_(std::move(robot)), roadmap_(std::move(roadmap)) {
-  world_ = std::make_unique<CollisionWorld>(scene_, robot_);
+    : config_(config), robot_(std::move(robot)), roadmap_(std::move(roadmap)) {
+  world_ = std::make_unique<CollisionWorld>(config_.scene, robot_, config_.ik);
   statics_ = std::make_shared<StaticEdgeVerdicts>(roadmap_.edgeCount());
 }
 
@@ -71,14 +72,9 @@ void planMonotone(MonotoneSolver& solver, const JointVector& home, const Arrange
 }
 
 // PERTS over the monotone solver. Solved here means found; the validator has the last word.
-void planWithPerts(const Scene& scene, const Instance& instance, const PlanRequest& request, MonotoneSolver& solver,
+void planWithPerts(const Config& config, const Instance& instance, const PlanRequest& request, MonotoneSolver& solver,
                    ManipulationPlanner& oracle, const Deadline& deadline, PlanResult& r) {
-  PertsOptions options;
-  options.seed = request.seed;
-  options.max_perturbations = scene.planner.perts_max_perturbations;
-  options.improve_effort = scene.planner.perts_improve_effort;
-  options.model_move_budget = scene.planner.perts_model_move_budget;
-  Perts perts(scene, instance, oracle, solver, options);
+  Perts perts(config.scene, instance, oracle, solver, config.planner, request.seed);
   PertsResult p = perts.solve(Arrangement::start(instance), Arrangement::goal(instance), oracle.home(), deadline);
   r.solution = std::move(p.solution);
   r.stats = p.stats;
@@ -96,7 +92,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   const auto t0 = std::chrono::steady_clock::now();
   const auto seconds = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const Deadline deadline = Deadline::in(request.time_limit);
-  ManipulationPlanner oracle(roadmap_, *world_, instance, request.seed, statics_);
+  ManipulationPlanner oracle(roadmap_, *world_, config_.manipulation(), instance, request.seed, statics_);
   oracle.setLabeled(request.labeled);
   std::unique_ptr<MonotoneSolver> solver = makeMonotoneSolver(request.method, oracle);
   if (!solver) throw InputError("request", "method", "unknown method '" + request.method + "' (CIRS, DFSDP or mRS)");
@@ -112,7 +108,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   if (request.local_only)
     planMonotone(*solver, oracle.home(), start, goal, deadline, r);
   else
-    planWithPerts(scene_, instance, request, *solver, oracle, deadline, r);
+    planWithPerts(config_, instance, request, *solver, oracle, deadline, r);
   const bool found = r.status == PlanStatus::Solved;
   if (found) oracle.smooth(r.solution, start, deadline);
   r.stats.motion = oracle.stats();
@@ -122,7 +118,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
 }
 
 void RearrangementPlanner::validateAndDescribe(const Instance& instance, PlanResult& r) const {
-  const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution);
+  const ValidationReport v = validateSolution(config_.scene, config_.grasp, config_.validator, robot_, instance, r.solution);
   if (!v.valid) {
     r.status = PlanStatus::Invalid;
     r.message = "planner's solution rejected by the validator: " + v.message;
@@ -140,7 +136,7 @@ void RearrangementPlanner::validateAndDescribe(const Instance& instance, PlanRes
 }
 
 std::vector<RearrangementPlanner::TimedPoint> RearrangementPlanner::timeParameterize(const Solution& s) const {
-  return shelf::timeParameterize(s, timingLimits(scene_, *robot_));
+  return shelf::timeParameterize(s, timingLimits(config_.motion, *robot_));
 }
 
 }  // namespace shelf
