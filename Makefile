@@ -1,7 +1,7 @@
 # The commands of the README. Every target works on a fresh Debian 12 machine.
 SHELL := /bin/bash
 .DEFAULT_GOAL := build
-.PHONY: deps workspace build install test demo snapshot bench clean test-sanitize fuzz-build fuzz
+.PHONY: deps workspace build install test demo snapshot bench clean test-sanitize fuzz-build fuzz format format-check
 
 PKG    := shelf_rearrangement
 WS     := $(CURDIR)/build_ws
@@ -22,7 +22,7 @@ DEBS := build-essential cmake catkin python3-catkin python3-catkin-pkg ros-core-
   libstd-msgs-dev libstd-srvs-dev ros-std-srvs ros-robot-state-publisher ros-message-generation \
   ros-message-runtime libompl-dev libbullet-dev liburdfdom-dev liburdfdom-tools \
   liborocos-kdl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev googletest libbenchmark-dev \
-  python3-matplotlib xvfb xauth imagemagick util-linux clang libclang-rt-14-dev
+  python3-matplotlib xvfb xauth imagemagick util-linux clang libclang-rt-14-dev clang-format
 
 deps:
 	@missing=""; for p in $(DEBS); do \
@@ -131,3 +131,13 @@ fuzz: fuzz-build
 	  if [ $$rc = 0 ]; then echo "$$h: $${execs:-?} executions in $(FUZZ_SECONDS) s, no crash"; \
 	  else failed=1; echo "$$h: FAILED (exit $$rc), see $(FUZZ_DIR)/$$h.log"; grep -m3 -E "ERROR|SUMMARY|Test unit written" $(FUZZ_DIR)/$$h.log; fi; \
 	done; exit $$failed
+
+# ---- Style: .clang-format over every C++ file git tracks (Debian's clang-format 14).
+# format-check fails, naming each file and line, where a file differs from the style.
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.h')
+
+format: deps
+	clang-format -i $(FORMAT_FILES)
+
+format-check: deps
+	@clang-format --dry-run -Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files follow .clang-format"
