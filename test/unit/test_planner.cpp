@@ -3,6 +3,7 @@
 // the validator catching a colliding waypoint, and reproducibility.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -172,6 +173,63 @@ TEST_F(Planner, PertsSolvesASwapWithExactlyOneBuffer) {
   ASSERT_EQ(r.buffer_cells.size(), 1u);
   EXPECT_NE(r.buffer_cells[0], inst.objects[0].goal_cell);
   EXPECT_NE(r.buffer_cells[0], inst.objects[1].goal_cell);
+}
+
+// The progress hook sees the search as it goes (stages in order, moves counted up, the best
+// plan's buffers) and changes nothing: the same plan as without it.
+TEST_F(Planner, ProgressReportsTheStagesOfPertsAndLeavesThePlanAlone) {
+  const Instance inst = swapInstance(s);
+  std::vector<PlanProgress> seen;
+  PlanRequest request;
+  request.time_limit = 60;
+  const PlanResult plain = planner_->plan(inst, request);
+  request.on_progress = [&seen](const PlanProgress& p) { seen.push_back(p); };
+  const PlanResult r = planner_->plan(inst, request);
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_EQ(r.order, plain.order);
+  EXPECT_EQ(r.buffer_cells, plain.buffer_cells);
+  EXPECT_EQ(r.stats.moves_tried, plain.stats.moves_tried);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.front().stage, PlanStage::MonotoneSearch);
+  EXPECT_EQ(seen.back().stage, PlanStage::Validating);
+  EXPECT_EQ(seen.back().best_buffers, 1);
+  bool perturbed = false;
+  for (std::size_t i = 1; i < seen.size(); ++i) {
+    EXPECT_GE(static_cast<int>(seen[i].stage), static_cast<int>(seen[i - 1].stage)) << "report " << i;
+    EXPECT_GE(seen[i].moves_tried, seen[i - 1].moves_tried) << "report " << i;
+    perturbed |= seen[i].stage == PlanStage::Perturbations;
+  }
+  EXPECT_TRUE(perturbed) << "a swap needs a perturbation";
+  EXPECT_GT(seen.back().moves_tried, 0);
+}
+
+// A cancel flag raised during the search (here from the progress callback, on the planning
+// thread, after a few moves) ends it where it polls its deadline, saying it was cancelled; one
+// raised before the plan stops it before any search.
+TEST_F(Planner, ACancelledSearchStopsAndSaysSo) {
+  std::atomic<bool> cancel{false};
+  PlanRequest request;
+  request.time_limit = 600;
+  request.cancel = &cancel;
+  long moves_at_cancel = -1;
+  request.on_progress = [&](const PlanProgress& p) {
+    if (!cancel && p.moves_tried >= 3) {
+      cancel = true;
+      moves_at_cancel = p.moves_tried;
+    }
+  };
+  const Instance hard = generateInstance(s, 10, 1);
+  const PlanResult r = planner_->plan(hard, request);
+  ASSERT_GE(moves_at_cancel, 3);
+  EXPECT_EQ(r.status, PlanStatus::TimeLimit) << r.message;
+  EXPECT_EQ(r.message, "cancelled");
+  std::cout << "[cancel] moves tried " << r.stats.moves_tried << " after the cancel at " << moves_at_cancel << "\n";
+
+  request.on_progress = nullptr;
+  const PlanResult before = planner_->plan(swapInstance(s), request);
+  EXPECT_EQ(before.status, PlanStatus::TimeLimit);
+  EXPECT_EQ(before.message, "cancelled");
+  EXPECT_EQ(before.stats.moves_tried, 0);
 }
 
 // Arrangement::kAbsent takes an object out of the scene for the motion layer (how the grasp

@@ -14,6 +14,7 @@ int MonotoneSolver::tryMove(SearchTree& tree, int from, int object, const Arrang
   const int level = tree.node(from).level;
   Motion m;
   ++r.moves_tried;
+  if (progress_) progress_->moveTried();
   if (!oracle_.move(before, object, goal.where[object], q, deadline, m)) {
     ++r.moves_failed;
     return -1;

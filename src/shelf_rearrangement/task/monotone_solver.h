@@ -6,6 +6,7 @@
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/scene/deadline.h"
 #include "shelf_rearrangement/task/invalidity_detector.h"
+#include "shelf_rearrangement/task/plan_progress.h"
 #include "shelf_rearrangement/task/search_tree.h"
 
 namespace shelf {
@@ -33,6 +34,8 @@ class MonotoneSolver {
   virtual ~MonotoneSolver() = default;
   virtual const char* name() const = 0;
   virtual SolveResult solve(SearchTree& tree, int root_node, const Arrangement& goal, const Deadline& deadline) = 0;
+  // Where every move tried is reported (null: nowhere). Must outlive the solves.
+  void setProgress(ProgressReporter* progress) { progress_ = progress; }
 
  protected:
   // Tries to move `object` from node `from` to its goal; on success adds and returns the child,
@@ -42,6 +45,7 @@ class MonotoneSolver {
   // True (with r marked solved at the root) when the root already is the goal.
   static bool rootIsGoal(const SearchTree& tree, int root_node, const Arrangement& goal, SolveResult& r);
   MoveOracle& oracle_;
+  ProgressReporter* progress_ = nullptr;
 };
 
 // mRS: plain backtracking over object orders (recursion over permutations, O(n!)); no memo of

@@ -154,6 +154,16 @@ int Perts::bestLevel(const Incumbent& best) const {
   return best.goal_node >= 0 ? std::min(tree_.node(best.goal_node).level, best.model_level) : best.model_level;
 }
 
+void Perts::reportStage(PlanStage stage, const PertsResult& res) {
+  if (!progress_) return;
+  progress_->movesTried(res.stats.moves_tried);
+  progress_->stage(stage);
+}
+
+void Perts::reportBest(const Incumbent& best) {
+  if (progress_ && bestLevel(best) < kNoPlan) progress_->bestBuffers(bestLevel(best));
+}
+
 PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
                          const Deadline& deadline) {
   PertsResult res;
@@ -165,14 +175,19 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   absorb(r, res);
   Incumbent best;
   best.goal_node = r.solved ? r.goal_node : -1;
+  reportBest(best);
   // A complete monotone search that ended without a plan proves, for this motion layer, that
   // one buffer is needed.
   if (!r.solved && !r.timed_out && res.stats.buffer_lower_bound == 0) res.stats.buffer_lower_bound = 1;
   // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
-  if (best.goal_node < 0 && options_.model_move_budget > 0 && bound_.available() &&
+  const bool use_model = best.goal_node < 0 && options_.model_move_budget > 0 && bound_.available();
+  if (use_model) reportStage(PlanStage::GraspModel, res);
+  if (use_model &&
       planWithModel(start, goal, q_start, std::max(1, res.stats.buffer_lower_bound), options_.model_move_budget,
                     deadline, best.model_plan, res.stats))
     best.model_level = res.stats.model_plan_buffers;
+  reportBest(best);
+  if (bestLevel(best) == kNoPlan) reportStage(PlanStage::Perturbations, res);
   perturbUntilDone(goal, deadline, best, res);
   finish(start, goal, q_start, deadline, best, res);
   return res;
@@ -191,6 +206,7 @@ void Perts::perturbUntilDone(const Arrangement& goal, const Deadline& deadline, 
       res.stats.first_plan_buffers = bestLevel(best);
       move_budget = res.stats.moves_tried +
                     static_cast<long>(options_.improve_effort * static_cast<double>(res.stats.moves_tried));
+      reportStage(PlanStage::Improving, res);
       tree_.allowRevisitsAtLowerLevels(true);
       bound_keys_ = true;  // every node sorted again, by the bound
       by_key_.clear();
@@ -222,6 +238,7 @@ bool Perts::perturbAndGrow(int sel, const Arrangement& goal, const Deadline& dea
   Motion m;
   ++res.perturbation_attempts;
   ++res.stats.moves_tried;
+  if (progress_) progress_->movesTried(res.stats.moves_tried);
   const JointVector q = tree_.node(sel).q;
   if (!oracle_.move(cur, obj, static_cast<int16_t>(cell), q, deadline, m)) {
     if (!deadline.expired()) failed_.insert(key);
@@ -236,6 +253,7 @@ bool Perts::perturbAndGrow(int sel, const Arrangement& goal, const Deadline& dea
   absorb(r, res);
   if (r.solved && (best.goal_node < 0 || tree_.node(r.goal_node).level < tree_.node(best.goal_node).level))
     best.goal_node = r.goal_node;
+  reportBest(best);
   return true;
 }
 
@@ -255,6 +273,7 @@ void Perts::finish(const Arrangement& start, const Arrangement& goal, const Join
   res.solution = best.goal_node >= 0 && tree_.node(best.goal_node).level < best.model_level
                      ? tree_.traceBack(best.goal_node)
                      : std::move(best.model_plan);
+  if (options_.drop_buffers) reportStage(PlanStage::Improving, res);
   if (options_.drop_buffers)
     res.stats.buffers_dropped = dropBuffers(res.solution, start, goal, q_start, deadline, res.stats.moves_tried);
   int to_move = 0;

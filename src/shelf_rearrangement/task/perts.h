@@ -11,6 +11,7 @@
 #include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/plan_progress.h"
 #include "shelf_rearrangement/task/plan_statistics.h"
 #include "shelf_rearrangement/task/plan_status.h"
 #include "shelf_rearrangement/task/search_tree.h"
@@ -73,6 +74,8 @@ class Perts {
   PertsResult solve(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
                     const Deadline& deadline);
   const SearchTree& tree() const { return tree_; }
+  // Where solve() reports its stages, moves and best plan (null: nowhere). Must outlive it.
+  void setProgress(ProgressReporter* progress) { progress_ = progress; }
 
   // Cells an object (other than `object`) could be parked on in arrangement a: no object's
   // footprint on it or within 2r of its centre, and not the goal cell of any object (into cells).
@@ -109,6 +112,9 @@ class Perts {
   void reset();
   // The fewest buffers of a plan found (int max: none yet).
   int bestLevel(const Incumbent& best) const;
+  // Progress reports (nothing without a reporter).
+  void reportStage(PlanStage stage, const PertsResult& res);
+  void reportBest(const Incumbent& best);
   // Perturbs nodes and grows subtrees from them until the deadline, or the move budget once a
   // plan is found, or nothing is left to perturb.
   void perturbUntilDone(const Arrangement& goal, const Deadline& deadline, Incumbent& best, PertsResult& res);
@@ -151,6 +157,7 @@ class Perts {
   // starts).
   std::unordered_set<uint64_t> failed_;
   int scanned_ = 0;                         // tree nodes already sorted into by_key_
+  ProgressReporter* progress_ = nullptr;
 };
 
 }  // namespace shelf

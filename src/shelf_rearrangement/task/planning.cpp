@@ -31,6 +31,7 @@ RearrangementPlanner::~RearrangementPlanner() = default;
 namespace {
 
 constexpr const char* kTimeLimitReached = "time limit reached";
+constexpr const char* kCancelled = "cancelled";
 
 // An object that no grasp reaches where it stands or at its goal can never be moved: says so at
 // once rather than search until the time limit. False with r's status and message set when an
@@ -72,13 +73,14 @@ void planMonotone(MonotoneSolver& solver, const JointVector& home, const Arrange
 
 // PERTS over the monotone solver. Solved here means found; the validator has the last word.
 void planWithPerts(const Scene& scene, const Instance& instance, const PlanRequest& request, MonotoneSolver& solver,
-                   ManipulationPlanner& oracle, const Deadline& deadline, PlanResult& r) {
+                   ManipulationPlanner& oracle, const Deadline& deadline, ProgressReporter& progress, PlanResult& r) {
   PertsOptions options;
   options.seed = request.seed;
   options.max_perturbations = scene.planner.perts_max_perturbations;
   options.improve_effort = scene.planner.perts_improve_effort;
   options.model_move_budget = scene.planner.perts_model_move_budget;
   Perts perts(scene, instance, oracle, solver, options);
+  perts.setProgress(&progress);
   PertsResult p = perts.solve(Arrangement::start(instance), Arrangement::goal(instance), oracle.home(), deadline);
   r.solution = std::move(p.solution);
   r.stats = p.stats;
@@ -95,29 +97,40 @@ void planWithPerts(const Scene& scene, const Instance& instance, const PlanReque
 PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto seconds = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  const Deadline deadline = Deadline::in(request.time_limit);
+  const Deadline deadline = Deadline::in(request.time_limit).cancelledBy(request.cancel);
+  ProgressReporter progress(request.on_progress);
   ManipulationPlanner oracle(roadmap_, *world_, instance, request.seed, statics_);
   oracle.setLabeled(request.labeled);
   std::unique_ptr<MonotoneSolver> solver = makeMonotoneSolver(request.method, oracle);
   if (!solver) throw InputError("request", "method", "unknown method '" + request.method + "' (CIRS, DFSDP or mRS)");
+  solver->setProgress(&progress);
+  progress.stage(PlanStage::MonotoneSearch);
 
   PlanResult r;
   r.objects = instance.size();
   r.method = request.local_only ? std::string(solver->name()) : "PERTS(" + std::string(solver->name()) + ")";
   const Arrangement start = Arrangement::start(instance), goal = Arrangement::goal(instance);
   if (!everyObjectGraspable(instance, start, goal, oracle, deadline, r)) {
+    if (deadline.cancelled()) r.message = kCancelled;
     r.stats.planning_seconds = seconds();
     return r;
   }
   if (request.local_only)
     planMonotone(*solver, oracle.home(), start, goal, deadline, r);
   else
-    planWithPerts(scene_, instance, request, *solver, oracle, deadline, r);
+    planWithPerts(scene_, instance, request, *solver, oracle, deadline, progress, r);
+  if (r.status == PlanStatus::TimeLimit && deadline.cancelled()) r.message = kCancelled;
   const bool found = r.status == PlanStatus::Solved;
-  if (found) oracle.smooth(r.solution, start, deadline);
+  if (found) {
+    progress.stage(PlanStage::Improving);
+    oracle.smooth(r.solution, start, deadline);
+  }
   r.stats.motion = oracle.stats();
   r.stats.planning_seconds = seconds();
-  if (found) validateAndDescribe(instance, r);
+  if (found) {
+    progress.stage(PlanStage::Validating);
+    validateAndDescribe(instance, r);
+  }
   return r;
 }
 

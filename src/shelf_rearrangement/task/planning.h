@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -8,6 +9,7 @@
 #include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
+#include "shelf_rearrangement/task/plan_progress.h"
 #include "shelf_rearrangement/task/plan_statistics.h"
 #include "shelf_rearrangement/task/plan_status.h"
 
@@ -19,6 +21,11 @@ struct PlanRequest {
   bool labeled = true;          // false: the paper's non-labeled baseline on the same roadmap
   double time_limit = 180.0;    // seconds
   unsigned seed = 1;
+  // Optional hooks for a front end that runs plan() on a thread of its own: the stages and
+  // counters as they change (on the planning thread), and a flag that, once true, stops the
+  // search where it polls its deadline (the result then says "cancelled").
+  ProgressReporter::Callback on_progress;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct PlanResult {
