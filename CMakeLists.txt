@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp visualization_msgs trajectory_msgs sensor_msgs geometry_msgs std_msgs std_srvs
-  message_generation)
+  actionlib actionlib_msgs tf2_ros tf2_geometry_msgs message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(ompl REQUIRED)
@@ -37,9 +37,13 @@ foreach(VAR OMPL_LIBRARIES orocos_kdl_LIBRARIES YAML_CPP_LIBRARIES)
   set(${VAR} ${FILES})
 endforeach()
 
-set(SERVICE_FILES Plan.srv LoadInstance.srv GenerateInstance.srv)
+set(SERVICE_FILES Plan.srv LoadInstance.srv GenerateInstance.srv SetInstance.srv)
+set(MESSAGE_FILES ShelfObject.msg ShelfObjects.msg)
+set(ACTION_FILES Rearrange.action)
+add_message_files(DIRECTORY src/ros/msg FILES ${MESSAGE_FILES} NOINSTALL)
 add_service_files(DIRECTORY src/ros/srv FILES ${SERVICE_FILES} NOINSTALL)
-generate_messages(DEPENDENCIES std_msgs trajectory_msgs)
+add_action_files(DIRECTORY src/ros/action FILES ${ACTION_FILES} NOINSTALL)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs trajectory_msgs actionlib_msgs)
 
 # The core library's headers sit beside its sources (src/shelf_rearrangement/<layer>/). Other
 # packages see them, and only them, through an include folder in the devel space where each layer
@@ -59,7 +63,7 @@ endforeach()
 catkin_package(
   INCLUDE_DIRS ${CORE_INCLUDE_DIR} ${MESSAGE_INCLUDE_DIR}
   LIBRARIES shelf_rearrangement_core
-  CATKIN_DEPENDS message_runtime std_msgs trajectory_msgs
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs trajectory_msgs actionlib_msgs
   DEPENDS orocos_kdl EIGEN3 BULLET OMPL urdfdom YAML_CPP)
 
 # ---- The ROS-free core library: one folder per layer under src/shelf_rearrangement/ ----
@@ -91,11 +95,13 @@ target_link_libraries(rearrange shelf_rearrangement_core)
 # The messages made from the library's results (markers, trajectory, ~plan response) use message
 # types only: a library of their own, which the unit tests link without a master. Static, so the
 # node carries it and nothing more is installed.
-add_library(planner_node_messages STATIC src/ros/plan_messages.cpp src/ros/scene_markers.cpp)
+add_library(planner_node_messages STATIC src/ros/plan_messages.cpp src/ros/scene_markers.cpp
+  src/ros/instance_messages.cpp)
 target_include_directories(planner_node_messages PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(planner_node_messages PUBLIC shelf_rearrangement_core ${catkin_LIBRARIES})
 add_dependencies(planner_node_messages ${PROJECT_NAME}_generate_messages_cpp)
-add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_node_main.cpp)
+add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_node_action.cpp
+  src/ros/planner_node_objects.cpp src/ros/planner_node_main.cpp)
 target_link_libraries(planner_node planner_node_messages)
 
 # ---- Install space ----
@@ -115,9 +121,13 @@ install(DIRECTORY ${PACKAGE_ROOT}/src/shelf_rearrangement/ DESTINATION ${CATKIN_
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY ${PACKAGE_ROOT}/config ${PACKAGE_ROOT}/launch_files ${PACKAGE_ROOT}/urdf
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# srv/ where rossrv and other packages' tools look for them.
+# srv/, msg/ and action/ where rossrv and other packages' tools look for them.
 list(TRANSFORM SERVICE_FILES PREPEND ${PACKAGE_ROOT}/src/ros/srv/ OUTPUT_VARIABLE SERVICE_PATHS)
 install(FILES ${SERVICE_PATHS} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/srv)
+list(TRANSFORM MESSAGE_FILES PREPEND ${PACKAGE_ROOT}/src/ros/msg/ OUTPUT_VARIABLE MESSAGE_PATHS)
+install(FILES ${MESSAGE_PATHS} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/msg)
+list(TRANSFORM ACTION_FILES PREPEND ${PACKAGE_ROOT}/src/ros/action/ OUTPUT_VARIABLE ACTION_PATHS)
+install(FILES ${ACTION_PATHS} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/action)
 catkin_install_python(PROGRAMS ${PACKAGE_ROOT}/src/tools/plot_results.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -135,15 +145,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(message_tests planner_node_messages)
 
   find_package(rostest REQUIRED)
-  find_package(tf2_ros REQUIRED)
   file(GLOB ROSTEST_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/integration/*.test)
   foreach(T ${ROSTEST_FILES})
     get_filename_component(NAME ${T} NAME_WE)
     add_rostest_gtest(${NAME} ${T} ${PROJECT_SOURCE_DIR}/test/integration/${NAME}.cpp
       ${PROJECT_SOURCE_DIR}/test/integration/rostest_main.cpp)
     target_compile_definitions(${NAME} PRIVATE ROSTEST_NODE_NAME="${NAME}_test")
-    target_include_directories(${NAME} PRIVATE ${catkin_INCLUDE_DIRS} ${tf2_ros_INCLUDE_DIRS})
-    target_link_libraries(${NAME} shelf_rearrangement_core ${catkin_LIBRARIES} ${tf2_ros_LIBRARIES})
+    target_include_directories(${NAME} PRIVATE ${catkin_INCLUDE_DIRS})
+    target_link_libraries(${NAME} shelf_rearrangement_core ${catkin_LIBRARIES})
     add_dependencies(${NAME} ${PROJECT_NAME}_generate_messages_cpp planner_node)
   endforeach()
 endif()

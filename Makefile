@@ -16,7 +16,8 @@ CATKIN := catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=$(PYTHON)
 DEBS := build-essential cmake catkin python3-catkin python3-catkin-pkg ros-core-dev \
   libroscpp-dev python3-rostest python3-rosunit rosbash python3-roslaunch python3-rosparam \
   python3-rosnode python3-rosservice python3-rostopic python3-trajectory-msgs python3-geometry-msgs \
-  python3-std-srvs rospack-tools libtf2-ros-dev \
+  python3-std-srvs rospack-tools libtf2-ros-dev libactionlib-dev libactionlib-msgs-dev python3-actionlib \
+  python3-actionlib-msgs \
   libtf2-geometry-msgs-dev librviz-dev rviz \
   libvisualization-msgs-dev libtrajectory-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev \
   libstd-msgs-dev libstd-srvs-dev ros-std-srvs ros-robot-state-publisher ros-message-generation \

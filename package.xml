@@ -27,7 +27,9 @@
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
   <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
   <depend>trajectory_msgs</depend>
+  <depend>actionlib_msgs</depend>
 
   <!-- The node (not exported). -->
   <build_depend>roscpp</build_depend>
@@ -36,8 +38,12 @@
   <exec_depend>visualization_msgs</exec_depend>
   <build_depend>sensor_msgs</build_depend>
   <exec_depend>sensor_msgs</exec_depend>
-  <build_depend>geometry_msgs</build_depend>
-  <exec_depend>geometry_msgs</exec_depend>
+  <build_depend>actionlib</build_depend>
+  <exec_depend>actionlib</exec_depend>
+  <build_depend>tf2_ros</build_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <build_depend>tf2_geometry_msgs</build_depend>
+  <exec_depend>tf2_geometry_msgs</exec_depend>
   <build_depend>std_srvs</build_depend>
   <exec_depend>std_srvs</exec_depend>
 
@@ -48,5 +54,4 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>tf2_ros</test_depend>
 </package>

@@ -15,10 +15,6 @@
 namespace shelf_ros {
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 void publishReady(const ros::Publisher& pub, bool ready) {
   std_msgs::Bool msg;
   msg.data = ready;
@@ -81,6 +77,9 @@ void PlannerNode::readParameters() {
   pnh_.param<std::string>("instance", params_.instance_file, "");
   pnh_.param("objects", params_.objects, 8);
   pnh_.param("seed", params_.seed, 1);
+  pnh_.param("objects_rate", params_.objects_rate, 2.0);
+  if (!(params_.objects_rate > 0)) params_.objects_rate = 2.0;
+  pnh_.param("transform_timeout", params_.transform_timeout, 0.2);
 }
 
 void PlannerNode::advertise() {
@@ -94,6 +93,11 @@ void PlannerNode::advertise() {
   generate_srv_ = pnh_.advertiseService("generate_instance", &PlannerNode::onGenerateInstance, this);
   plan_srv_ = pnh_.advertiseService("plan", &PlannerNode::onPlan, this);
   execute_srv_ = pnh_.advertiseService("execute", &PlannerNode::onExecute, this);
+  rearrange_server_ = std::make_unique<actionlib::SimpleActionServer<shelf_rearrangement::RearrangeAction>>(
+      pnh_, "rearrange", [this](const shelf_rearrangement::RearrangeGoalConstPtr& goal) { onRearrangeGoal(goal); },
+      false);
+  rearrange_server_->start();
+  advertiseObjectInterfaces();
   joint_timer_ = nh_.createTimer(ros::Duration(1.0 / 30.0), &PlannerNode::onTimer, this);
 }
 
@@ -229,44 +233,17 @@ bool PlannerNode::onGenerateInstance(shelf_rearrangement::GenerateInstance::Requ
 }
 
 bool PlannerNode::onPlan(shelf_rearrangement::Plan::Request& req, shelf_rearrangement::Plan::Response& res) {
-  const auto t_call = Clock::now();
   res.success = false;
-  std::string method;
-  if (!checkRequest(req, method, res.message)) return true;
+  PlanJob job;
+  job.instance_file = req.instance_file;
+  job.objects = req.objects;
+  job.seed = req.seed;
+  job.method = req.method;
+  job.local_only = req.local_only;
+  job.time_limit = req.time_limit;
+  if (!checkJob(job, res.message)) return true;
   const std::shared_ptr<shelf::RearrangementPlanner> planner = readyPlanner(res.message);
-  if (!planner) return true;
-  if (planning_.exchange(true)) {
-    res.message = "a plan is already running; one at a time";
-    return true;
-  }
-  struct Release {
-    std::atomic<bool>& flag;
-    ~Release() { flag = false; }
-  } release{planning_};
-
-  shelf::Instance instance;
-  if (!requestedInstance(req, instance, res.message)) return true;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    showInstance(instance, method + ": planning " + std::to_string(instance.size()) + " objects...");
-  }
-  const auto t_lib = Clock::now();
-  const shelf::PlanResult result = runPlanner(*planner, instance, req, method);
-  const double lib_secs = secondsSince(t_lib);
-
-  static const std::vector<shelf::TrajectorySample> kUntimed;
-  std::string timing_error;
-  std::shared_ptr<const shelf::Playback> playback;
-  if (result.solved()) playback = timePlan(*planner, result, instance, timing_error);
-  fillPlanResponse(result, method, playback ? playback->samples() : kUntimed, timing_error, names_, res);
-  showPlanOutcome(result, method, playback, res.message);
-  if (res.success) {
-    trajectory_pub_.publish(res.trajectory);
-    const double total = secondsSince(t_call);
-    ROS_INFO("planner_node: %s; library %.3f s, service overhead %.1f ms, trajectory %zu points over %.2f s",
-             planSummary(result, method).c_str(), lib_secs, 1000.0 * (total - lib_secs), playback->samples().size(),
-             playback->duration());
-  }
+  if (planner) runPlanJob(job, *planner, res);
   return true;
 }
 
@@ -289,15 +266,14 @@ bool PlannerNode::onExecute(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
 
 // ---- the steps of ~plan ----
 
-bool PlannerNode::checkRequest(const shelf_rearrangement::Plan::Request& req, std::string& method,
-                               std::string& why) const {
-  const std::string asked = req.method.empty() ? params_.method : req.method;
-  method = shelf::monotoneSolverName(asked);
-  if (method.empty()) {
+bool PlannerNode::checkJob(PlanJob& job, std::string& why) const {
+  const std::string asked = job.method.empty() ? params_.method : job.method;
+  job.method = shelf::monotoneSolverName(asked);
+  if (job.method.empty()) {
     why = "unknown method '" + asked + "' (CIRS, DFSDP or mRS)";
     return false;
   }
-  if (req.time_limit < 0) {
+  if (job.time_limit < 0) {
     why = "time_limit must be >= 0 (0 takes the scene's default)";
     return false;
   }
@@ -311,17 +287,58 @@ std::shared_ptr<shelf::RearrangementPlanner> PlannerNode::readyPlanner(std::stri
   return planner_;
 }
 
-// The instance to plan: a file, a drawn one, or the one shown now.
-bool PlannerNode::requestedInstance(const shelf_rearrangement::Plan::Request& req, shelf::Instance& instance,
-                                    std::string& why) {
+void PlannerNode::runPlanJob(const PlanJob& job, shelf::RearrangementPlanner& planner,
+                             shelf_rearrangement::Plan::Response& res) {
+  const auto t_call = Clock::now();
+  res.success = false;
+  if (planning_.exchange(true)) {
+    res.message = "a plan is already running; one at a time";
+    return;
+  }
+  struct Release {
+    std::atomic<bool>& flag;
+    ~Release() { flag = false; }
+  } release{planning_};
+
+  shelf::Instance instance;
+  if (!requestedInstance(job, instance, res.message)) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    showInstance(instance, job.method + ": planning " + std::to_string(instance.size()) + " objects...");
+  }
+  const auto t_lib = Clock::now();
+  const shelf::PlanResult result = runPlanner(planner, instance, job);
+  const double lib_secs = secondsSince(t_lib);
+
+  static const std::vector<shelf::TrajectorySample> kUntimed;
+  std::string timing_error;
+  std::shared_ptr<const shelf::Playback> playback;
+  if (result.solved()) playback = timePlan(planner, result, instance, timing_error);
+  fillPlanResponse(result, job.method, playback ? playback->samples() : kUntimed, timing_error, names_, res);
+  showPlanOutcome(result, job.method, playback, res.message);
+  if (res.success) {
+    trajectory_pub_.publish(res.trajectory);
+    const double total = secondsSince(t_call);
+    ROS_INFO("planner_node: %s; library %.3f s, service overhead %.1f ms, trajectory %zu points over %.2f s",
+             planSummary(result, job.method).c_str(), lib_secs, 1000.0 * (total - lib_secs),
+             playback->samples().size(), playback->duration());
+  }
+}
+
+// The instance to plan: the one given, a file, a drawn one, or the one shown now.
+bool PlannerNode::requestedInstance(const PlanJob& job, shelf::Instance& instance, std::string& why) {
+  if (job.has_instance) {
+    instance = job.instance;
+    return true;
+  }
   try {
-    if (!req.instance_file.empty()) {
-      instance = shelf::loadInstance(req.instance_file, scene_);
+    if (!job.instance_file.empty()) {
+      instance = shelf::loadInstance(job.instance_file, scene_);
       return true;
     }
-    if (req.objects != 0) {
-      if (!objectCountFits(req.objects, why)) return false;
-      instance = shelf::generateInstance(scene_, req.objects, static_cast<unsigned>(req.seed));
+    if (job.objects != 0) {
+      if (!objectCountFits(job.objects, why)) return false;
+      instance = shelf::generateInstance(scene_, job.objects, static_cast<unsigned>(job.seed));
       return true;
     }
   } catch (const std::exception& e) {
@@ -338,13 +355,15 @@ bool PlannerNode::requestedInstance(const shelf_rearrangement::Plan::Request& re
 }
 
 shelf::PlanResult PlannerNode::runPlanner(shelf::RearrangementPlanner& planner, const shelf::Instance& instance,
-                                          const shelf_rearrangement::Plan::Request& req, const std::string& method) {
+                                          const PlanJob& job) {
   shelf::PlanRequest request;
-  request.method = method;
-  request.local_only = req.local_only;
-  request.time_limit = req.time_limit > 0 ? req.time_limit : scene_.planner.time_limit;
+  request.method = job.method;
+  request.local_only = job.local_only;
+  request.time_limit = job.time_limit > 0 ? job.time_limit : scene_.planner.time_limit;
   request.seed = scene_.planner.seed;
-  ROS_INFO("planner_node: planning %s with %s (limit %.0f s%s)", instance.source.c_str(), method.c_str(),
+  request.on_progress = job.on_progress;
+  request.cancel = job.cancel;
+  ROS_INFO("planner_node: planning %s with %s (limit %.0f s%s)", instance.source.c_str(), job.method.c_str(),
            request.time_limit, request.local_only ? ", local only" : "");
   try {
     return planner.plan(instance, request);
@@ -441,6 +460,7 @@ void PlannerNode::onTimer(const ros::TimerEvent&) {
   if (playing_ && plan_) advancePlayback();
   fillJointState(state_.q, ros::Time::now(), names_, joint_state_);
   joint_pub_.publish(joint_state_);
+  publishObjectFrames();
 }
 
 }  // namespace shelf_ros

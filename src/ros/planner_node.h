@@ -1,12 +1,17 @@
 #pragma once
 // planner_node: the ROS 1 shell around the shelf_rearrangement library. It shows the scene and
-// the current instance as markers, answers the instance and planning services, plays a plan
-// back, and publishes joint_states (home when idle) for robot_state_publisher. The node only
-// wires parameters, services, topics and a timer to the library (planning, playback) and to
-// the message building (plan_messages.h, scene_markers.h); it hard-codes no geometry.
+// the current instance as markers, answers the instance and planning services and the
+// ~rearrange action, plays a plan back, and publishes joint_states (home when idle) for
+// robot_state_publisher. The node only wires parameters, services, the action, topics and a
+// timer to the library (planning, playback) and to the message building (plan_messages.h,
+// scene_markers.h); it hard-codes no geometry.
+#include <actionlib/server/simple_action_server.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <atomic>
 #include <chrono>
@@ -20,6 +25,9 @@
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/LoadInstance.h"
 #include "shelf_rearrangement/Plan.h"
+#include "shelf_rearrangement/RearrangeAction.h"
+#include "shelf_rearrangement/SetInstance.h"
+#include "shelf_rearrangement/ShelfObjects.h"
 #include "shelf_rearrangement/motion/playback.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/robot/robot_model.h"
@@ -42,6 +50,27 @@ struct NodeParameters {
   std::string instance_file;   // shown at start; empty: one drawn from (objects, seed)
   int objects = 8;
   int seed = 1;
+  double objects_rate = 2.0;        // ~objects messages processed per second at most
+  double transform_timeout = 0.2;   // seconds to wait for a message's transform
+};
+
+inline double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One plan to make, from ~plan or ~rearrange: the instance (given, or as in ~plan: a file, a
+// drawn one, or the one shown), the solver settings and the optional progress and cancel hooks.
+struct PlanJob {
+  bool has_instance = false;
+  shelf::Instance instance;   // when has_instance
+  std::string instance_file;  // else this file when not empty
+  int objects = 0;            // else drawn from (objects, seed) when not 0
+  int seed = 0;
+  std::string method;  // empty: ~method
+  bool local_only = false;
+  double time_limit = 0.0;  // 0: ~time_limit, then the scene's
+  shelf::ProgressReporter::Callback on_progress;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 class PlannerNode {
@@ -83,17 +112,45 @@ class PlannerNode {
   bool onPlan(shelf_rearrangement::Plan::Request& req, shelf_rearrangement::Plan::Response& res);
   bool onExecute(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
 
-  // ---- the steps of ~plan ----
-  bool checkRequest(const shelf_rearrangement::Plan::Request& req, std::string& method, std::string& why) const;
+  // ---- the steps of ~plan and ~rearrange ----
+  // Checks the job's method and time limit, and sets job.method to the solver's name.
+  bool checkJob(PlanJob& job, std::string& why) const;
   std::shared_ptr<shelf::RearrangementPlanner> readyPlanner(std::string& why);
-  bool requestedInstance(const shelf_rearrangement::Plan::Request& req, shelf::Instance& instance, std::string& why);
+  // Plans the job and shows the outcome; res says how it went.
+  void runPlanJob(const PlanJob& job, shelf::RearrangementPlanner& planner, shelf_rearrangement::Plan::Response& res);
+  bool requestedInstance(const PlanJob& job, shelf::Instance& instance, std::string& why);
   shelf::PlanResult runPlanner(shelf::RearrangementPlanner& planner, const shelf::Instance& instance,
-                               const shelf_rearrangement::Plan::Request& req, const std::string& method);
+                               const PlanJob& job);
   std::shared_ptr<const shelf::Playback> timePlan(const shelf::RearrangementPlanner& planner,
                                                   const shelf::PlanResult& result, const shelf::Instance& instance,
                                                   std::string& why);
   void showPlanOutcome(const shelf::PlanResult& result, const std::string& method,
                        std::shared_ptr<const shelf::Playback> playback, const std::string& message);
+
+  // ---- the ~rearrange action (planner_node_action.cpp) ----
+  void onRearrangeGoal(const shelf_rearrangement::RearrangeGoalConstPtr& goal);
+  bool jobFromGoal(const shelf_rearrangement::RearrangeGoal& goal, PlanJob& job, std::string& why);
+  // The planner once its roadmap is ready, sending "roadmap loading" feedback meanwhile; null
+  // (with why) when it cannot be built or the goal is cancelled first.
+  std::shared_ptr<shelf::RearrangementPlanner> waitForPlanner(Clock::time_point t0, std::string& why);
+  // Runs the job on a thread of its own while this one sends feedback and turns a cancel
+  // request into the job's cancel flag; true when the goal was cancelled.
+  bool planWithFeedback(PlanJob& job, shelf::RearrangementPlanner& planner, Clock::time_point t0,
+                        shelf_rearrangement::Plan::Response& res);
+  void publishFeedback(const shelf::PlanProgress& progress, Clock::time_point t0);
+  bool cancelRequested();
+
+  // ---- instances from messages: ~set_instance, ~objects (planner_node_objects.cpp) ----
+  void advertiseObjectInterfaces();
+  // msg's objects as a checked instance in the planning frame, through TF; false with why (a
+  // missing or too old transform, or what an instance file would be rejected for).
+  bool messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
+                       shelf::Instance& instance, std::string& why);
+  bool onSetInstance(shelf_rearrangement::SetInstance::Request& req, shelf_rearrangement::SetInstance::Response& res);
+  void onObjects(const shelf_rearrangement::ShelfObjects::ConstPtr& msg);
+  void onObjectsTimer(const ros::WallTimerEvent&);
+  bool playingBack();
+  void publishObjectFrames();  // mutex_ held
 
   // ---- playback and publishing (mutex_ held) ----
   void startPlayback();
@@ -129,6 +186,21 @@ class PlannerNode {
   ros::Publisher scene_pub_, joint_pub_, trajectory_pub_, ready_pub_;
   ros::ServiceServer load_srv_, generate_srv_, plan_srv_, execute_srv_;
   ros::Timer joint_timer_;
+
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
+  std::vector<geometry_msgs::TransformStamped> object_frames_;  // guarded by mutex_
+  ros::ServiceServer set_instance_srv_;
+  ros::Subscriber objects_sub_;
+  ros::WallTimer objects_timer_;
+  std::mutex objects_mutex_;
+  shelf_rearrangement::ShelfObjects::ConstPtr pending_objects_;  // the latest ~objects not yet shown
+
+  // The action server last: destroyed first, it joins a running goal while the node is whole.
+  std::mutex progress_mutex_;
+  shelf::PlanProgress progress_;  // the running goal's latest report
+  std::unique_ptr<actionlib::SimpleActionServer<shelf_rearrangement::RearrangeAction>> rearrange_server_;
 };
 
 }  // namespace shelf_ros
