@@ -313,7 +313,8 @@ void PlannerNode::runPlanJob(const PlanJob& job, shelf::RearrangementPlanner& pl
   static const std::vector<shelf::TrajectorySample> kUntimed;
   std::string timing_error;
   std::shared_ptr<const shelf::Playback> playback;
-  if (result.solved()) playback = timePlan(planner, result, instance, timing_error);
+  if (result.solved() && job.cancel && *job.cancel) timing_error = "cancelled";  // no playback wanted
+  else if (result.solved()) playback = timePlan(planner, result, instance, timing_error);
   fillPlanResponse(result, job.method, playback ? playback->samples() : kUntimed, timing_error, names_, res);
   showPlanOutcome(result, job.method, playback, res.message);
   if (res.success) {

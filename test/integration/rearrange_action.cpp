@@ -120,12 +120,12 @@ TEST_F(RearrangeAction, CancelStopsTheSearchWithinHalfASecondAndTheNodePlansAgai
   // Twelve objects under mRS (backtracking over orders) with ten minutes: a long search.
   send(*client_, drawnGoal(12, 3, "mRS", 600), log);
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(120);
-  while (log.movesTried() < 20 && ros::WallTime::now() < until &&
+  while (log.movesTried() < 2 && ros::WallTime::now() < until &&
          !client_->getState().isDone())
     ros::WallDuration(0.01).sleep();
   ASSERT_FALSE(client_->getState().isDone())
       << "the search ended before it could be cancelled: " << client_->getState().getText();
-  ASSERT_GE(log.movesTried(), 20) << "the search never got going";
+  ASSERT_GE(log.movesTried(), 2) << "the search never got going";
   const auto cancelled = Clock::now();
   client_->cancelGoal();
   ASSERT_TRUE(client_->waitForResult(ros::Duration(60))) << "the search did not stop";

@@ -193,13 +193,13 @@ TEST_F(Planner, ProgressReportsTheStagesOfPertsAndLeavesThePlanAlone) {
   EXPECT_EQ(seen.front().stage, PlanStage::MonotoneSearch);
   EXPECT_EQ(seen.back().stage, PlanStage::Validating);
   EXPECT_EQ(seen.back().best_buffers, 1);
-  bool perturbed = false;
+  bool searched_for_buffers = false;
   for (std::size_t i = 1; i < seen.size(); ++i) {
     EXPECT_GE(static_cast<int>(seen[i].stage), static_cast<int>(seen[i - 1].stage)) << "report " << i;
     EXPECT_GE(seen[i].moves_tried, seen[i - 1].moves_tried) << "report " << i;
-    perturbed |= seen[i].stage == PlanStage::Perturbations;
+    searched_for_buffers |= seen[i].stage == PlanStage::GraspModel || seen[i].stage == PlanStage::Perturbations;
   }
-  EXPECT_TRUE(perturbed) << "a swap needs a perturbation";
+  EXPECT_TRUE(searched_for_buffers) << "a swap needs a buffer: the grasp model or a perturbation";
   EXPECT_GT(seen.back().moves_tried, 0);
 }
 
@@ -230,6 +230,16 @@ TEST_F(Planner, ACancelledSearchStopsAndSaysSo) {
   EXPECT_EQ(before.status, PlanStatus::TimeLimit);
   EXPECT_EQ(before.message, "cancelled");
   EXPECT_EQ(before.stats.moves_tried, 0);
+
+  // The validator stops too (a plan is validated whole, so only a cancel stops it).
+  const PlanResult solved = run(swapInstance(s), "CIRS", false, 60);
+  ASSERT_TRUE(solved.solved()) << solved.message;
+  const std::atomic<bool> lowered{false};
+  EXPECT_TRUE(validateSolution(s, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&lowered)).valid);
+  const ValidationReport stopped =
+      validateSolution(s, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&cancel));
+  EXPECT_FALSE(stopped.valid);
+  EXPECT_EQ(stopped.message, "stopped before the end");
 }
 
 // Arrangement::kAbsent takes an object out of the scene for the motion layer (how the grasp

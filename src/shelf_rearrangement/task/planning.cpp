@@ -129,14 +129,18 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   r.stats.planning_seconds = seconds();
   if (found) {
     progress.stage(PlanStage::Validating);
-    validateAndDescribe(instance, r);
+    validateAndDescribe(instance, Deadline::never().cancelledBy(request.cancel), r);
   }
   return r;
 }
 
-void RearrangementPlanner::validateAndDescribe(const Instance& instance, PlanResult& r) const {
-  const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution);
-  if (!v.valid) {
+void RearrangementPlanner::validateAndDescribe(const Instance& instance, const Deadline& cancel,
+                                               PlanResult& r) const {
+  const ValidationReport v = validateSolution(scene_, robot_, instance, r.solution, cancel);
+  if (cancel.cancelled()) {
+    r.status = PlanStatus::TimeLimit;
+    r.message = kCancelled;
+  } else if (!v.valid) {
     r.status = PlanStatus::Invalid;
     r.message = "planner's solution rejected by the validator: " + v.message;
   }

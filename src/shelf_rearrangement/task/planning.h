@@ -83,9 +83,10 @@ class RearrangementPlanner {
   const RoadmapBuildInfo& roadmapInfo() const { return roadmap_info_; }
 
  private:
-  // Validates the plan found (Invalid when the validator rejects it) and fills the figures of
-  // the plan: actions, buffers, order, buffer cells and, when solved, its execution time.
-  void validateAndDescribe(const Instance& instance, PlanResult& r) const;
+  // Validates the plan found (Invalid when the validator rejects it, TimeLimit when `cancel`
+  // stops it) and fills the figures of the plan: actions, buffers, order, buffer cells and,
+  // when solved, its execution time.
+  void validateAndDescribe(const Instance& instance, const Deadline& cancel, PlanResult& r) const;
 
   const Scene& scene_;
   std::shared_ptr<const RobotModel> robot_;

@@ -427,7 +427,7 @@ std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" :
 }  // namespace
 
 ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const RobotModel> robot,
-                                  const Instance& instance, const Solution& solution) {
+                                  const Instance& instance, const Solution& solution, const Deadline& stop) {
   ValidationReport rep;
   auto fail = [&rep](int m, int s, int w, const std::string& msg) {
     rep.valid = false;
@@ -486,6 +486,7 @@ ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const Robo
 
     bool grasped = false, released = false;
     for (int s = 0; s < static_cast<int>(mo.segments.size()); ++s) {
+      if (stop.expired()) return fail(m, s, -1, "stopped before the end");
       const TrajectorySegment& seg = mo.segments[s];
       const std::string sname = mname + " (object " + std::to_string(k) + ") segment " + std::to_string(s) + " (" +
                                 kindName(seg.kind) + (seg.holding ? ", holding" : "") + ")";

@@ -4,6 +4,7 @@
 
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/robot/robot_model.h"
+#include "shelf_rearrangement/scene/deadline.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/scene/scene.h"
 
@@ -58,7 +59,10 @@ class IndependentCollisionCheck {
   std::unique_ptr<ReplayWorld> world_;
 };
 
+// `stop` (a cancel, never a time limit: a plan is validated whole) is polled before each
+// segment; once it has expired the report is invalid, "stopped before the end".
 ValidationReport validateSolution(const Scene& scene, std::shared_ptr<const RobotModel> robot,
-                                  const Instance& instance, const Solution& solution);
+                                  const Instance& instance, const Solution& solution,
+                                  const Deadline& stop = Deadline::never());
 
 }  // namespace shelf
