@@ -428,7 +428,7 @@ std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" :
 
 ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
                                   std::shared_ptr<const RobotModel> robot, const Instance& instance,
-                                  const Solution& solution) {
+                                  const Solution& solution, const Deadline& stop) {
   ValidationReport rep;
   auto fail = [&rep](int m, int s, int w, const std::string& msg) {
     rep.valid = false;
@@ -487,6 +487,7 @@ ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp
 
     bool grasped = false, released = false;
     for (int s = 0; s < static_cast<int>(mo.segments.size()); ++s) {
+      if (stop.expired()) return fail(m, s, -1, "stopped before the end");
       const TrajectorySegment& seg = mo.segments[s];
       const std::string sname = mname + " (object " + std::to_string(k) + ") segment " + std::to_string(s) + " (" +
                                 kindName(seg.kind) + (seg.holding ? ", holding" : "") + ")";
