@@ -123,16 +123,28 @@ catkin_install_python(PROGRAMS ${PACKAGE_ROOT}/src/tools/plot_results.py
 
 # ---- Tests ----
 if(CATKIN_ENABLE_TESTING)
-  file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/*.cpp)
-  catkin_add_gtest(unit_tests ${UNIT_TEST_SOURCES} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  target_link_libraries(unit_tests shelf_rearrangement_core)
-  target_compile_definitions(unit_tests PRIVATE SHELF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data")
-  # The node's message building: message types, no master.
-  file(GLOB MESSAGE_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/ros/*.cpp)
-  catkin_add_gtest(message_tests ${MESSAGE_TEST_SOURCES} test/unit/test_support.cpp
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  target_include_directories(message_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/ros ${PROJECT_SOURCE_DIR}/test/unit)
-  target_link_libraries(message_tests planner_node_messages)
+  # Unit tests: one gtest binary per component, test_<component> from test/unit/test_<component>.cpp
+  # (test/unit/ros/ for the node's message building, which needs message types but no master).
+  # A new component's tests go in a file of their own and its name in these lists.
+  set(UNIT_TESTS bad_input buffer_bound collision experiment grasp_model_search grasps invalidity_detector
+    monotone_solver outcome perts planner playback roadmap robot sampling_planner scene time_parameterization
+    validator)
+  set(MESSAGE_TESTS plan_messages scene_markers)
+  # The fixtures the unit tests share: default scene and robot, the small roadmap, synthetic cases.
+  add_library(unit_test_support STATIC EXCLUDE_FROM_ALL test/unit/test_support.cpp test/unit/small_roadmap.cpp
+    test/unit/synthetic_cases.cpp)
+  target_include_directories(unit_test_support PUBLIC ${PROJECT_SOURCE_DIR}/test/unit)
+  target_link_libraries(unit_test_support PUBLIC shelf_rearrangement_core GTest::gtest)
+  target_compile_definitions(unit_test_support PUBLIC SHELF_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data")
+  foreach(C ${UNIT_TESTS})
+    catkin_add_gtest(test_${C} test/unit/test_${C}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_link_libraries(test_${C} unit_test_support)
+  endforeach()
+  foreach(C ${MESSAGE_TESTS})
+    catkin_add_gtest(test_${C} test/unit/ros/test_${C}.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_include_directories(test_${C} PRIVATE ${PROJECT_SOURCE_DIR}/src/ros)
+    target_link_libraries(test_${C} planner_node_messages unit_test_support)
+  endforeach()
 
   find_package(rostest REQUIRED)
   find_package(tf2_ros REQUIRED)

@@ -7,11 +7,12 @@
 #include <vector>
 
 #include "shelf_rearrangement/task/buffer_bound.h"
-#include "synthetic_oracle.h"
+#include "synthetic_cases.h"
 
 namespace shelf {
 namespace {
 
+using test::OneBuffer;
 using test::SyntheticOracle;
 
 constexpr int kNoPlan = -1;
@@ -49,7 +50,7 @@ int fewestBuffers(SyntheticOracle& oracle, const Arrangement& start, const Arran
   return kNoPlan;
 }
 
-TEST(BufferBoundTest, NeverAboveTheFewestBuffersAPlanNeeds) {
+TEST(BufferBound, NeverAboveTheFewestBuffersAPlanNeeds) {
   const Scene scene = test::syntheticScene(2, 4);  // 8 cells: the exhaustive search stays small
   test::SyntheticParams params;
   params.p_goal_cell = 0.3;
@@ -100,7 +101,7 @@ TEST(BufferBoundTest, NeverAboveTheFewestBuffersAPlanNeeds) {
   EXPECT_GE(checked_moves, 10);
 }
 
-TEST(BufferBoundTest, GivesUpOnTooManyObjectsOrAPassedDeadline) {
+TEST(BufferBound, GivesUpOnTooManyObjectsOrAPassedDeadline) {
   const Scene scene = test::syntheticScene(4, 6);
   for (const int n : {BufferBound::kMaxObjects + 1, BufferBound::kMaxObjects}) {
     const Instance inst = test::syntheticInstance(scene, n);
@@ -112,6 +113,22 @@ TEST(BufferBoundTest, GivesUpOnTooManyObjectsOrAPassedDeadline) {
     EXPECT_EQ(bound.remaining(Arrangement::start(inst)), 0);
     EXPECT_EQ(bound.optimalBufferMoves(Arrangement::start(inst)), 0u);
   }
+}
+
+TEST(BufferBound, OfTheOneBufferInstance) {
+  OneBuffer hb;
+  const Arrangement start = Arrangement::start(hb.inst), goal = Arrangement::goal(hb.inst);
+  BufferBound bound;
+  bound.build(hb.oracle, start, goal, Deadline::never());
+  ASSERT_TRUE(bound.available());
+  EXPECT_EQ(bound.remaining(start), 1);
+  EXPECT_EQ(bound.optimalBufferMoves(start), 1u << 1);  // object 1 is the one to park
+  Arrangement parked = start;
+  parked.where[1] = 5;
+  EXPECT_EQ(bound.remaining(parked), 0);
+  Arrangement blocked = start;  // 1 at its goal while 0 stands: 1 must leave it and come back
+  blocked.where[1] = goal.where[1];
+  EXPECT_EQ(bound.remaining(blocked), 2);
 }
 
 }  // namespace
