@@ -64,23 +64,10 @@ std::string summary(const PlanResult& r) {
   return out.str();
 }
 
-}  // namespace
-
-// Exploration only: which generated instances CIRS solves monotonically on the small roadmap.
-TEST_F(Planner, DISABLED_ExploreSeeds) {
-  for (int n : {3, 4, 5})
-    for (unsigned seed = 1; seed <= 12; ++seed) {
-      const Instance inst = generateInstance(s, n, seed);
-      const PlanResult c = run(inst, "CIRS", true, 20);
-      const PlanResult m = run(inst, "mRS", true, 20);
-      std::cout << "n " << n << " seed " << seed << "  " << summary(c) << " | " << summary(m) << "\n";
-    }
-}
-
-namespace {
-
-// Generated instances CIRS solved monotonically on the small roadmap during exploration
-// (objects, seed); the tests use those it solves in this run (the roadmap is rebuilt per run).
+// Generated instances CIRS solved monotonically on the small roadmap (objects, seed), found as
+// `rearrange bench --experiment monotone --objects 3-5 --max-seeds 12 --methods CIRS,mRS` finds
+// them with the small roadmap's scene; the tests use those it solves in this run (the roadmap is
+// rebuilt per run).
 const std::vector<std::pair<int, unsigned>> kMonotoneCandidates = {{5, 2}, {5, 3}, {5, 7}, {4, 1}, {4, 3}, {5, 11}};
 
 void expectSameMotions(const Solution& a, const Solution& b) {
