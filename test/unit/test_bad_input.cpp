@@ -52,6 +52,14 @@ std::string fileName(const std::string& path) { return std::filesystem::path(pat
 
 std::string instanceText(const std::string& objects) { return "objects:\n" + objects; }
 
+// Writes an instance file holding `objects` (YAML list items) and expects loading it to throw an
+// InputError naming the file and each of `parts`.
+void expectBadInstance(const std::string& name, const std::string& objects, std::vector<std::string> parts) {
+  const std::string p = test::writeTemp(name, instanceText(objects));
+  parts.insert(parts.begin(), p);
+  expectInputError([&] { loadInstance(p, test::scene()); }, parts);
+}
+
 }  // namespace
 
 TEST(BadInput, MalformedSceneYaml) {
@@ -120,9 +128,8 @@ TEST(BadInput, SceneGoalCellFarOffTheGrid) {
 }
 
 TEST(BadInput, MistypedInstanceValue) {
-  const std::string p = test::writeTemp("inst_mistyped.yaml",
-                                        instanceText("  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n"));
-  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[0]", "start"});
+  expectBadInstance("inst_mistyped.yaml", "  - {id: 0, start: [1.0, zero], goal: [0.89, -0.605]}\n",
+                    {"objects[0]", "start"});
 }
 
 TEST(BadInput, MalformedInstanceYaml) {
@@ -131,39 +138,36 @@ TEST(BadInput, MalformedInstanceYaml) {
 }
 
 TEST(BadInput, InstanceMissingKey) {
-  const std::string p = test::writeTemp("inst_missing.yaml", instanceText("  - {id: 0, start: [1.0, 0.0]}\n"));
-  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[0]", "goal", "missing"});
+  expectBadInstance("inst_missing.yaml", "  - {id: 0, start: [1.0, 0.0]}\n", {"objects[0]", "goal", "missing"});
 }
 
 TEST(BadInput, ObjectOutsideTheShelf) {
-  const std::string p = test::writeTemp(
-      "inst_outside.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
-                                        "  - {id: 7, start: [1.40, 0.2], goal: [0.89, -0.365]}\n"));
-  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[1] (id 7).start", "outside the shelf"});
+  expectBadInstance("inst_outside.yaml",
+                    "  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                    "  - {id: 7, start: [1.40, 0.2], goal: [0.89, -0.365]}\n",
+                    {"objects[1] (id 7).start", "outside the shelf"});
   // Half outside through a side wall counts too (the cylinder's radius).
-  const std::string q = test::writeTemp(
-      "inst_outside2.yaml", instanceText("  - {id: 0, start: [1.0, 0.73], goal: [0.89, -0.605]}\n"));
-  expectInputError([&] { loadInstance(q, test::scene()); }, {q, "objects[0] (id 0).start", "outside"});
+  expectBadInstance("inst_outside2.yaml", "  - {id: 0, start: [1.0, 0.73], goal: [0.89, -0.605]}\n",
+                    {"objects[0] (id 0).start", "outside"});
 }
 
 TEST(BadInput, ObjectsOverlapping) {
-  const std::string p = test::writeTemp(
-      "inst_overlap.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
-                                        "  - {id: 1, start: [1.03, 0.03], goal: [0.89, -0.365]}\n"));
-  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[1] (id 1).start", "overlaps object id 0"});
+  expectBadInstance("inst_overlap.yaml",
+                    "  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                    "  - {id: 1, start: [1.03, 0.03], goal: [0.89, -0.365]}\n",
+                    {"objects[1] (id 1).start", "overlaps object id 0"});
 }
 
 TEST(BadInput, GoalOffTheGrid) {
-  const std::string p = test::writeTemp(
-      "inst_offgrid.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.90, -0.605]}\n"));
-  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[0] (id 0).goal", "grid"});
+  expectBadInstance("inst_offgrid.yaml", "  - {id: 0, start: [1.0, 0.0], goal: [0.90, -0.605]}\n",
+                    {"objects[0] (id 0).goal", "grid"});
 }
 
 TEST(BadInput, DuplicateIds) {
-  const std::string p = test::writeTemp(
-      "inst_dup.yaml", instanceText("  - {id: 3, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
-                                    "  - {id: 3, start: [1.2, 0.3], goal: [0.89, -0.365]}\n"));
-  expectInputError([&] { loadInstance(p, test::scene()); }, {p, "objects[1] (id 3)", "duplicate id"});
+  expectBadInstance("inst_dup.yaml",
+                    "  - {id: 3, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"
+                    "  - {id: 3, start: [1.2, 0.3], goal: [0.89, -0.365]}\n",
+                    {"objects[1] (id 3)", "duplicate id"});
 }
 
 TEST(BadInput, MissingUrdfFile) {

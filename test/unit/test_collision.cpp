@@ -26,11 +26,24 @@ bool solveAt(CollisionWorld& world, const Eigen::Vector3d& p, double yaw, JointV
   return world.kinematics().solve(toolAt(world, p, yaw), world.kinematics().robot().home(), rng, q, 60);
 }
 
+// Every test's world: the default scene and robot.
+class Collision : public ::testing::Test {
+ protected:
+  // Sets the arm to an IK solution with the tool point at p, approaching straight in; false
+  // when there is none.
+  bool placeToolAt(const Eigen::Vector3d& p) {
+    JointVector q;
+    if (!solveAt(world, p, 0.0, q)) return false;
+    world.setConfiguration(q);
+    return true;
+  }
+  const Scene& s = test::scene();
+  CollisionWorld world{s, test::robot()};
+};
+
 }  // namespace
 
-TEST(Collision, HomeIsValidAgainstTheShelf) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
+TEST_F(Collision, HomeIsValidAgainstTheShelf) {
   world.setConfiguration(test::robot()->home());
   EXPECT_TRUE(world.robotValid(0.0));
   EXPECT_TRUE(world.robotValid(s.safety_margin));
@@ -42,34 +55,23 @@ TEST(Collision, HomeIsValidAgainstTheShelf) {
   EXPECT_TRUE(world.valid(goals.data(), static_cast<int>(goals.size()), s.safety_margin));
 }
 
-TEST(Collision, GripperInTheCeilingIsDetected) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
-  JointVector q;
+TEST_F(Collision, GripperInTheCeilingIsDetected) {
   // Tool point on the ceiling plate's mid-plane, in the middle of the shelf.
-  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.1, 1.5375), 0.0, q));
-  world.setConfiguration(q);
+  ASSERT_TRUE(placeToolAt(Eigen::Vector3d(1.0, -0.1, 1.5375)));
   EXPECT_NEAR((world.toolPose().translation() - Eigen::Vector3d(1.0, -0.1, 1.5375)).norm(), 0.0, 1e-3);
   EXPECT_FALSE(world.robotValid(0.0));
   // Control: the same approach 0.12 lower (well inside the free interior) is valid.
-  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.1, 1.40), 0.0, q));
-  world.setConfiguration(q);
+  ASSERT_TRUE(placeToolAt(Eigen::Vector3d(1.0, -0.1, 1.40)));
   EXPECT_TRUE(world.robotValid(0.0));
 }
 
-TEST(Collision, GripperInASideWallIsDetected) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
-  JointVector q;
+TEST_F(Collision, GripperInASideWallIsDetected) {
   // Tool point on the right wall's mid-plane (y = -0.7475), approaching straight in.
-  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.7475, 1.30), 0.0, q));
-  world.setConfiguration(q);
+  ASSERT_TRUE(placeToolAt(Eigen::Vector3d(1.0, -0.7475, 1.30)));
   EXPECT_FALSE(world.robotValid(0.0));
 }
 
-TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
-  const Scene& s = test::scene();
-  CollisionWorld world(s, test::robot());
+TEST_F(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
   GraspGenerator gen(world);
   const int cell = s.grid.index(1, 10);
   const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
@@ -99,10 +101,8 @@ TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
   }
 }
 
-TEST(Collision, TouchedCellBitsetAgreesWithExactCheck) {
-  const Scene& s = test::scene();
+TEST_F(Collision, TouchedCellBitsetAgreesWithExactCheck) {
   const auto robot = test::robot();
-  CollisionWorld world(s, robot);
   GraspGenerator gen(world);
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "shelf_rearrangement/bench/experiment.h"
 #include "small_roadmap.h"
@@ -35,26 +38,35 @@ RunRecord run(ExperimentKind kind, int objects, unsigned seed, const std::string
 constexpr ExperimentKind kMonotone = ExperimentKind::Monotone, kAblation = ExperimentKind::Ablation,
                          kNonMonotone = ExperimentKind::NonMonotone, kSoak = ExperimentKind::Soak;
 
+ExperimentConfig configOf(ExperimentKind kind, std::vector<int> objects) {
+  ExperimentConfig config;
+  config.kind = kind;
+  config.objects = std::move(objects);
+  return config;
+}
+
+// Whether the report holds `part`; the failure shows the whole report.
+::testing::AssertionResult contains(const std::string& report, const std::string& part) {
+  if (report.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << part << "' not in:\n" << report;
+}
+
 }  // namespace
 
 TEST(Experiment, SummaryGivesMeanMedianAndSuccessOfSolvedRuns) {
-  ExperimentConfig config;
-  config.kind = kMonotone;
-  config.objects = {6, 7};
+  ExperimentConfig config = configOf(kMonotone, {6, 7});
   const std::vector<RunRecord> runs{run(kMonotone, 6, 1, "CIRS", true, true, 1.0),
                                     run(kMonotone, 6, 2, "CIRS", true, true, 3.0),
                                     run(kMonotone, 6, 3, "CIRS", true, false, 60.0),
                                     run(kMonotone, 6, 1, "mRS", true, true, 2.0)};
   const std::string md = summaryMarkdown(runs, config);
   // A failed run counts against the success rate, not in the time.
-  EXPECT_NE(md.find("| 6 | 3 | 2.00 (2.00) / 66.67% | 2.00 (2.00) / 100.00% |"), std::string::npos) << md;
+  EXPECT_TRUE(contains(md, "| 6 | 3 | 2.00 (2.00) / 66.67% | 2.00 (2.00) / 100.00% |"));
   EXPECT_EQ(md.find("| 7 |"), std::string::npos) << "a row for an object count without runs";
 }
 
 TEST(Experiment, SummaryGivesMeanExecutionSecondsPerObjectCount) {
-  ExperimentConfig config;
-  config.kind = kMonotone;
-  config.objects = {6, 7, 8};
+  ExperimentConfig config = configOf(kMonotone, {6, 7, 8});
   std::vector<RunRecord> runs{run(kMonotone, 6, 1, "CIRS", true, true, 1.0),
                               run(kMonotone, 6, 2, "CIRS", true, true, 1.0),
                               run(kMonotone, 6, 3, "CIRS", true, false, 60.0),
@@ -65,15 +77,11 @@ TEST(Experiment, SummaryGivesMeanExecutionSecondsPerObjectCount) {
   for (std::size_t i = 0; i < runs.size(); ++i) runs[i].stats.execution_seconds = execution[i];
   const std::string md = summaryMarkdown(runs, config);
   // Solved runs only; a method without a solved run shows none; no entry for a count without runs.
-  EXPECT_NE(md.find("of the solved plans, per object count: 6: CIRS 45.00, mRS 41.00; 7: CIRS 70.00, mRS –;\n"),
-            std::string::npos)
-      << md;
+  EXPECT_TRUE(contains(md, "of the solved plans, per object count: 6: CIRS 45.00, mRS 41.00; 7: CIRS 70.00, mRS –;\n"));
 }
 
 TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
-  ExperimentConfig config;
-  config.kind = kAblation;
-  config.objects = {7};
+  ExperimentConfig config = configOf(kAblation, {7});
   config.time_limit = 40.0;
   const std::vector<RunRecord> runs{run(kAblation, 7, 1, "CIRS", true, true, 1.0),
                                     run(kAblation, 7, 1, "CIRS", false, true, 4.0),
@@ -83,40 +91,33 @@ TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
                                     run(kAblation, 7, 1, "mRS", false, false, 40.0)};
   const std::string md = summaryMarkdown(runs, config);
   // Solved both ways: 1 - 1/4. Counting the unfinished run at the limit: 1 - 2/44.
-  EXPECT_NE(md.find("CIRS: 75.00% over 1 run solved both ways; at least 95.45% over the 2 runs"), std::string::npos)
-      << md;
+  EXPECT_TRUE(contains(md, "CIRS: 75.00% over 1 run solved both ways; at least 95.45% over the 2 runs"));
   // A cell without a solved run shows no time; without a pair only the bound is given (1 - 2/40).
-  EXPECT_NE(md.find("| 1.00 (1.00) / 100.00% | – / 0.00% | 2.00 (2.00) / 100.00% |"), std::string::npos) << md;
-  EXPECT_NE(md.find("mRS: no run solved both ways; at least 95.00% over the 1 run solved"), std::string::npos) << md;
+  EXPECT_TRUE(contains(md, "| 1.00 (1.00) / 100.00% | – / 0.00% | 2.00 (2.00) / 100.00% |"));
+  EXPECT_TRUE(contains(md, "mRS: no run solved both ways; at least 95.00% over the 1 run solved"));
 }
 
 TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
-  ExperimentConfig config;
-  config.kind = kNonMonotone;
-  config.objects = {9};
+  ExperimentConfig config = configOf(kNonMonotone, {9});
   const std::vector<RunRecord> runs{run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 1, 1),
                                     run(kNonMonotone, 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, 1, 2),
                                     run(kNonMonotone, 9, 3, "PERTS(CIRS)", true, false, 360.0, 0, 0, 2),
                                     run(kNonMonotone, 9, 1, "PERTS(mRS)", true, false, 360.0)};
   const std::string md = summaryMarkdown(runs, config);
   // The lower bound is averaged over the same solved runs as the buffers.
-  EXPECT_NE(md.find("| 9 | 3 | 3.00 (3.00) / 66.67% | – / 0.00% | 1.50 (≥ 1.00) | – |"), std::string::npos) << md;
-  EXPECT_NE(md.find("removed from PERTS's first plan (solved runs): PERTS(CIRS) 0.50;"), std::string::npos) << md;
-  EXPECT_NE(md.find("as few buffers as the lower bound allows: PERTS(CIRS) 1 of 2; PERTS(mRS) 0 of 0;"),
-            std::string::npos)
-      << md;
+  EXPECT_TRUE(contains(md, "| 9 | 3 | 3.00 (3.00) / 66.67% | – / 0.00% | 1.50 (≥ 1.00) | – |"));
+  EXPECT_TRUE(contains(md, "removed from PERTS's first plan (solved runs): PERTS(CIRS) 0.50;"));
+  EXPECT_TRUE(contains(md, "as few buffers as the lower bound allows: PERTS(CIRS) 1 of 2; PERTS(mRS) 0 of 0;"));
   // The grasp model ruled out one buffer on the second run: both plans are as short as it allows.
-  EXPECT_NE(md.find("the larger of the two bounds, averaged): PERTS(CIRS) 2 of 2 (1.50);"), std::string::npos) << md;
+  EXPECT_TRUE(contains(md, "the larger of the two bounds, averaged): PERTS(CIRS) 2 of 2 (1.50);"));
 }
 
 TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
-  ExperimentConfig config;
-  config.kind = kNonMonotone;
-  config.objects = {9};
+  ExperimentConfig config = configOf(kNonMonotone, {9});
   const std::vector<RunRecord> runs{run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 0, 1),
                                     run(kNonMonotone, 9, 2, "PERTS(CIRS)", true, true, 4.0, 2, 0, -1)};
   const std::string md = summaryMarkdown(runs, config);
-  EXPECT_NE(md.find("/ 100.00% | 1.50 |"), std::string::npos) << md;
+  EXPECT_TRUE(contains(md, "/ 100.00% | 1.50 |"));
 }
 
 TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
@@ -167,9 +168,7 @@ TEST(Experiment, SoakSummaryCountsOutcomesAndOverrunsOfTheLimit) {
 }
 
 TEST(Experiment, SoakDrawsDistinctInstancesFromItsSeedOutsideTheProtocolsSeeds) {
-  ExperimentConfig config;
-  config.kind = kSoak;
-  config.objects = {6, 7, 8, 9, 10, 11, 12};
+  ExperimentConfig config = configOf(kSoak, {6, 7, 8, 9, 10, 11, 12});
   config.instances = 50;
   config.seed = 7;
   const auto a = soakInstances(config), b = soakInstances(config);
@@ -192,9 +191,7 @@ TEST(Experiment, SoakDrawsDistinctInstancesFromItsSeedOutsideTheProtocolsSeeds) 
 namespace {
 
 ExperimentConfig tinySoak(std::vector<std::string> methods) {
-  ExperimentConfig config;
-  config.kind = kSoak;
-  config.objects = {6, 7, 8};
+  ExperimentConfig config = configOf(kSoak, {6, 7, 8});
   config.instances = methods.size() > 1 ? 2 : 4;
   config.time_limit = 5.0;
   config.jobs = 2;
@@ -223,7 +220,7 @@ TEST(Experiment, SoakOnTheSmallRoadmapValidatesEveryPlanWithoutCrashes) {
   EXPECT_GT(s.solved, 0);
   EXPECT_GT(s.peak_rss_mb, 0.0);
   const std::string md = summaryMarkdown(records, config);
-  EXPECT_NE(md.find("| 4 | " + std::to_string(s.solved) + " | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_TRUE(contains(md, "| 4 | " + std::to_string(s.solved) + " | 0 | 0 |"));
 }
 
 TEST(Experiment, SoakCountsAnExceptionInARunAsACrashAndGoesOn) {
