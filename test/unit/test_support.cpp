@@ -51,6 +51,15 @@ std::string sceneVariant(const std::string& name, const std::string& from, const
   return writeTemp(name, text);
 }
 
+ObjectSpec objectSpec(const Scene& scene, int id, const Eigen::Vector2d& start, int goal_cell) {
+  ObjectSpec o;
+  o.id = id;
+  o.start = start;
+  o.goal_cell = goal_cell;
+  o.goal = scene.grid.center(goal_cell);
+  return o;
+}
+
 }  // namespace shelf::test
 
 // The unit tests' entry point (catkin_add_gtest links gtest without gtest_main). Weak, so a

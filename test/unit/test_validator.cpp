@@ -61,13 +61,23 @@ Motion pickAndPutBack(int object, int cell, const Grasp& g, const JointVector& h
   return m;
 }
 
-ObjectSpec objectAt(int id, const Eigen::Vector2d& start, int goal_cell) {
-  ObjectSpec o;
-  o.id = id;
-  o.start = start;
-  o.goal_cell = goal_cell;
-  o.goal = test::scene().grid.center(goal_cell);
-  return o;
+// Where a rejection is expected; kAnywhere for a place the test leaves open.
+constexpr int kAnywhere = -2;
+
+// The report's verdict as one assertion: a rejection at (motion, segment, waypoint), -1 for
+// none (after every motion), whose message contains `words`.
+::testing::AssertionResult rejected(const ValidationReport& r, int motion, int segment, int waypoint,
+                                    const std::string& words) {
+  auto failure = [&] {
+    return ::testing::AssertionFailure() << "'" << r.message << "' at motion " << r.motion << " segment " << r.segment
+                                         << " waypoint " << r.waypoint << ": ";
+  };
+  if (r.valid) return failure() << "the plan passed";
+  for (const auto& [want, got, what] : {std::tuple{motion, r.motion, "motion"}, std::tuple{segment, r.segment, "segment"},
+                                        std::tuple{waypoint, r.waypoint, "waypoint"}})
+    if (want != kAnywhere && want != got) return failure() << "expected " << what << " " << want;
+  if (r.message.find(words) == std::string::npos) return failure() << "expected '" << words << "'";
+  return ::testing::AssertionSuccess();
 }
 
 // A cell and grasp whose straight transit from home is clear of the shelf, found once.
@@ -103,7 +113,8 @@ class Validator : public ::testing::Test {
   static Instance oneObject() {
     Instance inst;
     inst.source = "hand-made";
-    inst.objects.push_back(objectAt(0, test::scene().grid.center(plan_->cell), plan_->cell));
+    const Scene& s = test::scene();
+    inst.objects.push_back(test::objectSpec(s, 0, s.grid.center(plan_->cell), plan_->cell));
     return inst;
   }
   static Solution validPlan() {
@@ -176,7 +187,7 @@ TEST_F(Validator, WaypointMovedIntoAnObjectIsRejectedAndLocated) {
         if (!control.valid) continue;
 
         Instance two = oneObject();
-        two.objects.push_back(objectAt(1, obstacle, s.grid.index(6, col)));
+        two.objects.push_back(test::objectSpec(s, 1, obstacle, s.grid.index(6, col)));
         // The unmodified plan meets no collision with the second object (it fails only at the
         // end: object 1 never reaches its goal).
         const ValidationReport plain = validate(two, validPlan());
@@ -185,11 +196,8 @@ TEST_F(Validator, WaypointMovedIntoAnObjectIsRejectedAndLocated) {
         EXPECT_NE(plain.message.find("final arrangement"), std::string::npos) << plain.message;
 
         const ValidationReport r = validate(two, bad);
-        EXPECT_FALSE(r.valid);
-        EXPECT_EQ(r.motion, 0) << r.message;
-        EXPECT_EQ(r.segment, 0) << r.message;
+        EXPECT_TRUE(rejected(r, 0, 0, kAnywhere, "object 1"));
         EXPECT_TRUE(r.waypoint == 0 || r.waypoint == 1) << r.waypoint << ": " << r.message;
-        EXPECT_NE(r.message.find("object 1"), std::string::npos) << r.message;
         // Exactly at X (the piece's end when the piece before it is clear), or on the way in.
         RecordProperty("rejection", r.message);
         tested = true;
@@ -206,13 +214,11 @@ TEST_F(Validator, ObjectInTheGripperPathIsRejected) {
   const Scene& s = test::scene();
   const Eigen::Vector2d approach(std::cos(plan_->grasp.yaw), std::sin(plan_->grasp.yaw));
   Instance two = oneObject();
-  two.objects.push_back(objectAt(1, s.grid.center(plan_->cell) - 0.065 * approach, s.grid.index(6, 0)));
+  two.objects.push_back(test::objectSpec(s, 1, s.grid.center(plan_->cell) - 0.065 * approach, s.grid.index(6, 0)));
   const ValidationReport r = validate(two, validPlan());
-  EXPECT_FALSE(r.valid);
-  EXPECT_EQ(r.motion, 0);
+  EXPECT_TRUE(rejected(r, 0, kAnywhere, kAnywhere, "object 1"));
   EXPECT_GE(r.segment, 0);
   EXPECT_LE(r.segment, 1);  // the transit or the approach
-  EXPECT_NE(r.message.find("object 1"), std::string::npos) << r.message;
 }
 
 TEST_F(Validator, JointLimitViolationIsRejected) {
@@ -220,43 +226,26 @@ TEST_F(Validator, JointLimitViolationIsRejected) {
   JointVector over = test::robot()->home();
   over[0] = test::robot()->upper()[0] + 0.05;
   bad.motions[0].segments[0].waypoints = {test::robot()->home(), over, plan_->grasp.q_pregrasp};
-  const ValidationReport r = validate(oneObject(), bad);
-  EXPECT_FALSE(r.valid);
-  EXPECT_EQ(r.motion, 0);
-  EXPECT_EQ(r.segment, 0);
-  EXPECT_EQ(r.waypoint, 1);
-  EXPECT_NE(r.message.find("torso_joint_b1"), std::string::npos) << r.message;
+  EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, 0, 1, "torso_joint_b1"));
 }
 
 TEST_F(Validator, DiscontinuityIsRejected) {
   {  // Between segments.
     Solution bad = validPlan();
     bad.motions[0].segments[1].waypoints.front()[3] += 0.01;
-    const ValidationReport r = validate(oneObject(), bad);
-    EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.motion, 0);
-    EXPECT_EQ(r.segment, 1);
-    EXPECT_EQ(r.waypoint, 0);
-    EXPECT_NE(r.message.find("does not start"), std::string::npos) << r.message;
+    EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, 1, 0, "does not start"));
   }
   {  // The first motion not starting at home.
     Solution bad = validPlan();
     bad.motions[0].segments[0].waypoints.front()[1] += 0.01;
-    const ValidationReport r = validate(oneObject(), bad);
-    EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.segment, 0);
-    EXPECT_NE(r.message.find("home"), std::string::npos) << r.message;
+    EXPECT_TRUE(rejected(validate(oneObject(), bad), kAnywhere, 0, kAnywhere, "home"));
   }
   {  // Between motions.
     Solution bad = validPlan();
     Motion again = bad.motions[0];
     again.from = static_cast<int16_t>(plan_->cell);
     bad.motions.push_back(again);  // starts at home, but motion 0 ended at the pre-grasp
-    const ValidationReport r = validate(oneObject(), bad);
-    EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.motion, 1);
-    EXPECT_EQ(r.segment, 0);
-    EXPECT_NE(r.message.find("motion 0 ended"), std::string::npos) << r.message;
+    EXPECT_TRUE(rejected(validate(oneObject(), bad), 1, 0, kAnywhere, "motion 0 ended"));
   }
 }
 
@@ -265,11 +254,8 @@ TEST_F(Validator, WrongFinalArrangementIsRejected) {
   Instance inst = oneObject();
   // The goal is another cell; the plan puts the object back where it stood.
   const int other = s.grid.index(6, s.grid.colOf(plan_->cell));
-  inst.objects[0] = objectAt(0, s.grid.center(plan_->cell), other);
-  const ValidationReport r = validate(inst, validPlan());
-  EXPECT_FALSE(r.valid);
-  EXPECT_EQ(r.motion, -1);
-  EXPECT_NE(r.message.find("final arrangement"), std::string::npos) << r.message;
+  inst.objects[0] = test::objectSpec(s, 0, s.grid.center(plan_->cell), other);
+  EXPECT_TRUE(rejected(validate(inst, validPlan()), -1, kAnywhere, kAnywhere, "final arrangement"));
 }
 
 TEST_F(Validator, InconsistentMotionsAreRejected) {
@@ -277,17 +263,12 @@ TEST_F(Validator, InconsistentMotionsAreRejected) {
   {  // Claims to place at another cell while the tool releases at the plan's cell.
     Solution bad = validPlan();
     bad.motions[0].to = static_cast<int16_t>(s.grid.index(6, 0));
-    const ValidationReport r = validate(oneObject(), bad);
-    EXPECT_FALSE(r.valid);
-    EXPECT_EQ(r.motion, 0);
-    EXPECT_NE(r.message.find("away from cell"), std::string::npos) << r.message;
+    EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kAnywhere, kAnywhere, "away from cell"));
   }
   {  // Never holds the object.
     Solution bad = validPlan();
     for (auto& seg : bad.motions[0].segments) seg.holding = false;
-    const ValidationReport r = validate(oneObject(), bad);
-    EXPECT_FALSE(r.valid);
-    EXPECT_NE(r.message.find("never grasped"), std::string::npos) << r.message;
+    EXPECT_TRUE(rejected(validate(oneObject(), bad), kAnywhere, kAnywhere, kAnywhere, "never grasped"));
   }
   {  // Wrong `from`.
     Solution bad = validPlan();
@@ -317,10 +298,7 @@ TEST_F(Validator, HeldObjectIsCheckedAgainstTheShelf) {
   Solution bad = validPlan();
   bad.motions[0].segments[2].waypoints = {plan_->grasp.q_grasp, q_low, plan_->grasp.q_pregrasp};
   const ValidationReport r = validate(oneObject(), bad);
-  EXPECT_FALSE(r.valid);
-  EXPECT_EQ(r.motion, 0);
-  EXPECT_EQ(r.segment, 2);
-  EXPECT_NE(r.message.find("held object"), std::string::npos) << r.message;
+  EXPECT_TRUE(rejected(r, 0, 2, kAnywhere, "held object"));
   EXPECT_NE(r.message.find("support"), std::string::npos) << r.message;
 }
 
@@ -451,11 +429,7 @@ class ValidatorMovedObject : public ::testing::Test {
         const int k = p.solution.motions[m].object;
         const ValidationReport r = validate(p, broken);
         std::cout << "[moved object] " << p.instance.source << " motion " << m << ": " << r.message << "\n";
-        EXPECT_FALSE(r.valid);
-        EXPECT_EQ(r.motion, m) << r.message;
-        EXPECT_EQ(r.segment, s) << r.message;
-        EXPECT_EQ(r.waypoint, contact.waypoint) << r.message;
-        EXPECT_NE(r.message.find(contact.where), std::string::npos) << "expected '" << contact.where << "': " << r.message;
+        EXPECT_TRUE(rejected(r, m, s, contact.waypoint, contact.where));
         EXPECT_NE(r.message.find("penetrates object " + std::to_string(k) + " "), std::string::npos) << r.message;
         return;
       }
