@@ -47,15 +47,6 @@ class Planner : public ::testing::Test {
 };
 RearrangementPlanner* Planner::planner_ = nullptr;
 
-ObjectSpec spec(const Scene& s, int id, const Eigen::Vector2d& start, int goal_cell) {
-  ObjectSpec o;
-  o.id = id;
-  o.start = start;
-  o.goal_cell = goal_cell;
-  o.goal = s.grid.center(goal_cell);
-  return o;
-}
-
 std::string summary(const PlanResult& r) {
   std::ostringstream out;
   out << r.method << ": solved " << r.solved() << " found " << r.found() << " actions " << r.stats.actions
@@ -71,19 +62,16 @@ std::string summary(const PlanResult& r) {
 const std::vector<std::pair<int, unsigned>> kMonotoneCandidates = {{5, 2}, {5, 3}, {5, 7}, {4, 1}, {4, 3}, {5, 11}};
 
 void expectSameMotions(const Solution& a, const Solution& b) {
-  ASSERT_EQ(a.motions.size(), b.motions.size());
-  for (std::size_t m = 0; m < a.motions.size(); ++m) {
-    const Motion &x = a.motions[m], &y = b.motions[m];
+  test::expectEachSame(a.motions, b.motions, [](const Motion& x, const Motion& y) {
     EXPECT_EQ(x.object, y.object);
     EXPECT_EQ(x.from, y.from);
     EXPECT_EQ(x.to, y.to);
-    ASSERT_EQ(x.segments.size(), y.segments.size());
-    for (std::size_t g = 0; g < x.segments.size(); ++g) {
-      EXPECT_EQ(x.segments[g].kind, y.segments[g].kind);
-      EXPECT_EQ(x.segments[g].holding, y.segments[g].holding);
-      EXPECT_EQ(x.segments[g].waypoints, y.segments[g].waypoints) << "motion " << m << " segment " << g;
-    }
-  }
+    test::expectEachSame(x.segments, y.segments, [](const TrajectorySegment& f, const TrajectorySegment& g) {
+      EXPECT_EQ(f.kind, g.kind);
+      EXPECT_EQ(f.holding, g.holding);
+      EXPECT_EQ(f.waypoints, g.waypoints);
+    });
+  });
 }
 
 // Two objects on front-row cells, each standing on the other's goal: one needs a buffer.
@@ -91,7 +79,7 @@ Instance swapInstance(const Scene& s) {
   const int a = s.grid.index(0, 8), b = s.grid.index(0, 12);
   Instance inst;
   inst.source = "hand-made swap";
-  inst.objects = {spec(s, 0, s.grid.center(b), a), spec(s, 1, s.grid.center(a), b)};
+  inst.objects = {test::objectSpec(s, 0, s.grid.center(b), a), test::objectSpec(s, 1, s.grid.center(a), b)};
   validateInstance(inst, s);
   return inst;
 }
@@ -193,10 +181,10 @@ TEST_F(Planner, UngraspableObjectIsReportedAtOnce) {
   const Eigen::Vector2d elsewhere = s.grid.center(s.grid.index(2, 10));
   Instance a, b;
   a.source = "object in the corner";
-  a.objects = {spec(s, 0, s.grid.center(s.grid.index(0, 0)), s.grid.index(0, 4)),
-               spec(s, 7, s.grid.center(corner), s.grid.index(0, 10))};
+  a.objects = {test::objectSpec(s, 0, s.grid.center(s.grid.index(0, 0)), s.grid.index(0, 4)),
+               test::objectSpec(s, 7, s.grid.center(corner), s.grid.index(0, 10))};
   b.source = "goal in the corner";
-  b.objects = {spec(s, 3, elsewhere, corner)};
+  b.objects = {test::objectSpec(s, 3, elsewhere, corner)};
   for (const auto& [inst, id, why] : {std::tuple{&a, 7, PlanStatus::NoGraspAtStart}, std::tuple{&b, 3, PlanStatus::NoGraspAtGoal}}) {
     validateInstance(*inst, s);
     for (const char* method : {"CIRS", "mRS"}) {

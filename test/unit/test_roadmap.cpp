@@ -66,9 +66,7 @@ void expectSameGrasps(const PositionGrasps& a, const PositionGrasps& b) {
   EXPECT_EQ(a.cell, b.cell);
   EXPECT_EQ(a.footprint, b.footprint);
   EXPECT_EQ(a.failure, b.failure);
-  ASSERT_EQ(a.grasps.size(), b.grasps.size());
-  for (std::size_t i = 0; i < a.grasps.size(); ++i) {
-    const Grasp &g = a.grasps[i], &h = b.grasps[i];
+  test::expectEachSame(a.grasps, b.grasps, [](const Grasp& g, const Grasp& h) {
     EXPECT_EQ(g.yaw, h.yaw);
     EXPECT_EQ(g.q_grasp, h.q_grasp);
     EXPECT_EQ(g.q_pregrasp, h.q_pregrasp);
@@ -76,7 +74,7 @@ void expectSameGrasps(const PositionGrasps& a, const PositionGrasps& b) {
     EXPECT_EQ(g.pregrasp_cells, h.pregrasp_cells);
     EXPECT_EQ(g.approach_cells, h.approach_cells);
     EXPECT_EQ(g.holding_cells, h.holding_cells);
-  }
+  });
 }
 
 void expectSameRoadmap(const LabeledRoadmap& a, const LabeledRoadmap& b) {
@@ -92,13 +90,88 @@ void expectSameRoadmap(const LabeledRoadmap& a, const LabeledRoadmap& b) {
   EXPECT_TRUE(a.transfer == b.transfer);
   EXPECT_EQ(a.home_node, b.home_node);
   EXPECT_EQ(a.pregrasp_node, b.pregrasp_node);
-  ASSERT_EQ(a.cell_grasps.size(), b.cell_grasps.size());
-  for (std::size_t c = 0; c < a.cell_grasps.size(); ++c) expectSameGrasps(a.cell_grasps[c], b.cell_grasps[c]);
+  test::expectEachSame(a.cell_grasps, b.cell_grasps, expectSameGrasps);
 }
+
+// Pieces of paths checked against the shelf, and those closer to it than the safety margin.
+struct PieceCounts {
+  int all = 0, within_margin = 0;
+};
 
 class Roadmap : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { test::smallRoadmap(); }
+
+  // Objects at the centres of the cells `on` keeps, their positions in xy (which must outlive
+  // them).
+  template <class Keep>
+  SceneObjects objectsOnCells(Keep on, std::vector<Eigen::Vector2d>& xy) const {
+    SceneObjects objects;
+    for (int k = 0; k < s.grid.size(); ++k) {
+      if (!on(k)) continue;
+      xy.push_back(s.grid.center(k));
+      objects.occupied.set(k);
+    }
+    objects.xy = xy.data();
+    objects.count = static_cast<int>(xy.size());
+    return objects;
+  }
+
+  // A path from `from` to `to` (none when empty): each piece clear of the objects (and the held
+  // object of the shelf and arm) at the check step, which the query guarantees, and of real
+  // contact between the robot and the shelf at 0.5 deg; pieces closer than the margin counted.
+  void checkPieces(RoadmapPlanner& planner, CollisionWorld& world, const JointVector& from, const JointVector& to,
+                   const std::vector<JointVector>& path, const SceneObjects& objects, bool holding,
+                   const std::string& query, PieceCounts& counts) const {
+    if (path.empty()) return;
+    EXPECT_EQ(path.front(), from);
+    EXPECT_EQ(path.back(), to);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      EXPECT_TRUE(planner.segmentValid(path[i], path[i + 1], objects, holding,
+                                       holding ? RoadmapPlanner::Statics::HeldOnly : RoadmapPlanner::Statics::None))
+          << query << " piece " << i;
+      // Robot against the shelf: roadmap edges are checked at the edge step (2 deg) only;
+      // count pieces closer than the margin at 0.5 deg, and require no real contact.
+      const JointVector &qa = path[i], &qb = path[i + 1];
+      const int n = interpolationSegments(qa, qb, s.motion.check_step);
+      bool margin_ok = true, contact_free = true;
+      for (int k = 0; k <= n; ++k) {
+        world.setConfiguration(qa + (qb - qa) * (static_cast<double>(k) / n));
+        margin_ok = margin_ok && world.robotValid(s.safety_margin);
+        contact_free = contact_free && world.robotValid(0.0);
+      }
+      counts.all += 1;
+      counts.within_margin += !margin_ok;
+      EXPECT_TRUE(contact_free) << query << " piece " << i << " touches the shelf or itself";
+    }
+  }
+
+  // A labelled path through the roadmap: consecutive waypoints are nodes joined by an edge whose
+  // label (transfer when holding) holds no occupied cell.
+  void checkEdgeLabels(const std::vector<JointVector>& path, const SceneObjects& objects, bool holding,
+                       int& edges_checked) const {
+    std::map<std::vector<double>, int> node_of;
+    for (int v = 0; v < rm.nodeCount(); ++v)
+      node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      const auto u = node_of.find(std::vector<double>(path[i].data(), path[i].data() + rm.dof));
+      const auto w = node_of.find(std::vector<double>(path[i + 1].data(), path[i + 1].data() + rm.dof));
+      ASSERT_TRUE(u != node_of.end() && w != node_of.end()) << "waypoint not a roadmap node";
+      const int e = edgeBetween(rm, u->second, w->second);
+      ASSERT_GE(e, 0) << "consecutive nodes " << u->second << ", " << w->second << " are not joined by an edge";
+      ++edges_checked;
+      // The first and last pieces join start and goal to the roadmap: when these are nodes
+      // whose own edges are blocked, the join may be a straight motion to a neighbour, judged
+      // by the exact check of the pieces rather than by the label of the edge between them.
+      if (i == 0 || i + 2 == path.size()) continue;
+      const CellMask& label = holding ? rm.transfer[e] : rm.transit[e];
+      EXPECT_FALSE(intersects(label, objects.occupied)) << "edge " << e << " carries an occupied cell";
+      if (holding) {
+        EXPECT_TRUE(rm.holdable[e]) << "transfer through non-holdable edge " << e;
+      }
+    }
+  }
+
   const Scene& s = test::smallScene();
   const LabeledRoadmap& rm = test::smallRoadmap();
 };
@@ -256,12 +329,11 @@ TEST_F(Roadmap, QueriesRespectMasks) {
   plain.setLabeled(false);
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> pick_node(0, rm.nodeCount() - 1), pick_cell(0, s.grid.size() - 1);
-  std::map<std::vector<double>, int> node_of;
-  for (int v = 0; v < rm.nodeCount(); ++v) node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
   const int bound = 2 * (s.motion.max_lazy_repairs + 1);  // two passes: node alone, widened
 
   int solved[2][2] = {{0, 0}, {0, 0}}, tried[2] = {0, 0}, labeled_only_fail = 0, edges_checked = 0;
-  int pieces = 0, margin_violations = 0, plain_timeouts = 0;
+  PieceCounts pieces;
+  int plain_timeouts = 0;
   constexpr int kQueries = 12;
   constexpr double kPlainLimit = 8.0;  // the non-labelled mode checks every expanded edge exactly
   for (int mode_i = 0; mode_i < 2; ++mode_i) {
@@ -269,16 +341,10 @@ TEST_F(Roadmap, QueriesRespectMasks) {
     const bool holding = mode == MotionMode::Transfer;
     for (int q = 0; q < kQueries; ++q) {
       std::vector<Eigen::Vector2d> xy;
-      SceneObjects objects;
       const int count = 4 + static_cast<int>(rng() % 6);
       std::set<int> cells;
       while (static_cast<int>(cells.size()) < count) cells.insert(pick_cell(rng));
-      for (int c : cells) {
-        xy.push_back(s.grid.center(c));
-        objects.occupied.set(c);
-      }
-      objects.xy = xy.data();
-      objects.count = static_cast<int>(xy.size());
+      const SceneObjects objects = objectsOnCells([&](int k) { return cells.count(k) > 0; }, xy);
       const int a = pick_node(rng), b = pick_node(rng);
       const JointVector from = rm.nodeConfig(a), to = rm.nodeConfig(b);
       ++tried[mode_i];
@@ -296,58 +362,19 @@ TEST_F(Roadmap, QueriesRespectMasks) {
       if (ok && !plain_ok && !plain_timed_out)
         ADD_FAILURE() << "labelled query " << q << " found a path the non-labelled mode did not";
       if (!ok && plain_ok) ++labeled_only_fail;
-      for (const auto* p : {&path, &plain_path}) {
-        if (p->empty()) continue;
-        EXPECT_EQ(p->front(), from);
-        EXPECT_EQ(p->back(), to);
-        for (std::size_t i = 0; i + 1 < p->size(); ++i) {
-          // Objects (and the held object against shelf and arm) at the check step: what the
-          // query guarantees.
-          EXPECT_TRUE(labeled.segmentValid((*p)[i], (*p)[i + 1], objects, holding,
-                                               holding ? RoadmapPlanner::Statics::HeldOnly
-                                                       : RoadmapPlanner::Statics::None))
-              << "query " << q << " piece " << i << (p == &path ? " (labelled)" : " (non-labelled)");
-          // Robot against the shelf: roadmap edges are checked at the edge step (2 deg) only;
-          // count pieces closer than the margin at 0.5 deg, and require no real contact.
-          const JointVector &qa = (*p)[i], &qb = (*p)[i + 1];
-          const int n = interpolationSegments(qa, qb, s.motion.check_step);
-          bool margin_ok = true, contact_free = true;
-          for (int k = 0; k <= n; ++k) {
-            world.setConfiguration(qa + (qb - qa) * (static_cast<double>(k) / n));
-            margin_ok = margin_ok && world.robotValid(s.safety_margin);
-            contact_free = contact_free && world.robotValid(0.0);
-          }
-          pieces += 1;
-          margin_violations += !margin_ok;
-          EXPECT_TRUE(contact_free) << "query " << q << " piece " << i << " touches the shelf or itself";
-        }
-      }
+      const std::string query = "query " + std::to_string(q);
+      checkPieces(labeled, world, from, to, path, objects, holding, query + " (labelled)", pieces);
+      checkPieces(labeled, world, from, to, plain_path, objects, holding, query + " (non-labelled)", pieces);
       if (!ok || path.size() == 2) continue;  // a direct motion uses no roadmap edge
-      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        const auto u = node_of.find(std::vector<double>(path[i].data(), path[i].data() + rm.dof));
-        const auto w = node_of.find(std::vector<double>(path[i + 1].data(), path[i + 1].data() + rm.dof));
-        ASSERT_TRUE(u != node_of.end() && w != node_of.end()) << "waypoint not a roadmap node";
-        const int e = edgeBetween(rm, u->second, w->second);
-        ASSERT_GE(e, 0) << "consecutive nodes " << u->second << ", " << w->second << " are not joined by an edge";
-        ++edges_checked;
-        // The first and last pieces join start and goal to the roadmap: when these are nodes
-        // whose own edges are blocked, the join may be a straight motion to a neighbour, judged
-        // by the exact check above rather than by the label of the edge between them.
-        if (i == 0 || i + 2 == path.size()) continue;
-        const CellMask& label = holding ? rm.transfer[e] : rm.transit[e];
-        EXPECT_FALSE(intersects(label, objects.occupied)) << "edge " << e << " carries an occupied cell";
-        if (holding) {
-          EXPECT_TRUE(rm.holdable[e]) << "transfer through non-holdable edge " << e;
-        }
-      }
+      ASSERT_NO_FATAL_FAILURE(checkEdgeLabels(path, objects, holding, edges_checked));
     }
   }
   std::cout << "[queries] transit: labelled " << solved[0][0] << "/" << tried[0] << ", non-labelled " << solved[0][1]
             << "/" << tried[0] << "; transfer: labelled " << solved[1][0] << "/" << tried[1] << ", non-labelled "
             << solved[1][1] << "/" << tried[1] << "; labelled stricter in " << labeled_only_fail
             << "; roadmap edges on labelled paths checked " << edges_checked << "; non-labelled time-outs ("
-            << kPlainLimit << " s) " << plain_timeouts << "; path pieces " << pieces
-            << " of which closer than the safety margin to shelf/self at 0.5 deg: " << margin_violations << "\n";
+            << kPlainLimit << " s) " << plain_timeouts << "; path pieces " << pieces.all
+            << " of which closer than the safety margin to shelf/self at 0.5 deg: " << pieces.within_margin << "\n";
   EXPECT_GT(solved[0][0], kQueries / 3);  // the test exercises real paths
   EXPECT_GT(edges_checked, 0);
 }
@@ -427,16 +454,9 @@ TEST_F(Roadmap, BlockedGoalFailsWithinTheRepairBound) {
       // 0: the wall (all cells except c and those the arm touches at the grasp);
       // 1: the pre-grasp's own cells occupied (the goal configuration itself collides).
       std::vector<Eigen::Vector2d> xy;
-      SceneObjects objects;
-      for (int k = 0; k < s.grid.size(); ++k) {
-        const bool put = variant == 0 ? (k != c && !g.grasp_cells.test(k)) : g.pregrasp_cells.test(k);
-        if (!put) continue;
-        xy.push_back(s.grid.center(k));
-        objects.occupied.set(k);
-      }
+      const SceneObjects objects = objectsOnCells(
+          [&](int k) { return variant == 0 ? (k != c && !g.grasp_cells.test(k)) : g.pregrasp_cells.test(k); }, xy);
       if (xy.empty()) continue;
-      objects.xy = xy.data();
-      objects.count = static_cast<int>(xy.size());
       const JointVector goal = variant == 0 ? g.q_grasp : g.q_pregrasp;
       if (variant == 0) {
         world.setConfiguration(goal);
@@ -487,14 +507,8 @@ TEST_F(Roadmap, BoxedInGoalFailsOnItsOwnSide) {
     ASSERT_TRUE(node != node_of.end()) << "the pre-grasp of cell " << c << " is a roadmap node";
     // Every cell holds an object except c and those the grasp and its pre-grasp touch.
     std::vector<Eigen::Vector2d> xy;
-    SceneObjects objects;
-    for (int k = 0; k < s.grid.size(); ++k) {
-      if (k == c || g.grasp_cells.test(k) || g.pregrasp_cells.test(k)) continue;
-      xy.push_back(s.grid.center(k));
-      objects.occupied.set(k);
-    }
-    objects.xy = xy.data();
-    objects.count = static_cast<int>(xy.size());
+    const SceneObjects objects =
+        objectsOnCells([&](int k) { return k != c && !g.grasp_cells.test(k) && !g.pregrasp_cells.test(k); }, xy);
     const int boxed_in = labelComponentSize(rm, node->second, objects.occupied);
     const int from_home = labelComponentSize(rm, rm.home_node, objects.occupied);
     std::cout << "[boxed in] cell " << c << ": " << boxed_in << " nodes on the pre-grasp's side, " << from_home
