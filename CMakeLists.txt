@@ -126,7 +126,7 @@ if(CATKIN_ENABLE_TESTING)
   # Unit tests: one gtest binary per component, test_<component> from test/unit/test_<component>.cpp
   # (test/unit/ros/ for the node's message building, which needs message types but no master).
   # A new component's tests go in a file of their own and its name in these lists.
-  set(UNIT_TESTS bad_input buffer_bound collision experiment grasp_model_search grasps invalidity_detector
+  set(UNIT_TESTS bad_input buffer_bound collision config experiment grasp_model_search grasps invalidity_detector
     monotone_solver outcome perts planner playback roadmap robot sampling_planner scene time_parameterization
     validator)
   set(MESSAGE_TESTS plan_messages scene_markers)

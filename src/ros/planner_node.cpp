@@ -53,14 +53,14 @@ bool PlannerNode::init() {
 bool PlannerNode::loadSceneAndRobot() {
   pnh_.param<std::string>("scene_file", params_.scene_file, shelf::defaultScenePath());
   try {
-    scene_ = shelf::loadScene(params_.scene_file);
-    robot_ = shelf::RobotModel::load(scene_);
-    kin_ = std::make_unique<shelf::Kinematics>(robot_, scene_.ik);
+    config_ = shelf::loadConfig(params_.scene_file);
+    robot_ = shelf::RobotModel::load(config_.robot);
+    kin_ = std::make_unique<shelf::Kinematics>(robot_, config_.ik);
   } catch (const std::exception& e) {
     ROS_FATAL("planner_node: cannot load the scene: %s", e.what());
     return false;
   }
-  names_.base_link = scene_.robot.base_link;
+  names_.base_link = config_.robot.base_link;
   names_.joints = robot_->jointNames();
   ROS_INFO("planner_node: scene %s: %zu obstacles, %d cells, robot %s with %d joints", params_.scene_file.c_str(),
            scene_.obstacles.size(), scene_.grid.size(), robot_->urdfPath().c_str(), robot_->dof());
@@ -69,10 +69,10 @@ bool PlannerNode::loadSceneAndRobot() {
 
 void PlannerNode::readParameters() {
   // Optional overrides for a smaller roadmap (tests) and where it is cached.
-  pnh_.param("roadmap_nodes", params_.roadmap_nodes, scene_.roadmap.nodes);
-  if (params_.roadmap_nodes >= 10) scene_.roadmap.nodes = params_.roadmap_nodes;
+  pnh_.param("roadmap_nodes", params_.roadmap_nodes, config_.roadmap.nodes);
+  if (params_.roadmap_nodes >= 10) config_.roadmap.nodes = params_.roadmap_nodes;
   pnh_.param<std::string>("roadmap_cache", params_.roadmap_cache, "");
-  pnh_.param<std::string>("method", params_.method, scene_.planner.method);
+  pnh_.param<std::string>("method", params_.method, config_.planner.method);
   pnh_.param("time_limit", params_.time_limit, 0.0);
   pnh_.param("plan_on_start", params_.plan_on_start, false);
   pnh_.param("loop_playback", params_.loop_playback, false);
@@ -112,7 +112,7 @@ void PlannerNode::showStartupInstance() {
 void PlannerNode::buildPlanner(Clock::time_point t0) {
   try {
     auto planner = std::make_shared<shelf::RearrangementPlanner>(
-        scene_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); },
+        config_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); },
         params_.roadmap_cache);
     std::lock_guard<std::mutex> lock(planner_mutex_);
     planner_ = planner;
@@ -341,8 +341,11 @@ shelf::PlanResult PlannerNode::runPlanner(shelf::RearrangementPlanner& planner, 
   shelf::PlanRequest request;
   request.method = method;
   request.local_only = req.local_only;
-  request.time_limit = req.time_limit > 0 ? req.time_limit : scene_.planner.time_limit;
-  request.seed = scene_.planner.seed;
+  // A request's 0 takes ~time_limit, and that parameter's 0 the scene's.
+  request.time_limit = req.time_limit > 0       ? req.time_limit
+                       : params_.time_limit > 0 ? params_.time_limit
+                                                : config_.planner.time_limit;
+  request.seed = config_.planner.seed;
   ROS_INFO("planner_node: planning %s with %s (limit %.0f s%s)", instance.source.c_str(), method.c_str(),
            request.time_limit, request.local_only ? ", local only" : "");
   try {
@@ -391,7 +394,7 @@ void PlannerNode::showPlanOutcome(const shelf::PlanResult& result, const std::st
   buffers.erase(std::unique(buffers.begin(), buffers.end()), buffers.end());
   std::lock_guard<std::mutex> lock(mutex_);
   // The carried marker must leave from where the object stood and arrive over its target cell.
-  for (const shelf::Playback::CarryOffset& c : playback->carryOffsets(scene_, *kin_))
+  for (const shelf::Playback::CarryOffset& c : playback->carryOffsets(scene_, config_.grasp, *kin_))
     if (c.at_pick > 0.01 || c.at_place > 0.01)
       ROS_WARN("planner_node: carried object %d is shown %.3f m off at the pick and %.3f m at the place", c.object,
                c.at_pick, c.at_place);
@@ -406,13 +409,13 @@ void PlannerNode::showPlanOutcome(const shelf::PlanResult& result, const std::st
 void PlannerNode::startPlayback() {
   playing_ = true;
   play_start_ = ros::WallTime::now();
-  plan_->stateAt(0.0, scene_, *kin_, state_);
+  plan_->stateAt(0.0, scene_, config_.grasp, *kin_, state_);
 }
 
 void PlannerNode::advancePlayback() {
   const double t = params_.playback_rate * (ros::WallTime::now() - play_start_).toSec();
   const int was_held = state_.objects.held;
-  plan_->stateAt(t, scene_, *kin_, state_);
+  plan_->stateAt(t, scene_, config_.grasp, *kin_, state_);
   const int held = state_.objects.held;
   if (held >= 0 && held != was_held)
     ROS_INFO("planner_node: playback %.1f s: carrying object %d", t, instance_.objects[held].id);

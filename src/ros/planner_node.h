@@ -103,7 +103,8 @@ class PlannerNode {
 
   ros::NodeHandle nh_, pnh_;
   NodeParameters params_;
-  shelf::Scene scene_;
+  shelf::Config config_;                        // the whole config file
+  const shelf::Scene& scene_ = config_.scene;  // what the node shows and draws instances in
   std::shared_ptr<const shelf::RobotModel> robot_;
   RobotNames names_;
 

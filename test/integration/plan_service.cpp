@@ -19,7 +19,7 @@
 #include "shelf_rearrangement/Plan.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/robot/robot_model.h"
-#include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace {
 
@@ -34,6 +34,7 @@ struct Listener {
   int joints_count = 0;
   bool record_objects = false;
   std::map<int, std::vector<geometry_msgs::Point>> object_track;  // object id -> distinct positions
+  std::map<int, geometry_msgs::Point> object_last;                 // object id -> latest position
   void onScene(const visualization_msgs::MarkerArray& a) {
     std::lock_guard<std::mutex> l(m);
     if (!record_objects) return;
@@ -43,6 +44,7 @@ struct Listener {
       const auto& p = mk.pose.position;
       if (track.empty() || std::hypot(std::hypot(track.back().x - p.x, track.back().y - p.y), track.back().z - p.z) > 1e-4)
         track.push_back(p);
+      object_last[mk.id] = p;
     }
   }
   void onTraj(const trajectory_msgs::JointTrajectory& t) {
@@ -78,8 +80,8 @@ class PlanService : public ::testing::Test {
   static void SetUpTestCase() {
     std::string scene_file;
     ros::NodeHandle("~").param<std::string>("scene_file", scene_file, shelf::defaultScenePath());
-    scene = new shelf::Scene(shelf::loadScene(scene_file));
-    robot = shelf::RobotModel::load(*scene);
+    config = new shelf::Config(shelf::loadConfig(scene_file));
+    robot = shelf::RobotModel::load(config->robot);
   }
   void SetUp() override {
     traj_sub = nh.subscribe("/planner_node/trajectory", 1, &Listener::onTraj, &listener);
@@ -92,10 +94,10 @@ class PlanService : public ::testing::Test {
   ros::NodeHandle nh;
   Listener listener;
   ros::Subscriber traj_sub, joint_sub, scene_sub;
-  static shelf::Scene* scene;
+  static shelf::Config* config;
   static std::shared_ptr<const shelf::RobotModel> robot;
 };
-shelf::Scene* PlanService::scene = nullptr;
+shelf::Config* PlanService::config = nullptr;
 std::shared_ptr<const shelf::RobotModel> PlanService::robot;
 
 TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
@@ -107,7 +109,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   EXPECT_EQ(int(srv.response.order.size()), srv.response.actions);
 
   const auto& t = srv.response.trajectory;
-  EXPECT_EQ(t.joint_names, scene->robot.planning_joints);
+  EXPECT_EQ(t.joint_names, config->robot.planning_joints);
   EXPECT_EQ(t.joint_names, robot->jointNames());
   ASSERT_GE(t.points.size(), 2u);
   for (std::size_t i = 0; i < t.points.size(); ++i) {
@@ -178,7 +180,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
   // the last point, so the carried markers drawn from the library line up with the robot in RViz.
   // Its newest transform may still be one from just before the end: read until it settles.
   {
-    shelf::Kinematics kin(robot, scene->ik);
+    shelf::Kinematics kin(robot, config->ik);
     shelf::JointVector q(robot->dof());
     for (int j = 0; j < robot->dof(); ++j) q[j] = t.points.back().positions[j];
     const Eigen::Vector3d ee = kin.toolPose(q).translation();
@@ -187,7 +189,7 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     const auto settled = [&] { return (from_tf - ee).cwiseAbs().maxCoeff() <= 1e-3; };  // false while NaN
     while (!settled() && ros::WallTime::now() < until) {
       try {
-        const auto tf = tf_buffer.lookupTransform(scene->robot.base_link, scene->robot.tool_link, ros::Time(0),
+        const auto tf = tf_buffer.lookupTransform(config->robot.base_link, config->robot.tool_link, ros::Time(0),
                                                   ros::Duration(1.0));
         from_tf = {tf.transform.translation.x, tf.transform.translation.y, tf.transform.translation.z};
       } catch (const tf2::TransformException&) {
@@ -209,7 +211,9 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     const auto& track = listener.object_track[id];
     EXPECT_GE(int(track.size()), 2 + n) << "object " << id << " moved " << n << " times";
     ASSERT_FALSE(track.empty());
-    EXPECT_NEAR(track.back().z, scene->objectCenterZ(), 1e-6) << "object " << id << " ends standing";
+    // The latest pose, not the track's last distinct one: a placed pose within 0.1 mm of the
+    // held pose just before it is not a new track point.
+    EXPECT_NEAR(listener.object_last[id].z, config->scene.objectCenterZ(), 1e-6) << "object " << id << " ends standing";
   }
 }
 

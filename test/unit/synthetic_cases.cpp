@@ -27,6 +27,13 @@ CellMask cells(std::initializer_list<int> cs) {
   return ::testing::AssertionSuccess();
 }
 
+PlannerSettings firstPlanSettings() {
+  PlannerSettings s;
+  s.perts_improve_effort = 0.0;
+  s.perts_model_move_budget = 0;
+  return s;
+}
+
 SolverRun runSolver(MonotoneSolver& solver, SyntheticOracle& oracle, const Arrangement& start, const Arrangement& goal,
                     const Deadline& deadline) {
   oracle.resetStats();

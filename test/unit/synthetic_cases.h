@@ -10,11 +10,16 @@
 #include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/planner_settings.h"
 #include "synthetic_oracle.h"
 
 namespace shelf::test {
 
 CellMask cells(std::initializer_list<int> cs);
+
+// PERTS as these tests run it unless they say otherwise: the first plan is returned, and no
+// grasp-model candidates are planned first (the shipped config asks for both).
+PlannerSettings firstPlanSettings();
 
 // Replays a solution against the oracle's ground truth: every move feasible where it happens,
 // each motion starting where the last ended, the final arrangement the goal.

@@ -19,6 +19,7 @@ using test::OneBuffer;
 using test::SyntheticOracle;
 using test::bufferVisits;
 using test::feasiblePlan;
+using test::firstPlanSettings;
 using test::fewestBuffers;
 using test::forModelCases;
 
@@ -60,10 +61,9 @@ TEST(GraspModelSearch, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
     EXPECT_TRUE(feasiblePlan(o, start, goal, plan)) << "seed " << seed;
     EXPECT_EQ(bufferVisits(plan, goal), buffers) << "seed " << seed;
     CirsSolver cirs(o);
-    PertsOptions opt;
-    opt.seed = seed;
-    opt.improve_effort = 20.0;
-    Perts perts(scene, inst, o, cirs, opt);
+    PlannerSettings opt = firstPlanSettings();
+    opt.perts_improve_effort = 20.0;
+    Perts perts(scene, inst, o, cirs, opt, seed);
     const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
     if (!r.solved()) continue;
     EXPECT_LE(buffers, r.stats.buffers) << "seed " << seed;

@@ -40,11 +40,11 @@ Eigen::Vector3d standing(const Scene& scene, const Eigen::Vector2d& xy) {
 
 }  // namespace
 
-Eigen::Isometry3d heldObjectPose(const Scene& scene, const Eigen::Isometry3d& tool_pose) {
-  const Eigen::Vector3d up = (tool_pose.rotation() * scene.grasp.tool_up_axis.normalized()).normalized();
+Eigen::Isometry3d heldObjectPose(const Scene& scene, const GraspSettings& grasp, const Eigen::Isometry3d& tool_pose) {
+  const Eigen::Vector3d up = (tool_pose.rotation() * grasp.tool_up_axis.normalized()).normalized();
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
   p.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up).toRotationMatrix();
-  p.translation() = tool_pose.translation() - up * (0.5 * scene.object_height - scene.grasp.below_top);
+  p.translation() = tool_pose.translation() - up * (0.5 * scene.object_height - grasp.below_top);
   return p;
 }
 
@@ -77,7 +77,8 @@ bool Playback::build(const Solution& solution, std::vector<TrajectorySample> sam
   return true;
 }
 
-void Playback::stateAt(double t, const Scene& scene, Kinematics& kinematics, PlaybackState& out) const {
+void Playback::stateAt(double t, const Scene& scene, const GraspSettings& grasp, Kinematics& kinematics,
+                       PlaybackState& out) const {
   configurationAt(samples_, t, out.q);
   out.objects.positions = start_positions_;  // same size each time: no allocation
   out.objects.held = -1;
@@ -90,21 +91,22 @@ void Playback::stateAt(double t, const Scene& scene, Kinematics& kinematics, Pla
     }
     if (t >= c.t_pick) {
       out.objects.held = c.object;
-      out.objects.held_pose = heldObjectPose(scene, kinematics.toolPose(out.q));
+      out.objects.held_pose = heldObjectPose(scene, grasp, kinematics.toolPose(out.q));
     }
     break;
   }
 }
 
-std::vector<Playback::CarryOffset> Playback::carryOffsets(const Scene& scene, Kinematics& kinematics) const {
+std::vector<Playback::CarryOffset> Playback::carryOffsets(const Scene& scene, const GraspSettings& grasp,
+                                                          Kinematics& kinematics) const {
   std::vector<CarryOffset> offsets;
   std::vector<Eigen::Vector2d> at = start_positions_;
   JointVector q;
   for (const Carry& c : carries_) {
     configurationAt(samples_, c.t_pick, q);
-    const Eigen::Vector3d pick = heldObjectPose(scene, kinematics.toolPose(q)).translation();
+    const Eigen::Vector3d pick = heldObjectPose(scene, grasp, kinematics.toolPose(q)).translation();
     configurationAt(samples_, c.t_place, q);
-    const Eigen::Vector3d place = heldObjectPose(scene, kinematics.toolPose(q)).translation();
+    const Eigen::Vector3d place = heldObjectPose(scene, grasp, kinematics.toolPose(q)).translation();
     const Eigen::Vector2d cell = scene.grid.center(c.to_cell);
     offsets.push_back({c.object, (pick - standing(scene, at[c.object])).norm(), (place - standing(scene, cell)).norm()});
     at[c.object] = cell;

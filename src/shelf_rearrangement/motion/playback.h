@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "shelf_rearrangement/grasps/grasp_settings.h"
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/robot/kinematics.h"
@@ -27,9 +28,9 @@ struct PlaybackState {
   ObjectPlacement objects;
 };
 
-// Pose of a carried object's cylinder centre given the tool pose, by the scene's grasp rule
+// Pose of a carried object's cylinder centre given the tool pose, by the grasp rule
 // (the tool's up axis along the cylinder axis, the tool point `below_top` under its top).
-Eigen::Isometry3d heldObjectPose(const Scene& scene, const Eigen::Isometry3d& tool_pose);
+Eigen::Isometry3d heldObjectPose(const Scene& scene, const GraspSettings& grasp, const Eigen::Isometry3d& tool_pose);
 
 // The configuration at time t of a timed trajectory (not empty): linear between its samples,
 // the first and last sample before and after it. Written into `q`, which keeps its storage.
@@ -63,11 +64,12 @@ class Playback {
 
   // The state at time t (before 0: the start, after duration(): the end). Fills `out`; once it
   // has held a state of this playback, nothing is allocated.
-  void stateAt(double t, const Scene& scene, Kinematics& kinematics, PlaybackState& out) const;
+  void stateAt(double t, const Scene& scene, const GraspSettings& grasp, Kinematics& kinematics,
+               PlaybackState& out) const;
 
   // Per carry, how far the drawn object jumps at its pick and its place: more than a few
   // millimetres means the timing's holding flags and the motions disagree.
-  std::vector<CarryOffset> carryOffsets(const Scene& scene, Kinematics& kinematics) const;
+  std::vector<CarryOffset> carryOffsets(const Scene& scene, const GraspSettings& grasp, Kinematics& kinematics) const;
 
  private:
   std::vector<TrajectorySample> samples_;

@@ -26,8 +26,14 @@ void absorb(const SolveResult& r, PertsResult& res) {
 }  // namespace
 
 Perts::Perts(const Scene& scene, const Instance& instance, MoveOracle& oracle, MonotoneSolver& local,
-             PertsOptions options)
-    : scene_(scene), instance_(instance), oracle_(oracle), local_(local), options_(options), rng_(options.seed) {}
+             const PlannerSettings& settings, unsigned seed)
+    : scene_(scene),
+      instance_(instance),
+      oracle_(oracle),
+      local_(local),
+      settings_(settings),
+      seed_(seed),
+      rng_(seed) {}
 
 void Perts::bufferCells(const Arrangement& a, const Arrangement& goal, int object, std::vector<int>& cells) const {
   CellMask blocked = occupiedCells(scene_, instance_, a, object);
@@ -117,7 +123,8 @@ int Perts::selectNode(const Arrangement& goal, int max_key) {
   const std::vector<int>* g = nullptr;
   int chosen = -1;
   for (auto it = by_key_.begin(); it != end && !g; ++it)
-    if (attempts_[it->first] < static_cast<long>(options_.attempts_per_node) * static_cast<long>(it->second.size())) {
+    if (attempts_[it->first] <
+        static_cast<long>(settings_.perts_attempts_per_node) * static_cast<long>(it->second.size())) {
       g = &it->second;
       chosen = it->first;
     }
@@ -126,7 +133,7 @@ int Perts::selectNode(const Arrangement& goal, int max_key) {
     std::vector<double> weights;
     std::vector<std::pair<int, const std::vector<int>*>> groups;
     for (auto it = by_key_.begin(); it != end; ++it) {
-      weights.push_back(std::pow(options_.level_decay, it->first - lowest));
+      weights.push_back(std::pow(settings_.perts_level_decay, it->first - lowest));
       groups.push_back({it->first, &it->second});
     }
     std::discrete_distribution<int> pick_key(weights.begin(), weights.end());
@@ -147,7 +154,7 @@ void Perts::reset() {
   attempts_.clear();
   failed_.clear();
   scanned_ = 0;
-  rng_.seed(options_.seed);
+  rng_.seed(seed_);
 }
 
 int Perts::bestLevel(const Incumbent& best) const {
@@ -169,8 +176,8 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   // one buffer is needed.
   if (!r.solved && !r.timed_out && res.stats.buffer_lower_bound == 0) res.stats.buffer_lower_bound = 1;
   // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
-  if (best.goal_node < 0 && options_.model_move_budget > 0 && bound_.available() &&
-      planWithModel(start, goal, q_start, std::max(1, res.stats.buffer_lower_bound), options_.model_move_budget,
+  if (best.goal_node < 0 && settings_.perts_model_move_budget > 0 && bound_.available() &&
+      planWithModel(start, goal, q_start, std::max(1, res.stats.buffer_lower_bound), settings_.perts_model_move_budget,
                     deadline, best.model_plan, res.stats))
     best.model_level = res.stats.model_plan_buffers;
   perturbUntilDone(goal, deadline, best, res);
@@ -190,7 +197,7 @@ void Perts::perturbUntilDone(const Arrangement& goal, const Deadline& deadline, 
     if (bestLevel(best) < kNoPlan && move_budget < 0) {
       res.stats.first_plan_buffers = bestLevel(best);
       move_budget = res.stats.moves_tried +
-                    static_cast<long>(options_.improve_effort * static_cast<double>(res.stats.moves_tried));
+                    static_cast<long>(settings_.perts_improve_effort * static_cast<double>(res.stats.moves_tried));
       tree_.allowRevisitsAtLowerLevels(true);
       bound_keys_ = true;  // every node sorted again, by the bound
       by_key_.clear();
@@ -198,7 +205,7 @@ void Perts::perturbUntilDone(const Arrangement& goal, const Deadline& deadline, 
       scanned_ = 0;
       continue;
     }
-    if (options_.max_perturbations > 0 && res.perturbations >= options_.max_perturbations) break;
+    if (settings_.perts_max_perturbations > 0 && res.perturbations >= settings_.perts_max_perturbations) break;
     const int max_key = move_budget >= 0 ? bestLevel(best) - 1 : kNoPlan;
     const int sel = selectNode(goal, max_key);
     if (sel < 0 || (move_budget >= 0 && ++idle_draws > kMaxIdleDraws)) break;
@@ -255,7 +262,7 @@ void Perts::finish(const Arrangement& start, const Arrangement& goal, const Join
   res.solution = best.goal_node >= 0 && tree_.node(best.goal_node).level < best.model_level
                      ? tree_.traceBack(best.goal_node)
                      : std::move(best.model_plan);
-  if (options_.drop_buffers)
+  if (settings_.perts_drop_buffers)
     res.stats.buffers_dropped = dropBuffers(res.solution, start, goal, q_start, deadline, res.stats.moves_tried);
   int to_move = 0;
   for (int k = 0; k < start.count; ++k)
