@@ -26,12 +26,25 @@ bool solveAt(CollisionWorld& world, const Eigen::Vector3d& p, double yaw, JointV
   return world.kinematics().solve(toolAt(world, p, yaw), world.kinematics().robot().home(), rng, q, 60);
 }
 
-}  // namespace
-
-TEST(Collision, HomeIsValidAgainstTheShelf) {
+// Every test's world: the default config and robot.
+class Collision : public ::testing::Test {
+ protected:
+  // Sets the arm to an IK solution with the tool point at p, approaching straight in; false
+  // when there is none.
+  bool placeToolAt(const Eigen::Vector3d& p) {
+    JointVector q;
+    if (!solveAt(world, p, 0.0, q)) return false;
+    world.setConfiguration(q);
+    return true;
+  }
   const Config& c = test::config();
   const Scene& s = c.scene;
-  CollisionWorld world(s, test::robot(), c.ik);
+  CollisionWorld world{s, test::robot(), c.ik};
+};
+
+}  // namespace
+
+TEST_F(Collision, HomeIsValidAgainstTheShelf) {
   world.setConfiguration(test::robot()->home());
   EXPECT_TRUE(world.robotValid(0.0));
   EXPECT_TRUE(world.robotValid(c.collision.safety_margin));
@@ -43,37 +56,23 @@ TEST(Collision, HomeIsValidAgainstTheShelf) {
   EXPECT_TRUE(world.valid(goals.data(), static_cast<int>(goals.size()), c.collision.safety_margin));
 }
 
-TEST(Collision, GripperInTheCeilingIsDetected) {
-  const Config& c = test::config();
-  const Scene& s = c.scene;
-  CollisionWorld world(s, test::robot(), c.ik);
-  JointVector q;
+TEST_F(Collision, GripperInTheCeilingIsDetected) {
   // Tool point on the ceiling plate's mid-plane, in the middle of the shelf.
-  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.1, 1.5375), 0.0, q));
-  world.setConfiguration(q);
+  ASSERT_TRUE(placeToolAt(Eigen::Vector3d(1.0, -0.1, 1.5375)));
   EXPECT_NEAR((world.toolPose().translation() - Eigen::Vector3d(1.0, -0.1, 1.5375)).norm(), 0.0, 1e-3);
   EXPECT_FALSE(world.robotValid(0.0));
   // Control: the same approach 0.12 lower (well inside the free interior) is valid.
-  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.1, 1.40), 0.0, q));
-  world.setConfiguration(q);
+  ASSERT_TRUE(placeToolAt(Eigen::Vector3d(1.0, -0.1, 1.40)));
   EXPECT_TRUE(world.robotValid(0.0));
 }
 
-TEST(Collision, GripperInASideWallIsDetected) {
-  const Config& c = test::config();
-  const Scene& s = c.scene;
-  CollisionWorld world(s, test::robot(), c.ik);
-  JointVector q;
+TEST_F(Collision, GripperInASideWallIsDetected) {
   // Tool point on the right wall's mid-plane (y = -0.7475), approaching straight in.
-  ASSERT_TRUE(solveAt(world, Eigen::Vector3d(1.0, -0.7475, 1.30), 0.0, q));
-  world.setConfiguration(q);
+  ASSERT_TRUE(placeToolAt(Eigen::Vector3d(1.0, -0.7475, 1.30)));
   EXPECT_FALSE(world.robotValid(0.0));
 }
 
-TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
-  const Config& c = test::config();
-  const Scene& s = c.scene;
-  CollisionWorld world(s, test::robot(), c.ik);
+TEST_F(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
   GraspGenerator gen(world, c.grasp, c.collision);
   const int cell = s.grid.index(1, 10);
   const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
@@ -103,11 +102,8 @@ TEST(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
   }
 }
 
-TEST(Collision, TouchedCellBitsetAgreesWithExactCheck) {
-  const Config& c = test::config();
-  const Scene& s = c.scene;
+TEST_F(Collision, TouchedCellBitsetAgreesWithExactCheck) {
   const auto robot = test::robot();
-  CollisionWorld world(s, robot, c.ik);
   GraspGenerator gen(world, c.grasp, c.collision);
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0.0, 1.0);
