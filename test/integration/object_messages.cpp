@@ -20,6 +20,7 @@
 #include "shelf_rearrangement/ShelfObjects.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/scene/scene.h"
+#include "shelf_rearrangement/task/config.h"
 
 namespace {
 
@@ -88,11 +89,12 @@ class ObjectMessages : public ::testing::Test {
   static void SetUpTestSuite() {
     std::string scene_file;
     ros::param::get("~scene_file", scene_file);
-    scene_ = new shelf::Scene(shelf::loadScene(scene_file));
+    config_ = new shelf::Config(shelf::loadConfig(scene_file));
+    scene_ = &config_->scene;
     broadcaster_ = new tf2_ros::StaticTransformBroadcaster();
     geometry_msgs::TransformStamped t;
     t.header.stamp = ros::Time::now();
-    t.header.frame_id = scene_->robot.base_link;
+    t.header.frame_id = config_->robot.base_link;
     t.child_frame_id = kCamera;
     const Eigen::Isometry3d c = cameraInBase();
     const Eigen::Quaterniond q(c.rotation());
@@ -107,13 +109,14 @@ class ObjectMessages : public ::testing::Test {
     tf_buffer_ = new tf2_ros::Buffer();
     tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
     ASSERT_TRUE(shelf_test::waitForPlannerReady(600)) << "planner_node never became ready";
-    ASSERT_TRUE(tf_buffer_->canTransform(scene_->robot.base_link, kCamera, ros::Time(0), ros::Duration(30)));
+    ASSERT_TRUE(tf_buffer_->canTransform(config_->robot.base_link, kCamera, ros::Time(0), ros::Duration(30)));
   }
   static void TearDownTestSuite() {
     delete tf_listener_;
     delete tf_buffer_;
     delete broadcaster_;
-    delete scene_;
+    delete config_;
+    scene_ = nullptr;
   }
 
   // object_<id>'s position in the planning frame, once TF has it within 1 mm of `expected`
@@ -129,7 +132,7 @@ class ObjectMessages : public ::testing::Test {
   }
   static Eigen::Vector3d lookup(int id) {
     try {
-      const auto t = tf_buffer_->lookupTransform(scene_->robot.base_link, "object_" + std::to_string(id), ros::Time(0),
+      const auto t = tf_buffer_->lookupTransform(config_->robot.base_link, "object_" + std::to_string(id), ros::Time(0),
                                                  ros::Duration(0.5));
       return {t.transform.translation.x, t.transform.translation.y, t.transform.translation.z};
     } catch (const tf2::TransformException&) {
@@ -138,12 +141,14 @@ class ObjectMessages : public ::testing::Test {
   }
   static Eigen::Vector3d standing(const Eigen::Vector2d& xy) { return {xy.x(), xy.y(), scene_->objectCenterZ()}; }
 
-  static shelf::Scene* scene_;
+  static shelf::Config* config_;
+  static const shelf::Scene* scene_;
   static tf2_ros::StaticTransformBroadcaster* broadcaster_;
   static tf2_ros::Buffer* tf_buffer_;
   static tf2_ros::TransformListener* tf_listener_;
 };
-shelf::Scene* ObjectMessages::scene_ = nullptr;
+shelf::Config* ObjectMessages::config_ = nullptr;
+const shelf::Scene* ObjectMessages::scene_ = nullptr;
 tf2_ros::StaticTransformBroadcaster* ObjectMessages::broadcaster_ = nullptr;
 tf2_ros::Buffer* ObjectMessages::tf_buffer_ = nullptr;
 tf2_ros::TransformListener* ObjectMessages::tf_listener_ = nullptr;
@@ -244,7 +249,7 @@ TEST_F(ObjectMessages, AFrameWithoutTransformIsAClearError) {
   srv.request.objects = toMessage(shelf::generateInstance(*scene_, 3, 1), "no_such_frame", cameraInBase(), 0.0);
   ASSERT_TRUE(ros::service::call("/planner_node/set_instance", srv));
   EXPECT_FALSE(srv.response.success);
-  EXPECT_NE(srv.response.message.find("no transform from 'no_such_frame' to '" + scene_->robot.base_link + "'"),
+  EXPECT_NE(srv.response.message.find("no transform from 'no_such_frame' to '" + config_->robot.base_link + "'"),
             std::string::npos)
       << srv.response.message;
 

@@ -212,9 +212,9 @@ TEST_F(Planner, ACancelledSearchStopsAndSaysSo) {
   const PlanResult solved = run(swapInstance(s), "CIRS", false, 60);
   ASSERT_TRUE(solved.solved()) << solved.message;
   const std::atomic<bool> lowered{false};
-  EXPECT_TRUE(validateSolution(s, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&lowered)).valid);
+  EXPECT_TRUE(validateSolution(s, test::smallConfig().grasp, test::smallConfig().validator, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&lowered)).valid);
   const ValidationReport stopped =
-      validateSolution(s, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&cancel));
+      validateSolution(s, test::smallConfig().grasp, test::smallConfig().validator, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&cancel));
   EXPECT_FALSE(stopped.valid);
   EXPECT_EQ(stopped.message, "stopped before the end");
 }
