@@ -116,8 +116,7 @@ void PlannerNode::showStartupInstance() {
 void PlannerNode::buildPlanner(Clock::time_point t0) {
   try {
     auto planner = std::make_shared<shelf::RearrangementPlanner>(
-        config_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); },
-        params_.roadmap_cache);
+        config_, robot_, [](const std::string& line) { ROS_INFO("planner: %s", line.c_str()); }, params_.roadmap_cache);
     std::lock_guard<std::mutex> lock(planner_mutex_);
     planner_ = planner;
   } catch (const std::exception& e) {
@@ -176,8 +175,8 @@ bool PlannerNode::generate(int objects, int seed, std::string& message) {
 bool PlannerNode::objectCountFits(int objects, std::string& why) const {
   const int most = static_cast<int>(scene_.goal_cells.size());
   if (objects >= 1 && objects <= most) return true;
-  why = "objects must be 1.." + std::to_string(most) + " (the scene has that many goals), got " +
-        std::to_string(objects);
+  why =
+      "objects must be 1.." + std::to_string(most) + " (the scene has that many goals), got " + std::to_string(objects);
   return false;
 }
 
@@ -313,15 +312,17 @@ void PlannerNode::runPlanJob(const PlanJob& job, shelf::RearrangementPlanner& pl
   static const std::vector<shelf::TrajectorySample> kUntimed;
   std::string timing_error;
   std::shared_ptr<const shelf::Playback> playback;
-  if (result.solved() && job.cancel && *job.cancel) timing_error = "cancelled";  // no playback wanted
-  else if (result.solved()) playback = timePlan(planner, result, instance, timing_error);
+  if (result.solved() && job.cancel && *job.cancel)
+    timing_error = "cancelled";  // no playback wanted
+  else if (result.solved())
+    playback = timePlan(planner, result, instance, timing_error);
   fillPlanResponse(result, job.method, playback ? playback->samples() : kUntimed, timing_error, names_, res);
   showPlanOutcome(result, job.method, playback, res);
   if (res.success) {
     const double total = secondsSince(t_call);
     ROS_INFO("planner_node: %s; library %.3f s, service overhead %.1f ms, trajectory %zu points over %.2f s",
-             planSummary(result, job.method).c_str(), lib_secs, 1000.0 * (total - lib_secs),
-             playback->samples().size(), playback->duration());
+             planSummary(result, job.method).c_str(), lib_secs, 1000.0 * (total - lib_secs), playback->samples().size(),
+             playback->duration());
   }
 }
 

@@ -50,8 +50,8 @@ struct NodeParameters {
   std::string instance_file;   // shown at start; empty: one drawn from (objects, seed)
   int objects = 8;
   int seed = 1;
-  double objects_rate = 2.0;        // ~objects messages processed per second at most
-  double transform_timeout = 0.2;   // seconds to wait for a message's transform
+  double objects_rate = 2.0;       // ~objects messages processed per second at most
+  double transform_timeout = 0.2;  // seconds to wait for a message's transform
 };
 
 inline double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -160,12 +160,12 @@ class PlannerNode {
 
   ros::NodeHandle nh_, pnh_;
   NodeParameters params_;
-  shelf::Config config_;                        // the whole config file
+  shelf::Config config_;                       // the whole config file
   const shelf::Scene& scene_ = config_.scene;  // what the node shows and draws instances in
   std::shared_ptr<const shelf::RobotModel> robot_;
   RobotNames names_;
 
-  std::mutex mutex_;  // guards everything below, up to the planner's mutex
+  std::mutex mutex_;                        // guards everything below, up to the planner's mutex
   std::unique_ptr<shelf::Kinematics> kin_;  // holds solver buffers: one caller at a time
   shelf::Instance instance_;
   bool has_instance_ = false;

@@ -27,8 +27,10 @@ void PlannerNode::onRearrangeGoal(const shelf_rearrangement::RearrangeGoalConstP
   }
   const std::shared_ptr<shelf::RearrangementPlanner> planner = waitForPlanner(t0, result.message);
   if (!planner) {
-    if (cancelRequested()) rearrange_server_->setPreempted(result, result.message);
-    else rearrange_server_->setAborted(result, result.message);
+    if (cancelRequested())
+      rearrange_server_->setPreempted(result, result.message);
+    else
+      rearrange_server_->setAborted(result, result.message);
     return;
   }
   shelf_rearrangement::Plan::Response res;
@@ -42,9 +44,12 @@ void PlannerNode::onRearrangeGoal(const shelf_rearrangement::RearrangeGoalConstP
   result.execution_seconds = res.execution_seconds;
   result.order = res.order;
   result.trajectory = res.trajectory;
-  if (cancelled) rearrange_server_->setPreempted(result, result.message);
-  else if (res.success) rearrange_server_->setSucceeded(result, result.message);
-  else rearrange_server_->setAborted(result, result.message);
+  if (cancelled)
+    rearrange_server_->setPreempted(result, result.message);
+  else if (res.success)
+    rearrange_server_->setSucceeded(result, result.message);
+  else
+    rearrange_server_->setAborted(result, result.message);
 }
 
 bool PlannerNode::jobFromGoal(const shelf_rearrangement::RearrangeGoal& goal, PlanJob& job, std::string& why) {
@@ -113,8 +118,9 @@ bool PlannerNode::planWithFeedback(PlanJob& job, shelf::RearrangementPlanner& pl
     ros::WallDuration(kCancelPollPeriod).sleep();
   }
   worker.join();
-  if (cancel) ROS_INFO("planner_node: rearrange goal cancelled; the search stopped %.3f s after the request",
-                       secondsSince(cancelled_at));
+  if (cancel)
+    ROS_INFO("planner_node: rearrange goal cancelled; the search stopped %.3f s after the request",
+             secondsSince(cancelled_at));
   return cancel;
 }
 

@@ -17,7 +17,8 @@ void PlannerNode::advertiseObjectInterfaces() {
   // A queue of one: a message newer than the one waiting replaces it. The timer shows the
   // latest at most objects_rate times a second, so a fast perception node cannot flood the node.
   objects_sub_ = pnh_.subscribe("objects", 1, &PlannerNode::onObjects, this);
-  objects_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / params_.objects_rate), &PlannerNode::onObjectsTimer, this);
+  objects_timer_ =
+      nh_.createWallTimer(ros::WallDuration(1.0 / params_.objects_rate), &PlannerNode::onObjectsTimer, this);
 }
 
 bool PlannerNode::messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
@@ -29,9 +30,9 @@ bool PlannerNode::messageInstance(const shelf_rearrangement::ShelfObjects& msg, 
   if (frame != planning) {
     try {
       // Stamp 0 takes the latest transform; a stamp the buffer no longer (or not yet) covers fails.
-      to_planning = tf_buffer_.lookupTransform(planning, frame, msg.header.stamp,
-                                               ros::Duration(params_.transform_timeout))
-                        .transform;
+      to_planning =
+          tf_buffer_.lookupTransform(planning, frame, msg.header.stamp, ros::Duration(params_.transform_timeout))
+              .transform;
     } catch (const tf2::TransformException& e) {
       why = source + ": no transform from '" + frame + "' to '" + planning + "': " + e.what();
       return false;

@@ -53,12 +53,36 @@ std::array<float, 3> columnColour(int col, int cols) {
   const double q = 1.0 - f;
   double r = 0, g = 0, b = 0;
   switch (i) {
-    case 0: r = 1; g = f; b = 0; break;
-    case 1: r = q; g = 1; b = 0; break;
-    case 2: r = 0; g = 1; b = f; break;
-    case 3: r = 0; g = q; b = 1; break;
-    case 4: r = f; g = 0; b = 1; break;
-    default: r = 1; g = 0; b = q; break;
+    case 0:
+      r = 1;
+      g = f;
+      b = 0;
+      break;
+    case 1:
+      r = q;
+      g = 1;
+      b = 0;
+      break;
+    case 2:
+      r = 0;
+      g = 1;
+      b = f;
+      break;
+    case 3:
+      r = 0;
+      g = q;
+      b = 1;
+      break;
+    case 4:
+      r = f;
+      g = 0;
+      b = 1;
+      break;
+    default:
+      r = 1;
+      g = 0;
+      b = q;
+      break;
   }
   return {float(r), float(g), float(b)};
 }

@@ -16,8 +16,8 @@ namespace shelf_ros {
 struct SceneView {
   const shelf::Scene* scene = nullptr;
   const shelf::Instance* instance = nullptr;  // may be null: shelf and grid only
-  shelf::ObjectPlacement objects;  // where the objects are now (none given: at their starts)
-  std::vector<int> buffer_cells;  // cells the plan uses as buffers
+  shelf::ObjectPlacement objects;             // where the objects are now (none given: at their starts)
+  std::vector<int> buffer_cells;              // cells the plan uses as buffers
   std::string status;
   std::string frame_id = "base_link";
 };

@@ -95,21 +95,38 @@ Json& Json::key(const std::string& k) {
 
 Json& Json::add(const std::string& k, double v) {
   key(k);
-  if (std::isfinite(v)) body_ << std::setprecision(10) << v;
-  else body_ << "null";
+  if (std::isfinite(v))
+    body_ << std::setprecision(10) << v;
+  else
+    body_ << "null";
   return *this;
 }
-Json& Json::add(const std::string& k, int v) { key(k).body_ << v; return *this; }
-Json& Json::add(const std::string& k, long v) { key(k).body_ << v; return *this; }
-Json& Json::add(const std::string& k, bool v) { key(k).body_ << (v ? "true" : "false"); return *this; }
-Json& Json::add(const std::string& k, const std::string& v) { key(k).body_ << quote(v); return *this; }
+Json& Json::add(const std::string& k, int v) {
+  key(k).body_ << v;
+  return *this;
+}
+Json& Json::add(const std::string& k, long v) {
+  key(k).body_ << v;
+  return *this;
+}
+Json& Json::add(const std::string& k, bool v) {
+  key(k).body_ << (v ? "true" : "false");
+  return *this;
+}
+Json& Json::add(const std::string& k, const std::string& v) {
+  key(k).body_ << quote(v);
+  return *this;
+}
 Json& Json::add(const std::string& k, const std::vector<int>& v) {
   key(k).body_ << '[';
   for (std::size_t i = 0; i < v.size(); ++i) body_ << (i ? ", " : "") << v[i];
   body_ << ']';
   return *this;
 }
-Json& Json::addRaw(const std::string& k, const std::string& json) { key(k).body_ << json; return *this; }
+Json& Json::addRaw(const std::string& k, const std::string& json) {
+  key(k).body_ << json;
+  return *this;
+}
 
 std::vector<Command>& commands() {
   static std::vector<Command> all;

@@ -80,5 +80,4 @@ struct Context {
 };
 Context loadContext(const Args& args);
 
-
 }  // namespace shelf::cli

@@ -53,7 +53,8 @@ std::string plotScript() {
 
 // The --micro benchmarks, printed or as one JSON line.
 int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap) {
-  const auto m = runMicroBenchmarks(ctx.config, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
+  const auto m =
+      runMicroBenchmarks(ctx.config, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
   Json j;
   for (const auto& [k, v] : m) j.add(k, v);
   j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());
@@ -81,15 +82,17 @@ ExperimentConfig experimentConfig(const Args& args, const Config& config) {
     if (n < 1 || n > static_cast<int>(scene.goal_cells.size()))
       throw UsageError("--objects must lie in 1.." + std::to_string(scene.goal_cells.size()));
   cfg.instances = args.integer("instances", 20);
-  cfg.time_limit =
-      args.number("time-limit", soak ? config.planner.time_limit : cfg.kind == ExperimentKind::NonMonotone ? 360 : 180);
+  cfg.time_limit = args.number("time-limit", soak                                      ? config.planner.time_limit
+                                             : cfg.kind == ExperimentKind::NonMonotone ? 360
+                                                                                       : 180);
   cfg.classify_time_limit = args.number("classify-time-limit", 60);
   cfg.methods = args.list("methods", soak ? "CIRS" : "CIRS,DFSDP,mRS");
   cfg.jobs = args.integer("jobs", 2);
   cfg.max_seeds = args.integer("max-seeds", cfg.max_seeds);
   cfg.seed = static_cast<unsigned>(args.integer("seed", 1));
   if (cfg.max_seeds <= 0) throw UsageError("--max-seeds must be positive");
-  if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0) throw UsageError("--instances, --jobs and --time-limit must be positive");
+  if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0)
+    throw UsageError("--instances, --jobs and --time-limit must be positive");
   for (const auto& m : cfg.methods)
     if (m != "CIRS" && m != "DFSDP" && m != "mRS") throw UsageError("unknown method '" + m + "'");
   return cfg;
@@ -128,9 +131,9 @@ int run(int argc, char** argv) {
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
-  const LabeledRoadmap roadmap =
-      loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, args.text("cache", defaultCachePath(ctx.config.roadmap)),
-                         false, 0, Progress::stderrSink(), info);
+  const LabeledRoadmap roadmap = loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot,
+                                                    args.text("cache", defaultCachePath(ctx.config.roadmap)), false, 0,
+                                                    Progress::stderrSink(), info);
   if (args.flag("micro")) return runMicro(args, ctx, roadmap);
   const ExperimentConfig cfg = experimentConfig(args, ctx.config);
   const bool soak = cfg.kind == ExperimentKind::Soak;
@@ -154,7 +157,10 @@ int run(int argc, char** argv) {
     std::cout << experimentJson(cfg, records, static_cast<int>(instances.size()), out, plotted) << "\n";
   } else {
     std::cout << summary << "\nwritten: " << out << "/results.csv, " << out << "/summary.md"
-              << (soak ? "" : plotted ? ", plots" : " (plots failed)") << "\n";
+              << (soak      ? ""
+                  : plotted ? ", plots"
+                            : " (plots failed)")
+              << "\n";
   }
   const SoakSummary s = summarizeSoak(records, cfg.time_limit);
   return soak && (s.invalid > 0 || s.crashes > 0) ? 3 : 0;

@@ -51,8 +51,8 @@ int run(int argc, char** argv) {
               << "\n";
   } else {
     std::cout << "cells with a grasp: " << covered << " / " << n << "\n"
-              << "grasps in all:      " << total << " (" << std::setprecision(3)
-              << static_cast<double>(total) / n << " per cell)\n"
+              << "grasps in all:      " << total << " (" << std::setprecision(3) << static_cast<double>(total) / n
+              << " per cell)\n"
               << "IK solve median:    " << ik_ms << " ms over " << generator.ikCalls() << " solves\n";
     for (const PositionGrasps& p : cells)
       if (p.grasps.empty())

@@ -19,7 +19,9 @@ int generate(int argc, char** argv) {
   const Instance inst = generateInstance(scene, args.integer("objects", 0), args.integer("seed", 1));
   saveInstance(inst, args.text("out"));
   if (args.flag("json"))
-    std::cout << Json().add("objects", inst.size()).add("seed", args.integer("seed", 1)).add("out", args.text("out")).str() << "\n";
+    std::cout
+        << Json().add("objects", inst.size()).add("seed", args.integer("seed", 1)).add("out", args.text("out")).str()
+        << "\n";
   else
     std::cerr << "wrote " << inst.size() << " objects to " << args.text("out") << "\n";
   return 0;

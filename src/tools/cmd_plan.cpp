@@ -27,9 +27,9 @@ void printSummary(const PlanResult& r, const Instance& inst) {
   std::cout << "  actions " << s.actions << ", buffers " << s.buffers;
   if (s.buffers_dropped > 0) std::cout << " (" << s.buffers_dropped << " fewer than in the first plan found)";
   if (s.buffer_lower_bound >= 0) std::cout << " (at least " << s.buffer_lower_bound << " needed)";
-  std::cout << ", planning " << s.planning_seconds << " s, execution " << s.execution_seconds
-            << " s, motion queries " << s.motion.motion_queries << " ("
-            << static_cast<double>(s.motion.motion_queries) / s.actions << " per action)\n  order:";
+  std::cout << ", planning " << s.planning_seconds << " s, execution " << s.execution_seconds << " s, motion queries "
+            << s.motion.motion_queries << " (" << static_cast<double>(s.motion.motion_queries) / s.actions
+            << " per action)\n  order:";
   for (std::size_t i = 0; i < r.solution.motions.size(); ++i) {
     const Motion& m = r.solution.motions[i];
     std::cout << " " << r.order[i] << (m.to != inst.objects[m.object].goal_cell ? "(buffer)" : "");
@@ -47,9 +47,10 @@ const char* kPlanUsage =
     "  Exit 0 when solved, 3 when not.";
 
 int plan(int argc, char** argv) {
-  const Args args(argc, argv,
-                  {"instance", "objects", "seed", "method", "time-limit", "planner-seed", "scene", "cache", "nodes", "out"},
-                  {"local-only", "non-labeled", "json"});
+  const Args args(
+      argc, argv,
+      {"instance", "objects", "seed", "method", "time-limit", "planner-seed", "scene", "cache", "nodes", "out"},
+      {"local-only", "non-labeled", "json"});
   const Context ctx = loadContext(args);
   const Instance inst = instanceFrom(args, ctx.config.scene);
   PlanRequest req;

@@ -17,9 +17,9 @@ int run(int argc, char** argv) {
   const Args args(argc, argv, {"scene", "cache", "nodes", "threads"}, {"rebuild", "json"});
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
-  const LabeledRoadmap rm =
-      loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, args.text("cache", defaultCachePath(ctx.config.roadmap)),
-                         args.flag("rebuild"), args.integer("threads", 0), Progress::stderrSink(), info);
+  const LabeledRoadmap rm = loadOrBuildRoadmap(
+      ctx.config.roadmapInputs(), ctx.robot, args.text("cache", defaultCachePath(ctx.config.roadmap)),
+      args.flag("rebuild"), args.integer("threads", 0), Progress::stderrSink(), info);
   long holdable = 0;
   for (uint8_t h : rm.holdable) holdable += h;
   if (args.flag("json")) {

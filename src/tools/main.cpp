@@ -9,7 +9,8 @@ int main(int argc, char** argv) {
   using namespace shelf::cli;
   auto usage = [] {
     std::cerr << "usage: rearrange SUBCOMMAND [options]   (rearrange SUBCOMMAND --help)\n\nsubcommands:\n";
-    for (const Command& c : commands()) std::cerr << "  " << c.name << std::string(12 - std::min<size_t>(11, c.name.size()), ' ') << c.summary << "\n";
+    for (const Command& c : commands())
+      std::cerr << "  " << c.name << std::string(12 - std::min<size_t>(11, c.name.size()), ' ') << c.summary << "\n";
   };
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     usage();

@@ -40,9 +40,9 @@ std::vector<JointVector> toolInShelfConfigurations(CollisionWorld& world, int n,
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<JointVector> out;
   for (int tries = 0; static_cast<int>(out.size()) < n && tries < 100 * n; ++tries) {
-    const Eigen::Vector3d p = c.roadmap.biased_region_min.array() +
-                              (c.roadmap.biased_region_max - c.roadmap.biased_region_min).array() *
-                                  Eigen::Array3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p =
+        c.roadmap.biased_region_min.array() +
+        (c.roadmap.biased_region_max - c.roadmap.biased_region_min).array() * Eigen::Array3d(u(rng), u(rng), u(rng));
     const double yaw = c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()];
     Eigen::Isometry3d t = gen.toolTarget(p.head<2>(), yaw, 0.0);
     t.translation() = p;
@@ -70,8 +70,8 @@ void BM_CollisionCheck(benchmark::State& state) {
   long valid = 0;
   for (auto _ : state) {
     world.setConfiguration(qs[i]);
-    const bool ok = world.robotValid(margin) &&
-                    world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), margin);
+    const bool ok =
+        world.robotValid(margin) && world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), margin);
     valid += ok;
     benchmark::DoNotOptimize(ok);
     if (++i == qs.size()) i = 0;

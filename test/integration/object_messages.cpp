@@ -32,8 +32,9 @@ constexpr const char* kCamera = "test_camera";
 Eigen::Isometry3d cameraInBase() {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(0.4, -0.3, 0.9);
-  t.linear() = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
+  t.linear() =
+      (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   return t;
 }
 
@@ -200,13 +201,12 @@ TEST_F(ObjectMessages, GoalInACameraFrameIsPlannedAtTheTransformedPositions) {
     const Eigen::Vector3d at = lookup(carried);
     if (at.allFinite()) {
       farthest = std::max(farthest, (at - standing(start)).norm());
-      lifted += std::abs(at.z() - scene_->objectCenterZ()) > 1e-3 ||
-                (at.head<2>() - start).norm() > 1e-3;
+      lifted += std::abs(at.z() - scene_->objectCenterZ()) > 1e-3 || (at.head<2>() - start).norm() > 1e-3;
     }
     ros::WallDuration(0.02).sleep();
   }
-  std::printf("[objects] object_%d moved up to %.3f m from where it stood during playback (%d samples away)\n",
-              carried, farthest, lifted);
+  std::printf("[objects] object_%d moved up to %.3f m from where it stood during playback (%d samples away)\n", carried,
+              farthest, lifted);
   EXPECT_GT(farthest, 0.02) << "object_" << carried << " never moved during playback";
 }
 

@@ -34,7 +34,7 @@ struct Listener {
   int joints_count = 0;
   bool record_objects = false;
   std::map<int, std::vector<geometry_msgs::Point>> object_track;  // object id -> distinct positions
-  std::map<int, geometry_msgs::Point> object_last;                 // object id -> latest position
+  std::map<int, geometry_msgs::Point> object_last;                // object id -> latest position
   void onScene(const visualization_msgs::MarkerArray& a) {
     std::lock_guard<std::mutex> l(m);
     if (!record_objects) return;
@@ -42,7 +42,8 @@ struct Listener {
       if (mk.ns != "objects" || mk.action != visualization_msgs::Marker::ADD) continue;
       auto& track = object_track[mk.id];
       const auto& p = mk.pose.position;
-      if (track.empty() || std::hypot(std::hypot(track.back().x - p.x, track.back().y - p.y), track.back().z - p.z) > 1e-4)
+      if (track.empty() ||
+          std::hypot(std::hypot(track.back().x - p.x, track.back().y - p.y), track.back().z - p.z) > 1e-4)
         track.push_back(p);
       object_last[mk.id] = p;
     }

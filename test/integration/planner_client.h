@@ -16,10 +16,10 @@ namespace shelf_test {
 inline bool waitForPlannerReady(double seconds) {
   std::atomic<bool> ready{false};
   ros::NodeHandle nh;
-  const ros::Subscriber sub = nh.subscribe<std_msgs::Bool>("/planner_node/ready", 1,
-                                                           [&ready](const std_msgs::Bool::ConstPtr& msg) {
-                                                             if (msg->data) ready = true;
-                                                           });
+  const ros::Subscriber sub =
+      nh.subscribe<std_msgs::Bool>("/planner_node/ready", 1, [&ready](const std_msgs::Bool::ConstPtr& msg) {
+        if (msg->data) ready = true;
+      });
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(seconds);
   while (!ready && ros::WallTime::now() < until) ros::WallDuration(0.05).sleep();
   return ready;

@@ -107,8 +107,8 @@ TEST_F(RearrangeAction, GoalSolvedWithFeedbackEveryHalfSecond) {
     EXPECT_GE(log.feedback[i].elapsed, log.feedback[i - 1].elapsed);
     EXPECT_GE(log.feedback[i].moves_tried, log.feedback[i - 1].moves_tried);
   }
-  const std::vector<std::string> stages = {"roadmap loading", "monotone search", "grasp model", "perturbations",
-                                           "improving", "validating"};
+  const std::vector<std::string> stages = {"roadmap loading", "monotone search", "grasp model",
+                                           "perturbations",   "improving",       "validating"};
   for (const auto& f : log.feedback)
     EXPECT_NE(std::find(stages.begin(), stages.end(), f.stage), stages.end()) << f.stage;
 }
@@ -120,8 +120,7 @@ TEST_F(RearrangeAction, CancelStopsTheSearchWithinHalfASecondAndTheNodePlansAgai
   // Twelve objects under mRS (backtracking over orders) with ten minutes: a long search.
   send(*client_, drawnGoal(12, 3, "mRS", 600), log);
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(120);
-  while (log.movesTried() < 2 && ros::WallTime::now() < until &&
-         !client_->getState().isDone())
+  while (log.movesTried() < 2 && ros::WallTime::now() < until && !client_->getState().isDone())
     ros::WallDuration(0.01).sleep();
   ASSERT_FALSE(client_->getState().isDone())
       << "the search ended before it could be cancelled: " << client_->getState().getText();

@@ -35,8 +35,8 @@ const Built& built() {
     Built out;
     out.roadmap =
         loadOrBuildRoadmap(smallConfig().roadmapInputs(), robot(), smallRoadmapCachePath(), false, 0, {}, out.info);
-    std::cerr << "[small roadmap] " << out.roadmap.nodeCount() << " nodes, " << out.roadmap.edgeCount()
-              << " edges, " << out.info.seconds << " s\n";
+    std::cerr << "[small roadmap] " << out.roadmap.nodeCount() << " nodes, " << out.roadmap.edgeCount() << " edges, "
+              << out.info.seconds << " s\n";
     return out;
   }();
   return b;

@@ -55,7 +55,8 @@ OneBuffer::OneBuffer() {
 ::testing::AssertionResult feasiblePlan(SyntheticOracle& oracle, Arrangement a, const Arrangement& goal,
                                         const std::vector<GraspModelSearch::Action>& plan) {
   for (std::size_t i = 0; i < plan.size(); ++i) {
-    if (!oracle.feasible(a, plan[i].object, plan[i].to)) return ::testing::AssertionFailure() << "action " << i << " infeasible";
+    if (!oracle.feasible(a, plan[i].object, plan[i].to))
+      return ::testing::AssertionFailure() << "action " << i << " infeasible";
     a.where[plan[i].object] = plan[i].to;
   }
   if (a != goal) return ::testing::AssertionFailure() << "the actions do not end at the goal";

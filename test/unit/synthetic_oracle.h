@@ -68,8 +68,10 @@ class SyntheticOracle : public MoveOracle {
       if (h.object == object && h.target == target && before.where[h.blocker] == h.blocker_where) return false;
     for (int k = 0; k < before.count; ++k) {
       if (k == object || before.where[k] == Arrangement::kAbsent) continue;
-      if (before.where[k] == Arrangement::kAtStart) at_start |= 1u << k;
-      else occupied.set(static_cast<std::size_t>(before.where[k]));
+      if (before.where[k] == Arrangement::kAtStart)
+        at_start |= 1u << k;
+      else
+        occupied.set(static_cast<std::size_t>(before.where[k]));
     }
     if (target < 0 || occupied.test(static_cast<std::size_t>(target))) return false;
     auto usable = [&](const std::vector<SyntheticGrasp>& gs) {
@@ -80,8 +82,8 @@ class SyntheticOracle : public MoveOracle {
     return usable(grasps(object, before.where[object])) && usable(grasps(object, target));
   }
 
-  bool move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
-            const Deadline& deadline, Motion& out, std::string* why = nullptr) override {
+  bool move(const Arrangement& before, int object, int16_t target, const JointVector& q_start, const Deadline& deadline,
+            Motion& out, std::string* why = nullptr) override {
     ++stats_.moves_planned;
     if (deadline.expired()) {
       ++stats_.moves_failed;
@@ -137,7 +139,8 @@ class SyntheticOracle : public MoveOracle {
         for (int j = 0; j < size(); ++j)
           if (goals_[static_cast<std::size_t>(j)] == c) owner = j;
         if (owner == object) continue;
-        if (u(rng) < (owner >= 0 ? params_.p_goal_cell : params_.p_other_cell)) grasp.cells.set(static_cast<std::size_t>(c));
+        if (u(rng) < (owner >= 0 ? params_.p_goal_cell : params_.p_other_cell))
+          grasp.cells.set(static_cast<std::size_t>(c));
       }
       for (int j = 0; j < size(); ++j)
         if (j != object && u(rng) < params_.p_start_blocker) grasp.start_blockers |= 1u << j;

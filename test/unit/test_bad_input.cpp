@@ -75,14 +75,14 @@ TEST(BadInput, MistypedSceneValue) {
 }
 
 TEST(BadInput, NegativeModelBudget) {
-  const std::string p = test::sceneVariant("negative_budget.yaml", "  perts_model_move_budget: 3000",
-                                           "  perts_model_move_budget: -1");
+  const std::string p =
+      test::sceneVariant("negative_budget.yaml", "  perts_model_move_budget: 3000", "  perts_model_move_budget: -1");
   expectInputError([&] { loadConfig(p); }, {p, "planner.perts_model_move_budget", "0 or positive"});
 }
 
 TEST(BadInput, NegativeSamplingBudget) {
-  const std::string p = test::sceneVariant("negative_sampling.yaml", "  sampling_samples: 20000",
-                                           "  sampling_samples: -5");
+  const std::string p =
+      test::sceneVariant("negative_sampling.yaml", "  sampling_samples: 20000", "  sampling_samples: -5");
   expectInputError([&] { loadConfig(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
 }
 
@@ -92,14 +92,15 @@ TEST(BadInput, UnknownSceneKey) {
   const std::string p = test::sceneVariant("typo.yaml", "  max_redraws: 10000", "  max_redraw: 10000\n  tries: 3");
   expectInputError([&] { loadConfig(p); },
                    {p, "start_sampling.max_redraw: unknown key (also unknown: start_sampling.tries)"});
-  const std::string q = test::sceneVariant("extra.yaml", "center: [1.09, 0.0, 0.42]}", "center: [1.09, 0.0, 0.42], colour: grey}");
+  const std::string q =
+      test::sceneVariant("extra.yaml", "center: [1.09, 0.0, 0.42]}", "center: [1.09, 0.0, 0.42], colour: grey}");
   expectInputError([&] { loadConfig(q); }, {q, "shelf.obstacles[0].colour: unknown key"});
 }
 
 TEST(BadInput, JointAccelerationLimits) {
   const std::string key = "  max_joint_acceleration: [2.26, 2.95, 2.95, 2.95, 2.95, 3.48, 3.48, 6.97]";
-  const std::string zero =
-      test::sceneVariant("zero_accel.yaml", key, "  max_joint_acceleration: [2.26, 2.95, 0, 2.95, 2.95, 3.48, 3.48, 6.97]");
+  const std::string zero = test::sceneVariant(
+      "zero_accel.yaml", key, "  max_joint_acceleration: [2.26, 2.95, 0, 2.95, 2.95, 3.48, 3.48, 6.97]");
   expectInputError([&] { loadConfig(zero); }, {zero, "motion.max_joint_acceleration", "positive"});
   const std::string two = test::sceneVariant("short_accel.yaml", key, "  max_joint_acceleration: [2.26, 2.95]");
   expectInputError([&] { loadConfig(two); }, {two, "motion.max_joint_acceleration", "expected 8 numbers"});
@@ -190,8 +191,9 @@ TEST(BadInput, UrdfThatIsNotXml) {
 
 TEST(BadInput, UrdfWithAMeshCollision) {
   std::string text = readFile(packageDirectory() + "/urdf/robot.urdf");
-  const std::string box = "<collision>\n      <origin xyz=\"-0.0005 0.008 -0.1235\" rpy=\"0 0 0\"/>\n      "
-                          "<geometry><box size=\"0.137 0.154 0.247\"/></geometry>";
+  const std::string box =
+      "<collision>\n      <origin xyz=\"-0.0005 0.008 -0.1235\" rpy=\"0 0 0\"/>\n      "
+      "<geometry><box size=\"0.137 0.154 0.247\"/></geometry>";
   const auto at = text.find(box);
   ASSERT_NE(at, std::string::npos) << "link_3_e's collision box not found in the URDF";
   text.replace(at, box.size(),
@@ -219,7 +221,8 @@ struct PlanFiles {
 
 PlanFiles planFiles() {
   PlanFiles f;
-  f.instance_file = test::writeTemp("plan_inst.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"));
+  f.instance_file =
+      test::writeTemp("plan_inst.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"));
   f.instance = loadInstance(f.instance_file, test::scene());
   const JointVector home = test::robot()->home();
   Motion m;
@@ -267,9 +270,9 @@ TEST(BadInput, UnknownPlanKey) {
 // A move's `to` was narrowed to int16_t unchecked: 65541 became cell 5, a plan silently other
 // than the file's.
 TEST(BadInput, PlanWithATargetBeyondAnyCell) {
-  const std::string p = test::writeTemp(
-      "plan_far_target.yaml", "motions:\n  - {object: 0, from: -1, to: 65541, segments: [{kind: transit, "
-                              "waypoints: [[0, 0, 0, 0, 0, 0, 0, 0]]}]}\n");
+  const std::string p = test::writeTemp("plan_far_target.yaml",
+                                        "motions:\n  - {object: 0, from: -1, to: 65541, segments: [{kind: transit, "
+                                        "waypoints: [[0, 0, 0, 0, 0, 0, 0, 0]]}]}\n");
   const Instance inst = generateInstance(test::scene(), 3, 1);
   expectInputError([&] { loadSolution(p, inst, test::robot()->dof()); }, {p, "motions[0].to", "a cell"});
 }
@@ -335,8 +338,10 @@ TEST(BadInput, RearrangeCheckExitsNonZeroNamingTheFile) {
     EXPECT_NE(r.err.find(fileName(f)), std::string::npos) << f << ": stderr was: " << r.err;
   }
   // A broken scene (missing URDF) through --scene as well.
-  const std::string scene = test::sceneVariant("cli_no_urdf.yaml", "urdf: ../urdf/robot.urdf", "urdf: /nonexistent/r.urdf");
-  const std::string good = test::writeTemp("cli_good.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"));
+  const std::string scene =
+      test::sceneVariant("cli_no_urdf.yaml", "urdf: ../urdf/robot.urdf", "urdf: /nonexistent/r.urdf");
+  const std::string good =
+      test::writeTemp("cli_good.yaml", instanceText("  - {id: 0, start: [1.0, 0.0], goal: [0.89, -0.605]}\n"));
   const RunResult r = run("check --scene '" + scene + "' --instance '" + good + "'");
   EXPECT_TRUE(r.exited);
   // `check` may not need the robot; if it loads it, it must fail cleanly naming the scene.
@@ -487,13 +492,17 @@ TEST(BadInput, RoadmapCacheWithIndicesOutOfRangeIsRefused) {
   const std::vector<std::pair<std::string, std::function<void(LabeledRoadmap&)>>> damages = {
       {"edge to a missing node", [](LabeledRoadmap& rm) { rm.edges[0].second = 2; }},
       {"edge to a missing node", [](LabeledRoadmap& rm) { rm.targets[1] = -1; }},
-      {"decreasing offsets", [](LabeledRoadmap& rm) { rm.offsets = {0, 3, 2}; }},
+      {"decreasing offsets",
+       [](LabeledRoadmap& rm) {
+         rm.offsets = {0, 3, 2};
+       }},
       {"inconsistent sizes", [](LabeledRoadmap& rm) { rm.edge_length.clear(); }},
       {"inconsistent sizes", [](LabeledRoadmap& rm) { rm.holdable.push_back(1); }},
       {"home node missing", [](LabeledRoadmap& rm) { rm.home_node = 2; }},
       {"pre-grasp of a missing node", [](LabeledRoadmap& rm) { rm.pregrasp_node[0] = {5}; }},
       {"pre-grasp of a missing node", [](LabeledRoadmap& rm) { rm.pregrasp_node[0].clear(); }},
-      {"grasp of another dof", [](LabeledRoadmap& rm) { rm.cell_grasps[0].grasps[0].q_pregrasp = JointVector::Zero(3); }},
+      {"grasp of another dof",
+       [](LabeledRoadmap& rm) { rm.cell_grasps[0].grasps[0].q_pregrasp = JointVector::Zero(3); }},
   };
   for (const auto& [reason, damage] : damages) {
     LabeledRoadmap rm = tinyRoadmap();

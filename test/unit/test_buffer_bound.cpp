@@ -92,9 +92,10 @@ TEST(BufferBound, NeverAboveTheFewestBuffersAPlanNeeds) {
         ++checked_moves;
       }
   }
-  std::printf("[ synthetic ] buffer lower bound on %d instances: %d need buffers, the bound is positive on %d and "
-              "exact on %d of %d solvable; %d of %d unsolvable proved so\n",
-              instances, needing, positive, tight, instances - unsolvable, proved_unsolvable, unsolvable);
+  std::printf(
+      "[ synthetic ] buffer lower bound on %d instances: %d need buffers, the bound is positive on %d and "
+      "exact on %d of %d solvable; %d of %d unsolvable proved so\n",
+      instances, needing, positive, tight, instances - unsolvable, proved_unsolvable, unsolvable);
   // The instances exercise the bound: some need buffers and it sees some of them.
   EXPECT_GE(needing, 20);
   EXPECT_GE(positive, 10);

@@ -113,9 +113,8 @@ TEST_F(Collision, TouchedCellBitsetAgreesWithExactCheck) {
   int attempts = 0;
   while (configs.size() < 1000 && attempts < 20000) {
     ++attempts;
-    const Eigen::Vector3d p = rm.biased_region_min.array() +
-                              (rm.biased_region_max - rm.biased_region_min).array() *
-                                  Eigen::Array3d(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d p = rm.biased_region_min.array() + (rm.biased_region_max - rm.biased_region_min).array() *
+                                                                 Eigen::Array3d(u(rng), u(rng), u(rng));
     const double yaw = c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()];
     JointVector q;
     if (world.kinematics().solve(toolAt(world, p, yaw), uniformConfiguration(*robot, rng), rng, q, 5))

@@ -55,10 +55,9 @@ ExperimentConfig configOf(ExperimentKind kind, std::vector<int> objects) {
 
 TEST(Experiment, SummaryGivesMeanMedianAndSuccessOfSolvedRuns) {
   ExperimentConfig config = configOf(kMonotone, {6, 7});
-  const std::vector<RunRecord> runs{run(kMonotone, 6, 1, "CIRS", true, true, 1.0),
-                                    run(kMonotone, 6, 2, "CIRS", true, true, 3.0),
-                                    run(kMonotone, 6, 3, "CIRS", true, false, 60.0),
-                                    run(kMonotone, 6, 1, "mRS", true, true, 2.0)};
+  const std::vector<RunRecord> runs{
+      run(kMonotone, 6, 1, "CIRS", true, true, 1.0), run(kMonotone, 6, 2, "CIRS", true, true, 3.0),
+      run(kMonotone, 6, 3, "CIRS", true, false, 60.0), run(kMonotone, 6, 1, "mRS", true, true, 2.0)};
   const std::string md = summaryMarkdown(runs, config);
   // A failed run counts against the success rate, not in the time.
   EXPECT_TRUE(contains(md, "| 6 | 3 | 2.00 (2.00) / 66.67% | 2.00 (2.00) / 100.00% |"));
@@ -67,12 +66,10 @@ TEST(Experiment, SummaryGivesMeanMedianAndSuccessOfSolvedRuns) {
 
 TEST(Experiment, SummaryGivesMeanExecutionSecondsPerObjectCount) {
   ExperimentConfig config = configOf(kMonotone, {6, 7, 8});
-  std::vector<RunRecord> runs{run(kMonotone, 6, 1, "CIRS", true, true, 1.0),
-                              run(kMonotone, 6, 2, "CIRS", true, true, 1.0),
-                              run(kMonotone, 6, 3, "CIRS", true, false, 60.0),
-                              run(kMonotone, 7, 1, "CIRS", true, true, 1.0),
-                              run(kMonotone, 6, 1, "mRS", true, true, 2.0),
-                              run(kMonotone, 7, 1, "mRS", true, false, 60.0)};
+  std::vector<RunRecord> runs{
+      run(kMonotone, 6, 1, "CIRS", true, true, 1.0),   run(kMonotone, 6, 2, "CIRS", true, true, 1.0),
+      run(kMonotone, 6, 3, "CIRS", true, false, 60.0), run(kMonotone, 7, 1, "CIRS", true, true, 1.0),
+      run(kMonotone, 6, 1, "mRS", true, true, 2.0),    run(kMonotone, 7, 1, "mRS", true, false, 60.0)};
   const double execution[] = {40.0, 50.0, 0.0, 70.0, 41.0, 0.0};
   for (std::size_t i = 0; i < runs.size(); ++i) runs[i].stats.execution_seconds = execution[i];
   const std::string md = summaryMarkdown(runs, config);
@@ -83,12 +80,10 @@ TEST(Experiment, SummaryGivesMeanExecutionSecondsPerObjectCount) {
 TEST(Experiment, AblationSpeedUpOverRunsSolvedBothWaysAndItsBound) {
   ExperimentConfig config = configOf(kAblation, {7});
   config.time_limit = 40.0;
-  const std::vector<RunRecord> runs{run(kAblation, 7, 1, "CIRS", true, true, 1.0),
-                                    run(kAblation, 7, 1, "CIRS", false, true, 4.0),
-                                    run(kAblation, 7, 2, "CIRS", true, true, 1.0),
-                                    run(kAblation, 7, 2, "CIRS", false, false, 40.0),
-                                    run(kAblation, 7, 1, "mRS", true, true, 2.0),
-                                    run(kAblation, 7, 1, "mRS", false, false, 40.0)};
+  const std::vector<RunRecord> runs{
+      run(kAblation, 7, 1, "CIRS", true, true, 1.0), run(kAblation, 7, 1, "CIRS", false, true, 4.0),
+      run(kAblation, 7, 2, "CIRS", true, true, 1.0), run(kAblation, 7, 2, "CIRS", false, false, 40.0),
+      run(kAblation, 7, 1, "mRS", true, true, 2.0),  run(kAblation, 7, 1, "mRS", false, false, 40.0)};
   const std::string md = summaryMarkdown(runs, config);
   // Solved both ways: 1 - 1/4. Counting the unfinished run at the limit: 1 - 2/44.
   EXPECT_TRUE(contains(md, "CIRS: 75.00% over 1 run solved both ways; at least 95.45% over the 2 runs"));
@@ -143,7 +138,7 @@ TEST(Experiment, SoakSummaryCountsOutcomesAndOverrunsOfTheLimit) {
   for (int i = 0; i < 97; ++i) runs.push_back(run(kSoak, 8, 100000 + i, "PERTS(CIRS)", true, true, 0.5));
   runs.push_back(run(kSoak, 9, 200000, "PERTS(CIRS)", true, false, 2.01));  // at the limit, unsolved
   runs.push_back(run(kSoak, 9, 200001, "PERTS(CIRS)", true, false, 2.2));   // 0.2 s over, but found a plan...
-  runs.back().status = PlanStatus::Invalid;                                    // ...the validator rejected
+  runs.back().status = PlanStatus::Invalid;                                 // ...the validator rejected
   runs.push_back(run(kSoak, 10, 200002, "PERTS(CIRS)", true, false, 0.1));
   runs.back().status = PlanStatus::BlockedInEveryOrder;
   runs.push_back(run(kSoak, 11, 200003, "bogus", true, false, 0.0));
@@ -204,8 +199,8 @@ ExperimentConfig tinySoak(std::vector<std::string> methods) {
 
 TEST(Experiment, SoakOnTheSmallRoadmapValidatesEveryPlanWithoutCrashes) {
   const ExperimentConfig config = tinySoak({"CIRS"});
-  const auto records = runExperiment(test::smallConfig(), test::robot(), test::smallRoadmap(), config,
-                                     soakInstances(config), {});
+  const auto records =
+      runExperiment(test::smallConfig(), test::robot(), test::smallRoadmap(), config, soakInstances(config), {});
   ASSERT_EQ(records.size(), 4u);
   for (const RunRecord& r : records) {
     EXPECT_EQ(r.method, "PERTS(CIRS)");
@@ -226,8 +221,8 @@ TEST(Experiment, SoakOnTheSmallRoadmapValidatesEveryPlanWithoutCrashes) {
 TEST(Experiment, SoakCountsAnExceptionInARunAsACrashAndGoesOn) {
   // The planner throws for a method it does not know: from inside the run, as any failure would.
   const ExperimentConfig config = tinySoak({"NoSuchSolver", "CIRS"});
-  const auto records = runExperiment(test::smallConfig(), test::robot(), test::smallRoadmap(), config,
-                                     soakInstances(config), {});
+  const auto records =
+      runExperiment(test::smallConfig(), test::robot(), test::smallRoadmap(), config, soakInstances(config), {});
   ASSERT_EQ(records.size(), 4u);
   int crashed = 0;
   for (const RunRecord& r : records) {

@@ -13,15 +13,15 @@
 namespace shelf {
 namespace {
 
+using test::bufferVisits;
+using test::feasiblePlan;
+using test::fewestBuffers;
+using test::firstPlanSettings;
+using test::forModelCases;
 using test::HiddenBlockOnFirstPlan;
 using test::ModelCase;
 using test::OneBuffer;
 using test::SyntheticOracle;
-using test::bufferVisits;
-using test::feasiblePlan;
-using test::firstPlanSettings;
-using test::fewestBuffers;
-using test::forModelCases;
 
 TEST(GraspModelSearch, OneBufferInstanceNeedsExactlyOne) {
   OneBuffer hb;
@@ -72,9 +72,10 @@ TEST(GraspModelSearch, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
     perts_total += r.stats.buffers;
     bound_total += bound.remaining(start);
   }
-  std::printf("[ synthetic ] grasp model on %d non-monotone instances: buffers %d (PERTS alone %d, lower bound %d), "
-              "fewer than PERTS on %d\n",
-              tried, model_total, perts_total, bound_total, fewer);
+  std::printf(
+      "[ synthetic ] grasp model on %d non-monotone instances: buffers %d (PERTS alone %d, lower bound %d), "
+      "fewer than PERTS on %d\n",
+      tried, model_total, perts_total, bound_total, fewer);
   EXPECT_GE(tried, 15);
 }
 
@@ -123,7 +124,8 @@ TEST(GraspModelSearch, LearnsAFailureTheGraspsDoNotShow) {
     }
     Arrangement a = start;
     std::size_t i = 0;
-    for (; i < plan.size() && hb.oracle.feasible(a, plan[i].object, plan[i].to); ++i) a.where[plan[i].object] = plan[i].to;
+    for (; i < plan.size() && hb.oracle.feasible(a, plan[i].object, plan[i].to); ++i)
+      a.where[plan[i].object] = plan[i].to;
     feasible = i == plan.size();
     if (feasible) break;
     const long before = moves;

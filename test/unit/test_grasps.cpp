@@ -45,7 +45,8 @@ TEST_F(GraspsOfAllCells, CoverageReachesTheFigures) {
   std::string missing;
   for (const PositionGrasps& pg : *all_) {
     EXPECT_LE(pg.grasps.size(), c.grasp.approach_yaws.size());
-    if (!pg.grasps.empty()) ++with;
+    if (!pg.grasps.empty())
+      ++with;
     else {
       missing += " cell " + std::to_string(pg.cell) + " (" + pg.failure + ")";
       EXPECT_FALSE(pg.failure.empty());
@@ -167,7 +168,8 @@ TEST_F(GraspsOfAllCells, SeedingFromTheCellsAroundKeepsTheGraspsOfOffGridPositio
     }
     EXPECT_EQ(among.footprint, full.footprint);
     for (const Grasp& g : among.grasps) {
-      const auto [dp, dr] = Kinematics::poseError(world_->kinematics().toolPose(g.q_grasp), gen_->toolTarget(p, g.yaw, 0.0));
+      const auto [dp, dr] =
+          Kinematics::poseError(world_->kinematics().toolPose(g.q_grasp), gen_->toolTarget(p, g.yaw, 0.0));
       EXPECT_LT(dp, c.ik.position_tolerance);
       EXPECT_LT(dr, c.ik.orientation_tolerance);
       EXPECT_FALSE(intersects(g.allCells() | g.holding_cells, among.footprint));

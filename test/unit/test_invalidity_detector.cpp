@@ -8,8 +8,8 @@
 namespace shelf {
 namespace {
 
-using test::SyntheticOracle;
 using test::cells;
+using test::SyntheticOracle;
 
 TEST(InvalidityDetector, PaperExampleHittingSets) {
   // C_4^1 = {o2}, C_4^2 = {o1}, C_4^3 = {o3, o5}  ->  {o1, o2, o3}, {o1, o2, o5}

@@ -13,10 +13,10 @@ namespace shelf {
 namespace {
 
 using test::OneBuffer;
-using test::SolverRun;
-using test::SyntheticOracle;
 using test::replays;
 using test::runSolver;
+using test::SolverRun;
+using test::SyntheticOracle;
 
 TEST(MonotoneSolver, RandomInstancesAllSolversAgree) {
   Scene scene = test::syntheticScene();
@@ -63,9 +63,10 @@ TEST(MonotoneSolver, RandomInstancesAllSolversAgree) {
     }
   }
   const double ratio = static_cast<double>(cirs_moves) / static_cast<double>(dfs_moves);
-  std::printf("[ synthetic ] %d instances, %d monotone-solvable; move() calls: mRS %ld, DFS_DP %ld, CIRS %ld "
-              "(CIRS/DFS_DP = %.3f), CIRS pruned %ld moves\n",
-              instances, solvable, mrs_moves, dfs_moves, cirs_moves, ratio, pruned);
+  std::printf(
+      "[ synthetic ] %d instances, %d monotone-solvable; move() calls: mRS %ld, DFS_DP %ld, CIRS %ld "
+      "(CIRS/DFS_DP = %.3f), CIRS pruned %ld moves\n",
+      instances, solvable, mrs_moves, dfs_moves, cirs_moves, ratio, pruned);
   std::printf("[ synthetic ] on the monotone-solvable ones only: DFS_DP %ld, CIRS %ld (ratio %.3f)\n", dfs_solvable,
               cirs_solvable, static_cast<double>(cirs_solvable) / static_cast<double>(dfs_solvable));
   EXPECT_GE(instances, 200);
@@ -81,8 +82,8 @@ TEST(MonotoneSolver, UnsolvableMonotoneLeavesPartialTree) {
   MrsSolver mrs(hb.oracle);
   DfsDpSolver dfs(hb.oracle);
   CirsSolver cirs(hb.oracle);
-  for (MonotoneSolver* s : {static_cast<MonotoneSolver*>(&mrs), static_cast<MonotoneSolver*>(&dfs),
-                            static_cast<MonotoneSolver*>(&cirs)}) {
+  for (MonotoneSolver* s :
+       {static_cast<MonotoneSolver*>(&mrs), static_cast<MonotoneSolver*>(&dfs), static_cast<MonotoneSolver*>(&cirs)}) {
     SCOPED_TRACE(s->name());
     const SolverRun run = runSolver(*s, hb.oracle, start, goal);
     EXPECT_FALSE(run.r.solved);

@@ -69,27 +69,64 @@ std::vector<std::pair<std::string, std::string>> jsonFields(const PlanResult& r,
 TEST(Outcome, JsonLineHasItsKeysInOrder) {
   std::vector<std::string> keys;
   for (const auto& [key, value] : jsonFields(PlanResult(), true, false)) keys.push_back(key);
-  const std::vector<std::string> expected{
-      "solved", "validated", "unsolvable", "message", "method", "labeled", "objects",
-      "planning_seconds", "execution_seconds", "actions", "buffers", "buffers_dropped", "buffer_lower_bound",
-      "first_plan_buffers", "model_plan_buffers", "model_conflicts", "model_buffer_bound", "motion_queries",
-      "motion_queries_per_action", "collision_checks", "moves_tried", "pruned_moves", "sampling_queries",
-      "sampling_solved", "ordering", "roadmap_loaded_from_cache"};
+  const std::vector<std::string> expected{"solved",
+                                          "validated",
+                                          "unsolvable",
+                                          "message",
+                                          "method",
+                                          "labeled",
+                                          "objects",
+                                          "planning_seconds",
+                                          "execution_seconds",
+                                          "actions",
+                                          "buffers",
+                                          "buffers_dropped",
+                                          "buffer_lower_bound",
+                                          "first_plan_buffers",
+                                          "model_plan_buffers",
+                                          "model_conflicts",
+                                          "model_buffer_bound",
+                                          "motion_queries",
+                                          "motion_queries_per_action",
+                                          "collision_checks",
+                                          "moves_tried",
+                                          "pruned_moves",
+                                          "sampling_queries",
+                                          "sampling_solved",
+                                          "ordering",
+                                          "roadmap_loaded_from_cache"};
   EXPECT_EQ(keys, expected);
 }
 
 TEST(Outcome, JsonLineKeysShowTheirOwnFigures) {
   std::map<std::string, std::string> fields;
   for (const auto& [key, value] : jsonFields(distinctFigures(), false, true)) fields[key] = value;
-  const std::map<std::string, std::string> expected{
-      {"solved", "true"}, {"validated", "true"}, {"unsolvable", "false"}, {"message", "solved"},
-      {"method", "PERTS(CIRS)"}, {"labeled", "false"}, {"objects", "9"}, {"planning_seconds", "1.5"},
-      {"execution_seconds", "60.25"}, {"actions", "11"}, {"buffers", "2"}, {"buffers_dropped", "3"},
-      {"buffer_lower_bound", "1"}, {"first_plan_buffers", "5"}, {"model_plan_buffers", "4"},
-      {"model_conflicts", "6"}, {"model_buffer_bound", "7"}, {"motion_queries", "44"},
-      {"motion_queries_per_action", "4"}, {"collision_checks", "83"}, {"moves_tried", "81"},
-      {"pruned_moves", "82"}, {"sampling_queries", "84"}, {"sampling_solved", "85"}, {"ordering", "3 1 2 "},
-      {"roadmap_loaded_from_cache", "true"}};
+  const std::map<std::string, std::string> expected{{"solved", "true"},
+                                                    {"validated", "true"},
+                                                    {"unsolvable", "false"},
+                                                    {"message", "solved"},
+                                                    {"method", "PERTS(CIRS)"},
+                                                    {"labeled", "false"},
+                                                    {"objects", "9"},
+                                                    {"planning_seconds", "1.5"},
+                                                    {"execution_seconds", "60.25"},
+                                                    {"actions", "11"},
+                                                    {"buffers", "2"},
+                                                    {"buffers_dropped", "3"},
+                                                    {"buffer_lower_bound", "1"},
+                                                    {"first_plan_buffers", "5"},
+                                                    {"model_plan_buffers", "4"},
+                                                    {"model_conflicts", "6"},
+                                                    {"model_buffer_bound", "7"},
+                                                    {"motion_queries", "44"},
+                                                    {"motion_queries_per_action", "4"},
+                                                    {"collision_checks", "83"},
+                                                    {"moves_tried", "81"},
+                                                    {"pruned_moves", "82"},
+                                                    {"sampling_queries", "84"},
+                                                    {"sampling_solved", "85"},
+                                                    {"ordering", "3 1 2 "},
+                                                    {"roadmap_loaded_from_cache", "true"}};
   EXPECT_EQ(fields, expected);
 }
 
@@ -117,9 +154,9 @@ TEST(Outcome, CsvHeaderAndRowComeFromTheSameFigures) {
 
 TEST(Outcome, FoundAndUnsolvableFollowTheStatus) {
   for (PlanStatus s : {PlanStatus::Solved, PlanStatus::Invalid}) EXPECT_TRUE(planFound(s));
-  for (PlanStatus s : {PlanStatus::TimeLimit, PlanStatus::NoMonotonePlan, PlanStatus::SearchExhausted,
-                       PlanStatus::NoGraspAtStart, PlanStatus::NoGraspAtGoal, PlanStatus::BlockedInEveryOrder,
-                       PlanStatus::Error})
+  for (PlanStatus s :
+       {PlanStatus::TimeLimit, PlanStatus::NoMonotonePlan, PlanStatus::SearchExhausted, PlanStatus::NoGraspAtStart,
+        PlanStatus::NoGraspAtGoal, PlanStatus::BlockedInEveryOrder, PlanStatus::Error})
     EXPECT_FALSE(planFound(s));
   for (PlanStatus s : {PlanStatus::NoGraspAtStart, PlanStatus::NoGraspAtGoal, PlanStatus::BlockedInEveryOrder})
     EXPECT_TRUE(provedUnsolvable(s));
@@ -130,10 +167,12 @@ TEST(Outcome, FoundAndUnsolvableFollowTheStatus) {
 
 // The classification reads the status, whatever the message says.
 TEST(Outcome, SeedVerdictFollowsTheMonotoneSolvesStatus) {
-  const std::vector<std::pair<PlanStatus, SeedVerdict>> cases{
-      {PlanStatus::Solved, SeedVerdict::Monotone},          {PlanStatus::NoMonotonePlan, SeedVerdict::NonMonotone},
-      {PlanStatus::NoGraspAtStart, SeedVerdict::Ungraspable}, {PlanStatus::NoGraspAtGoal, SeedVerdict::Ungraspable},
-      {PlanStatus::TimeLimit, SeedVerdict::Undecided},      {PlanStatus::Invalid, SeedVerdict::Undecided}};
+  const std::vector<std::pair<PlanStatus, SeedVerdict>> cases{{PlanStatus::Solved, SeedVerdict::Monotone},
+                                                              {PlanStatus::NoMonotonePlan, SeedVerdict::NonMonotone},
+                                                              {PlanStatus::NoGraspAtStart, SeedVerdict::Ungraspable},
+                                                              {PlanStatus::NoGraspAtGoal, SeedVerdict::Ungraspable},
+                                                              {PlanStatus::TimeLimit, SeedVerdict::Undecided},
+                                                              {PlanStatus::Invalid, SeedVerdict::Undecided}};
   for (const auto& [status, verdict] : cases) {
     PlanResult r;
     r.status = status;

@@ -17,15 +17,15 @@
 namespace shelf {
 namespace {
 
-using test::HiddenBlockOnFirstPlan;
-using test::ModelCase;
-using test::OneBuffer;
-using test::SyntheticOracle;
 using test::fewestBuffers;
 using test::firstPlanSettings;
 using test::forModelCases;
+using test::HiddenBlockOnFirstPlan;
+using test::ModelCase;
+using test::OneBuffer;
 using test::replays;
 using test::runSolver;
+using test::SyntheticOracle;
 
 TEST(Perts, OneBufferInstanceSolvedWithOneBuffer) {
   for (int method = 0; method < 3; ++method)
@@ -140,9 +140,10 @@ TEST(Perts, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
     first_total += r.stats.first_plan_buffers;
     final_total += r.stats.buffers;
   }
-  std::printf("[ synthetic ] PERTS(CIRS) searching on after its first plan: %d of %d instances improved, buffers %d -> %d "
-              "(lower bound %d)\n",
-              improved, tried, first_total, final_total, bound_total);
+  std::printf(
+      "[ synthetic ] PERTS(CIRS) searching on after its first plan: %d of %d instances improved, buffers %d -> %d "
+      "(lower bound %d)\n",
+      improved, tried, first_total, final_total, bound_total);
   EXPECT_GT(improved, 0);
 }
 
@@ -171,7 +172,8 @@ TEST(Perts, SearchAfterTheFirstPlanEndsWhenNothingIsLeftToTry) {
     if (!perts.solve(start, goal, o.home(), Deadline::in(1.0)).solved()) continue;
     const Deadline deadline = Deadline::in(20.0);
     const PertsResult r = perts.solve(start, goal, o.home(), deadline);
-    if (!r.solved() || r.stats.buffers - 1 < std::max(1, r.stats.buffer_lower_bound)) continue;  // the root left the search
+    if (!r.solved() || r.stats.buffers - 1 < std::max(1, r.stats.buffer_lower_bound))
+      continue;  // the root left the search
     ++checked;
     EXPECT_FALSE(deadline.expired()) << "seed " << seed << ": the search ran to the deadline";
     EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
@@ -186,7 +188,8 @@ TEST(Perts, ProvablyUnsolvableEndsAtOnce) {
   oracle.setGrasps(0, Arrangement::kAtStart, {});  // object 0 can never be picked
   CirsSolver cirs(oracle);
   Perts perts(scene, inst, oracle, cirs, firstPlanSettings(), 1);
-  const PertsResult r = perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(60.0));
+  const PertsResult r =
+      perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(60.0));
   EXPECT_EQ(r.status, PlanStatus::BlockedInEveryOrder);
   EXPECT_EQ(r.stats.buffer_lower_bound, BufferBound::kUnreachable);
   EXPECT_EQ(r.perturbation_attempts, 0);
@@ -281,9 +284,10 @@ TEST(Perts, RandomNonMonotoneInstances) {
       }
     }
   }
-  std::printf("[ synthetic ] PERTS(CIRS) on %d non-monotone instances: %d solved, mean buffers %.2f; "
-              "move() calls PERTS(CIRS) %ld vs PERTS(DFS_DP) %ld\n",
-              tried, solved, solved ? static_cast<double>(buffers) / solved : 0.0, cirs_moves, dfs_moves);
+  std::printf(
+      "[ synthetic ] PERTS(CIRS) on %d non-monotone instances: %d solved, mean buffers %.2f; "
+      "move() calls PERTS(CIRS) %ld vs PERTS(DFS_DP) %ld\n",
+      tried, solved, solved ? static_cast<double>(buffers) / solved : 0.0, cirs_moves, dfs_moves);
   EXPECT_GE(tried, 10);
   EXPECT_GE(solved, tried / 2);
 }

@@ -5,8 +5,8 @@
 #include <atomic>
 #include <vector>
 
-#include "shelf_rearrangement/util/deadline.h"
 #include "shelf_rearrangement/task/plan_progress.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 using namespace shelf;
 

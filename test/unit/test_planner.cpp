@@ -212,9 +212,12 @@ TEST_F(Planner, ACancelledSearchStopsAndSaysSo) {
   const PlanResult solved = run(swapInstance(s), "CIRS", false, 60);
   ASSERT_TRUE(solved.solved()) << solved.message;
   const std::atomic<bool> lowered{false};
-  EXPECT_TRUE(validateSolution(s, test::smallConfig().grasp, test::smallConfig().validator, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&lowered)).valid);
+  EXPECT_TRUE(validateSolution(s, test::smallConfig().grasp, test::smallConfig().validator, test::robot(),
+                               swapInstance(s), solved.solution, Deadline::never().cancelledBy(&lowered))
+                  .valid);
   const ValidationReport stopped =
-      validateSolution(s, test::smallConfig().grasp, test::smallConfig().validator, test::robot(), swapInstance(s), solved.solution, Deadline::never().cancelledBy(&cancel));
+      validateSolution(s, test::smallConfig().grasp, test::smallConfig().validator, test::robot(), swapInstance(s),
+                       solved.solution, Deadline::never().cancelledBy(&cancel));
   EXPECT_FALSE(stopped.valid);
   EXPECT_EQ(stopped.message, "stopped before the end");
 }
@@ -255,7 +258,8 @@ TEST_F(Planner, UngraspableObjectIsReportedAtOnce) {
                test::objectSpec(s, 7, s.grid.center(corner), s.grid.index(0, 10))};
   b.source = "goal in the corner";
   b.objects = {test::objectSpec(s, 3, elsewhere, corner)};
-  for (const auto& [inst, id, why] : {std::tuple{&a, 7, PlanStatus::NoGraspAtStart}, std::tuple{&b, 3, PlanStatus::NoGraspAtGoal}}) {
+  for (const auto& [inst, id, why] :
+       {std::tuple{&a, 7, PlanStatus::NoGraspAtStart}, std::tuple{&b, 3, PlanStatus::NoGraspAtGoal}}) {
     validateInstance(*inst, s);
     for (const char* method : {"CIRS", "mRS"}) {
       const PlanResult r = run(*inst, method, false, 30.0);
@@ -339,8 +343,8 @@ TEST_F(Planner, ValidatorRejectsAWaypointMovedIntoAnObject) {
           break;
         }
   }
-  ASSERT_FALSE(contact.empty()) << "no grasp configuration collides with an object reachable shelf-free ("
-                                << candidates << " colliding candidates)";
+  ASSERT_FALSE(contact.empty()) << "no grasp configuration collides with an object reachable shelf-free (" << candidates
+                                << " colliding candidates)";
 
   Solution broken = plan.solution;
   TrajectorySegment& transit = broken.motions[m].segments.front();
@@ -420,7 +424,8 @@ TEST_F(Planner, SmoothingKeepsPlansValidAndShortensPaths) {
     CirsSolver cirs(oracle);
     SearchTree tree;
     const Arrangement start = Arrangement::start(inst);
-    const SolveResult r = cirs.solve(tree, tree.addRoot(start, oracle.home()), Arrangement::goal(inst), Deadline::in(30));
+    const SolveResult r =
+        cirs.solve(tree, tree.addRoot(start, oracle.home()), Arrangement::goal(inst), Deadline::in(30));
     if (!r.solved) continue;
     ++plans;
     const Solution raw = tree.traceBack(r.goal_node);
@@ -497,7 +502,8 @@ TEST_F(Planner, ThoroughMovesReachWhatTheRoadmapMisses) {
           const int n = interpolationSegments(a, b, c.validator.step);
           for (int j = 0; j <= n; ++j) {
             const std::string hit = check.collision(a + (b - a) * (static_cast<double>(j) / n));
-            EXPECT_TRUE(hit.empty()) << inst.source << ", object " << object << ", " << kindName(seg.kind) << ": " << hit;
+            EXPECT_TRUE(hit.empty()) << inst.source << ", object " << object << ", " << kindName(seg.kind) << ": "
+                                     << hit;
           }
           ++pieces;
         }

@@ -50,9 +50,8 @@ struct TwoMoves {
     solution.motions[0].to = 3;
     solution.motions[1].object = 0;
     solution.motions[1].to = 5;
-    samples = {sample(0, 0, false, 0.0), sample(1, 0, true, 0.1), sample(2, 0, false, 0.2),
-               sample(3, 1, false, 0.3), sample(4, 1, true, 0.4), sample(5, 1, false, 0.5),
-               sample(6, 1, false, 0.6)};
+    samples = {sample(0, 0, false, 0.0), sample(1, 0, true, 0.1),  sample(2, 0, false, 0.2), sample(3, 1, false, 0.3),
+               sample(4, 1, true, 0.4),  sample(5, 1, false, 0.5), sample(6, 1, false, 0.6)};
   }
 };
 
@@ -150,7 +149,8 @@ TEST(Playback, RefusesPlansItCannotShow) {
   TwoMoves standing_still;
   standing_still.samples[3].t = standing_still.samples[2].t;
   why.clear();
-  EXPECT_FALSE(Playback::build(standing_still.solution, standing_still.samples, standing_still.instance, playback, why));
+  EXPECT_FALSE(
+      Playback::build(standing_still.solution, standing_still.samples, standing_still.instance, playback, why));
   EXPECT_FALSE(why.empty());
 
   TwoMoves never_held;
@@ -159,7 +159,8 @@ TEST(Playback, RefusesPlansItCannotShow) {
 
   TwoMoves unknown_object;
   unknown_object.solution.motions[1].object = 2;
-  EXPECT_FALSE(Playback::build(unknown_object.solution, unknown_object.samples, unknown_object.instance, playback, why));
+  EXPECT_FALSE(
+      Playback::build(unknown_object.solution, unknown_object.samples, unknown_object.instance, playback, why));
 
   EXPECT_TRUE(Playback::build(good.solution, good.samples, good.instance, playback, why)) << why;
 }

@@ -504,7 +504,8 @@ TEST_F(Roadmap, BoxedInGoalFailsOnItsOwnSide) {
   CollisionWorld world(s, test::robot(), c.ik);
   RoadmapPlanner planner(rm, world, c.roadmap_query, c.collision, test::heldObject());
   std::map<std::vector<double>, int> node_of;
-  for (int v = 0; v < rm.nodeCount(); ++v) node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
+  for (int v = 0; v < rm.nodeCount(); ++v)
+    node_of[std::vector<double>(rm.node(v).data(), rm.node(v).data() + rm.dof)] = v;
   const JointVector home = rm.nodeConfig(rm.home_node);
   int tested = 0;
   for (int c : {s.grid.index(3, 10), s.grid.index(2, 5), s.grid.index(4, 15)}) {
@@ -605,9 +606,8 @@ TEST_F(Roadmap, DamagedCacheIsRebuilt) {
 
   RoadmapBuildInfo info;
   std::string log;
-  const LabeledRoadmap again =
-      loadOrBuildRoadmap(c.roadmapInputs(), test::robot(), path, false, 0,
-                         [&](const std::string& m) { log += m; }, info);
+  const LabeledRoadmap again = loadOrBuildRoadmap(
+      c.roadmapInputs(), test::robot(), path, false, 0, [&](const std::string& m) { log += m; }, info);
   EXPECT_FALSE(info.loaded_from_cache);
   EXPECT_NE(info.cache_note.find("damaged"), std::string::npos) << info.cache_note;
   EXPECT_NE(log.find("warning"), std::string::npos);
@@ -761,8 +761,7 @@ TEST_F(Roadmap, ConcurrentWritersNeitherFailNorShowAPartialFile) {
       }
     }
   }
-  std::cout << "[concurrent writers] 2 x 20 saves, " << reads << " reads meanwhile, " << failed_reads
-            << " failed\n";
+  std::cout << "[concurrent writers] 2 x 20 saves, " << reads << " reads meanwhile, " << failed_reads << " failed\n";
   LabeledRoadmap loaded;
   std::string why;
   ASSERT_TRUE(loadRoadmap(cache.string(), hash, rm.dof, loaded, why)) << why;
@@ -811,7 +810,8 @@ TEST_F(Roadmap, UnwritableCacheFolderStillPlans) {
   EXPECT_THROW(saveRoadmap(rm, smallSourceHash(), "/proc/shelf_rearrangement/roadmap.bin"), std::exception);
 
   std::string log;
-  RearrangementPlanner planner(c, test::robot(), [&](const std::string& m) { log += m; }, cache);
+  RearrangementPlanner planner(
+      c, test::robot(), [&](const std::string& m) { log += m; }, cache);
   EXPECT_FALSE(planner.roadmapInfo().loaded_from_cache);
   expectSameRoadmap(rm, planner.roadmap());
   std::size_t warnings = 0;
@@ -889,8 +889,8 @@ TEST_F(Roadmap, KeptJoinsAnswerLikeFreshOnes) {
     EXPECT_EQ(ok, fresh.query(from, to, objects, mode, Deadline::in(30), fresh_path)) << "query " << q;
     found += ok;
     for (std::size_t i = 0; ok && i + 1 < path.size(); ++i) {
-      EXPECT_TRUE(kept.segmentValid(path[i], path[i + 1], objects, mode == MotionMode::Transfer,
-                                    RoadmapPlanner::Statics::All))
+      EXPECT_TRUE(
+          kept.segmentValid(path[i], path[i + 1], objects, mode == MotionMode::Transfer, RoadmapPlanner::Statics::All))
           << "query " << q << " piece " << i;
       joins_checked += i == 0 || i + 2 == path.size();
     }

@@ -104,7 +104,7 @@ TEST(SamplingPlanner, AnswersShelfQueriesTheSmallRoadmapCannot) {
     EXPECT_TRUE(replayValid(replay_world, path, q)) << "a sampled path collides or leaves the joint limits";
   }
   std::cout << "[sampling] of " << kQueries << " queries into the shelf: roadmap (300 nodes) " << roadmap_solved
-              << ", sampling planner " << sampling_solved << ", sampling planner only " << sampling_only << "\n";
+            << ", sampling planner " << sampling_solved << ", sampling planner only " << sampling_only << "\n";
   EXPECT_EQ(sampling.queries(), kQueries);
   EXPECT_EQ(sampling.solved(), sampling_solved);
   EXPECT_GT(sampling_only, 0);  // the test exercises what the roadmap misses

@@ -91,9 +91,9 @@ void expectWithinLimits(const std::vector<TrajectorySample>& x, const TimingLimi
       worst_a = std::max(worst_a, std::abs(a[j]) / l.acceleration[j]);
     }
   }
-  std::cout << "[timing] " << x.size() << " samples over " << x.back().t << " s; highest velocity "
-            << 100.0 * worst_v << "% and acceleration " << 100.0 * worst_a
-            << "% of a limit (finite differences); velocity mismatch " << worst_mismatch << " rad/s\n";
+  std::cout << "[timing] " << x.size() << " samples over " << x.back().t << " s; highest velocity " << 100.0 * worst_v
+            << "% and acceleration " << 100.0 * worst_a << "% of a limit (finite differences); velocity mismatch "
+            << worst_mismatch << " rad/s\n";
 }
 
 }  // namespace

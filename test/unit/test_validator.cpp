@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
-#include <limits>
-#include <tuple>
 #include <iostream>
+#include <limits>
 #include <optional>
-#include <sstream>
 #include <random>
+#include <sstream>
+#include <tuple>
 
 #include "shelf_rearrangement/collision/collision_world.h"
 #include "shelf_rearrangement/grasps/grasp_set.h"
@@ -28,7 +28,8 @@ namespace {
 
 // True when the straight joint-space line a -> b is clear of the shelf (CollisionWorld, with
 // the planner's margin) at the validator step.
-bool straightLineClear(CollisionWorld& world, const JointVector& a, const JointVector& b, const HeldObject* held = nullptr) {
+bool straightLineClear(CollisionWorld& world, const JointVector& a, const JointVector& b,
+                       const HeldObject* held = nullptr) {
   const Config& c = test::config();
   const int n = interpolationSegments(a, b, c.validator.step);
   const double margin = c.collision.safety_margin;
@@ -75,8 +76,9 @@ constexpr int kAnywhere = -2;
                                          << " waypoint " << r.waypoint << ": ";
   };
   if (r.valid) return failure() << "the plan passed";
-  for (const auto& [want, got, what] : {std::tuple{motion, r.motion, "motion"}, std::tuple{segment, r.segment, "segment"},
-                                        std::tuple{waypoint, r.waypoint, "waypoint"}})
+  for (const auto& [want, got, what] :
+       {std::tuple{motion, r.motion, "motion"}, std::tuple{segment, r.segment, "segment"},
+        std::tuple{waypoint, r.waypoint, "waypoint"}})
     if (want != kAnywhere && want != got) return failure() << "expected " << what << " " << want;
   if (r.message.find(words) == std::string::npos) return failure() << "expected '" << words << "'";
   return ::testing::AssertionSuccess();
@@ -140,7 +142,8 @@ std::optional<HandMade> Validator::plan_;
 
 TEST_F(Validator, HandMadePickAndPlacePasses) {
   const ValidationReport r = validate(oneObject(), validPlan());
-  EXPECT_TRUE(r.valid) << r.message << " at motion " << r.motion << " segment " << r.segment << " waypoint " << r.waypoint;
+  EXPECT_TRUE(r.valid) << r.message << " at motion " << r.motion << " segment " << r.segment << " waypoint "
+                       << r.waypoint;
   EXPECT_NE(r.message.find("valid"), std::string::npos);
   // The same plan twice (picked and put back again) is valid too.
   Solution twice = validPlan();
@@ -413,7 +416,8 @@ class ValidatorMovedObject : public ::testing::Test {
     const JointVector& q = straight.waypoints.back();
     const Eigen::Isometry3d at = kin.toolPose(q);
     Eigen::Isometry3d target = at;
-    target.translation() += depth * (at.translation() - kin.toolPose(straight.waypoints.front()).translation()).normalized();
+    target.translation() +=
+        depth * (at.translation() - kin.toolPose(straight.waypoints.front()).translation()).normalized();
     std::mt19937_64 rng(7);
     JointVector out;
     if (!kin.solve(target, q, rng, out)) return std::nullopt;
@@ -470,48 +474,51 @@ TEST_F(ValidatorMovedObject, RealPlansAreValid) {
 // The approach turns the wrist (the last joint by pi/2) on its way in and back at the grasp: the
 // fingers, now above and below the grasp point, sweep through the object to be picked.
 TEST_F(ValidatorMovedObject, ApproachWithTheWristTurnedIsRejected) {
-  expectRejectedWhereTheArmEntersTheMovedObject([](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
-    const Motion& mo = p.solution.motions[m];
-    EXPECT_EQ(mo.segments[1].kind, Kind::Approach);
-    seg = mo.segments[1];
-    JointVector turned = seg.waypoints.back();
-    const int last = static_cast<int>(turned.size()) - 1;
-    turned[last] += turned[last] + M_PI / 2 <= test::robot()->upper()[last] ? M_PI / 2 : -M_PI / 2;
-    seg.waypoints.insert(seg.waypoints.end() - 1, turned);
-    xy = positionOf(test::smallConfig().scene, p.instance, before(p, m), mo.object);
-    return 1;
-  });
+  expectRejectedWhereTheArmEntersTheMovedObject(
+      [](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
+        const Motion& mo = p.solution.motions[m];
+        EXPECT_EQ(mo.segments[1].kind, Kind::Approach);
+        seg = mo.segments[1];
+        JointVector turned = seg.waypoints.back();
+        const int last = static_cast<int>(turned.size()) - 1;
+        turned[last] += turned[last] + M_PI / 2 <= test::robot()->upper()[last] ? M_PI / 2 : -M_PI / 2;
+        seg.waypoints.insert(seg.waypoints.end() - 1, turned);
+        xy = positionOf(test::smallConfig().scene, p.instance, before(p, m), mo.object);
+        return 1;
+      });
 }
 
 // After placing, the retreat first pushes the tool 3 cm further in than the grasp (the palm
 // through the object just placed), then backs out as planned.
 TEST_F(ValidatorMovedObject, RetreatThroughThePlacedObjectIsRejected) {
-  expectRejectedWhereTheArmEntersTheMovedObject([](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
-    const Motion& mo = p.solution.motions[m];
-    EXPECT_EQ(mo.segments[3].kind, Kind::Place);
-    EXPECT_EQ(mo.segments[4].kind, Kind::Retreat);
-    const std::optional<JointVector> in = deeper(mo.segments[3], 0.03);
-    if (!in) return -1;
-    seg = mo.segments[4];
-    seg.waypoints.insert(seg.waypoints.begin() + 1, {*in, seg.waypoints.front()});
-    xy = test::smallConfig().scene.grid.center(mo.to);
-    return 4;
-  });
+  expectRejectedWhereTheArmEntersTheMovedObject(
+      [](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
+        const Motion& mo = p.solution.motions[m];
+        EXPECT_EQ(mo.segments[3].kind, Kind::Place);
+        EXPECT_EQ(mo.segments[4].kind, Kind::Retreat);
+        const std::optional<JointVector> in = deeper(mo.segments[3], 0.03);
+        if (!in) return -1;
+        seg = mo.segments[4];
+        seg.waypoints.insert(seg.waypoints.begin() + 1, {*in, seg.waypoints.front()});
+        xy = test::smallConfig().scene.grid.center(mo.to);
+        return 4;
+      });
 }
 
 // The transit reaches the pre-grasp, dips 3 cm beyond the grasp (the palm through the object to
 // be picked) and comes back to the pre-grasp, where the approach starts as planned.
 TEST_F(ValidatorMovedObject, TransitThroughTheObjectToPickIsRejected) {
-  expectRejectedWhereTheArmEntersTheMovedObject([](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
-    const Motion& mo = p.solution.motions[m];
-    EXPECT_EQ(mo.segments[0].kind, Kind::Transit);
-    const std::optional<JointVector> in = deeper(mo.segments[1], 0.03);
-    if (!in) return -1;
-    seg = mo.segments[0];
-    seg.waypoints.insert(seg.waypoints.end(), {*in, seg.waypoints.back()});
-    xy = positionOf(test::smallConfig().scene, p.instance, before(p, m), mo.object);
-    return 0;
-  });
+  expectRejectedWhereTheArmEntersTheMovedObject(
+      [](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
+        const Motion& mo = p.solution.motions[m];
+        EXPECT_EQ(mo.segments[0].kind, Kind::Transit);
+        const std::optional<JointVector> in = deeper(mo.segments[1], 0.03);
+        if (!in) return -1;
+        seg = mo.segments[0];
+        seg.waypoints.insert(seg.waypoints.end(), {*in, seg.waypoints.back()});
+        xy = positionOf(test::smallConfig().scene, p.instance, before(p, m), mo.object);
+        return 0;
+      });
 }
 
 namespace {
@@ -520,8 +527,8 @@ namespace {
 // objects), the 12 goal objects, CollisionWorld's and the validator's verdicts on each.
 struct Agreement {
   int n = 0, cw_contact = 0, cw_clear = 0;
-  std::vector<std::string> contact_missed;    // CollisionWorld: contact at margin 0; validator: none
-  std::vector<std::string> margin_violated;   // CollisionWorld: safety margin clear; validator: penetration
+  std::vector<std::string> contact_missed;   // CollisionWorld: contact at margin 0; validator: none
+  std::vector<std::string> margin_violated;  // CollisionWorld: safety margin clear; validator: penetration
   int clear_1mm_but_penetrating = 0;
   int clear_0_but_penetrating = 0;  // CollisionWorld clear at margin 0; validator: penetration
 };
@@ -546,9 +553,9 @@ const Agreement& agreement() {
     std::vector<JointVector> configs;
     while (static_cast<int>(configs.size()) < r.n / 2) configs.push_back(uniformConfiguration(*robot, rng));
     for (int tries = 0; static_cast<int>(configs.size()) < r.n && tries < 20 * r.n; ++tries) {
-      const Eigen::Vector3d p = c.roadmap.biased_region_min.array() +
-                                (c.roadmap.biased_region_max - c.roadmap.biased_region_min).array() *
-                                    Eigen::Array3d(u(rng), u(rng), u(rng));
+      const Eigen::Vector3d p =
+          c.roadmap.biased_region_min.array() +
+          (c.roadmap.biased_region_max - c.roadmap.biased_region_min).array() * Eigen::Array3d(u(rng), u(rng), u(rng));
       Eigen::Isometry3d t =
           gen.toolTarget(p.head<2>(), c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()], 0.0);
       t.translation() = p;
@@ -597,8 +604,8 @@ TEST(IndependentCollisionCheck, FindsEveryContactCollisionWorldFinds) {
 TEST(IndependentCollisionCheck, SafetyMarginClearMeansNoPenetration) {
   const Agreement& a = agreement();
   EXPECT_GT(a.cw_clear, a.n / 10);
-  EXPECT_TRUE(a.margin_violated.empty()) << a.margin_violated.size() << " violations, first: "
-                                         << a.margin_violated.front();
+  EXPECT_TRUE(a.margin_violated.empty()) << a.margin_violated.size()
+                                         << " violations, first: " << a.margin_violated.front();
   RecordProperty("collisionworld_1mm_clear_but_penetrating", a.clear_1mm_but_penetrating);
   RecordProperty("collisionworld_0mm_clear_but_penetrating", a.clear_0_but_penetrating);
 }
@@ -612,8 +619,8 @@ TEST(IndependentCollisionCheck, FindsLinkBoxInObjectBulletMissed) {
   const auto robot = test::robot();
   JointVector q(robot->dof());
   ASSERT_EQ(q.size(), 8);
-  q << 0.58574432083411432, 2.9714787599395982, -1.2396207525320184, 0.97392905587458589,
-      -0.20070625552928986, 0.50363972155352721, 0.72413254520028625, 0.50309381576480439;
+  q << 0.58574432083411432, 2.9714787599395982, -1.2396207525320184, 0.97392905587458589, -0.20070625552928986,
+      0.50363972155352721, 0.72413254520028625, 0.50309381576480439;
   IndependentCollisionCheck check(s, c.grasp, robot, 12);
   for (int k = 0; k < 12; ++k) check.setObject(k, s.grid.center(s.goal_cells[k]));
   ASSERT_LT((s.grid.center(s.goal_cells[2]) - Eigen::Vector2d(0.89, -0.125)).norm(), 1e-3);
@@ -687,8 +694,7 @@ TEST(IndependentCollisionCheck, MatchesExactBoxOracleAgainstShelfAndSelf) {
   for (int tries = 0; configs.size() < 2000 && tries < 40000; ++tries) {
     // Tool anywhere in the shelf's interior and around its walls and ceiling.
     const Eigen::Vector3d p(0.80 + 0.56 * u(rng), -0.80 + 1.6 * u(rng), 1.04 + 0.55 * u(rng));
-    Eigen::Isometry3d t =
-        gen.toolTarget(p.head<2>(), c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()], 0.0);
+    Eigen::Isometry3d t = gen.toolTarget(p.head<2>(), c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()], 0.0);
     t.translation() = p;
     JointVector q;
     if (kin.solve(t, uniformConfiguration(*robot, rng), rng, q, 5)) configs.push_back(q);
@@ -700,7 +706,8 @@ TEST(IndependentCollisionCheck, MatchesExactBoxOracleAgainstShelfAndSelf) {
     kin.linkPoses(q, poses);
     std::vector<std::tuple<int, Eigen::Isometry3d, Eigen::Vector3d>> boxes;
     for (std::size_t l = 0; l < links.size(); ++l)
-      for (const Primitive& p : links[l].collision) boxes.emplace_back(static_cast<int>(l), poses[l] * p.origin, p.dims / 2);
+      for (const Primitive& p : links[l].collision)
+        boxes.emplace_back(static_cast<int>(l), poses[l] * p.origin, p.dims / 2);
     double deepest = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       const auto& [li, ti, hi] = boxes[i];
@@ -723,7 +730,8 @@ TEST(IndependentCollisionCheck, MatchesExactBoxOracleAgainstShelfAndSelf) {
     }
     if (deepest < -1e-5 && !hit.empty()) {
       ++spurious;
-      ADD_FAILURE() << "validator: " << hit << ", but separated by " << -deepest * 1000 << " mm at q = " << q.transpose();
+      ADD_FAILURE() << "validator: " << hit << ", but separated by " << -deepest * 1000
+                    << " mm at q = " << q.transpose();
     }
   }
   EXPECT_EQ(missed, 0);

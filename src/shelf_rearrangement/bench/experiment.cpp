@@ -1,5 +1,4 @@
 #include "shelf_rearrangement/bench/experiment.h"
-#include "shelf_rearrangement/bench/statistics.h"
 
 #include <sys/resource.h>
 
@@ -13,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "shelf_rearrangement/bench/statistics.h"
 #include "shelf_rearrangement/util/parallel.h"
 
 namespace shelf {
@@ -24,7 +24,8 @@ struct Job {
   bool labeled = true;
 };
 
-std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Config& setup, std::shared_ptr<const RobotModel> robot,
+std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Config& setup,
+                                                            std::shared_ptr<const RobotModel> robot,
                                                             const LabeledRoadmap& roadmap, int jobs) {
   std::vector<std::unique_ptr<RearrangementPlanner>> out;
   for (int j = 0; j < jobs; ++j) out.push_back(std::make_unique<RearrangementPlanner>(setup, robot, roadmap));
@@ -52,8 +53,8 @@ const char* experimentName(ExperimentKind kind) {
 }
 
 std::optional<ExperimentKind> experimentNamed(const std::string& name) {
-  for (ExperimentKind k : {ExperimentKind::Ablation, ExperimentKind::Monotone, ExperimentKind::NonMonotone,
-                           ExperimentKind::Soak})
+  for (ExperimentKind k :
+       {ExperimentKind::Ablation, ExperimentKind::Monotone, ExperimentKind::NonMonotone, ExperimentKind::Soak})
     if (name == experimentName(k)) return k;
   return std::nullopt;
 }
@@ -80,7 +81,8 @@ void tally(SelectionCounts& c, SeedVerdict v) {
 
 std::vector<ClassifiedInstance> selectInstances(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                 const LabeledRoadmap& roadmap, const ExperimentConfig& config,
-                                                const Progress::Sink& progress, std::map<int, SelectionCounts>* counts) {
+                                                const Progress::Sink& progress,
+                                                std::map<int, SelectionCounts>* counts) {
   const SeedVerdict wanted =
       config.kind == ExperimentKind::NonMonotone ? SeedVerdict::NonMonotone : SeedVerdict::Monotone;
   const int jobs = std::max(1, config.jobs);
@@ -233,8 +235,8 @@ void writeIntroduction(std::ostream& md, const SummaryInput& in, const std::map<
   const ExperimentConfig& config = in.config;
   md << "# " << experimentName(config.kind) << " experiment\n\n"
      << "Time limit " << config.time_limit << " s per run, up to " << config.instances
-     << " instances per object count (seeds in order, classified by a complete monotone CIRS solve), "
-     << config.jobs << " runs in parallel. Cells: mean seconds of the solved runs (median in brackets) / "
+     << " instances per object count (seeds in order, classified by a complete monotone CIRS solve), " << config.jobs
+     << " runs in parallel. Cells: mean seconds of the solved runs (median in brackets) / "
         "success rate; every solved run passed the independent validator.";
   if (in.reports_buffers)
     md << " Buffers: mean over the solved runs (in brackets the mean lower bound on the buffers these "
@@ -243,7 +245,8 @@ void writeIntroduction(std::ostream& md, const SummaryInput& in, const std::map<
   md << "\n\n";
   if (!counts.empty()) {
     md << "Seeds classified per object count: monotone / non-monotone / an object ungraspable where it stands "
-          "(unsolvable, skipped) / undecided within " << config.classify_time_limit << " s:";
+          "(unsolvable, skipped) / undecided within "
+       << config.classify_time_limit << " s:";
     for (const auto& [n, c] : counts)
       md << ' ' << n << ": " << c.seeds << " seeds, " << c.monotone << " / " << c.nonmonotone << " / " << c.ungraspable
          << " / " << c.undecided << ';';
@@ -371,14 +374,16 @@ void writeBufferFigures(std::ostream& md, const SummaryInput& in) {
   writeMeansOverSolved(md, in, "Mean buffers over all solved runs", &PlanStatistics::buffers);
   writeMeansOverSolved(md, in, "Mean buffer visits removed from PERTS's first plan (solved runs)",
                        &PlanStatistics::buffers_dropped);
-  writeRunsAtBound(md, in, "Solved runs whose plan has as few buffers as the lower bound allows",
-                   [](const PlanStatistics& s) { return s.buffer_lower_bound; }, false);
+  writeRunsAtBound(
+      md, in, "Solved runs whose plan has as few buffers as the lower bound allows",
+      [](const PlanStatistics& s) { return s.buffer_lower_bound; }, false);
   // The grasp model's count holds for PERTS's moves on this motion layer: with the moves it
   // planned and saw fail left out, no plan with fewer buffers was left in the model.
-  writeRunsAtBound(md, in,
-                   "Solved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
-                   "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged)",
-                   [](const PlanStatistics& s) { return std::max(s.buffer_lower_bound, s.model_buffer_bound); }, true);
+  writeRunsAtBound(
+      md, in,
+      "Solved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
+      "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged)",
+      [](const PlanStatistics& s) { return std::max(s.buffer_lower_bound, s.model_buffer_bound); }, true);
   md << "\n";
 }
 
@@ -473,7 +478,8 @@ SoakSummary summarizeSoak(const std::vector<RunRecord>& records, double time_lim
     s.peak_rss_mb = std::max(s.peak_rss_mb, r.peak_rss_mb);
     if (r.status == PlanStatus::Error) {
       ++s.crashes;
-      s.crash_messages.push_back(std::to_string(r.objects) + " objects seed " + std::to_string(r.seed) + ": " + r.error);
+      s.crash_messages.push_back(std::to_string(r.objects) + " objects seed " + std::to_string(r.seed) + ": " +
+                                 r.error);
       continue;
     }
     if (r.solved())
@@ -519,13 +525,12 @@ std::string soakSummaryMarkdown(const std::vector<RunRecord>& records, const Exp
   const SoakSummary s = summarizeSoak(records, config.time_limit);
   std::ostringstream md;
   md << std::fixed << std::setprecision(3);
-  md << "# soak\n\n"
-     << s.runs << " runs of PERTS over";
+  md << "# soak\n\n" << s.runs << " runs of PERTS over";
   for (const std::string& m : config.methods) md << ' ' << m;
-  md << " on " << config.instances << " instances drawn with seed " << config.seed
-     << " (object counts uniform over " << config.objects.front() << "-" << config.objects.back()
-     << ", instance seeds in " << kSoakFirstSeed << ".." << kSoakLastSeed << "), time limit " << config.time_limit
-     << " s, " << config.jobs << " runs in parallel. Every plan goes through the independent validator; "
+  md << " on " << config.instances << " instances drawn with seed " << config.seed << " (object counts uniform over "
+     << config.objects.front() << "-" << config.objects.back() << ", instance seeds in " << kSoakFirstSeed << ".."
+     << kSoakLastSeed << "), time limit " << config.time_limit << " s, " << config.jobs
+     << " runs in parallel. Every plan goes through the independent validator; "
         "planning_seconds runs from the request to the smoothed plan, the validation after it excluded.\n\n"
      << "| runs | solved | invalid | crashes | unsolved (proved no plan) | hit the limit | worst overrun s | p99 "
         "overrun s | longest run at the limit s | peak memory MB |\n"

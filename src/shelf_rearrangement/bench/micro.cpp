@@ -1,10 +1,10 @@
 #include "shelf_rearrangement/bench/micro.h"
-#include "shelf_rearrangement/bench/statistics.h"
 
 #include <algorithm>
 #include <chrono>
 #include <random>
 
+#include "shelf_rearrangement/bench/statistics.h"
 #include "shelf_rearrangement/motion/manipulation_planner.h"
 #include "shelf_rearrangement/task/buffer_bound.h"
 
@@ -16,7 +16,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double kQuerySeconds = 5.0;
 constexpr int kBoundSamples = 10;
 
-double micros(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::micro>(b - a).count(); }
+double micros(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
 
 Arrangement randomArrangement(const Instance& inst, std::mt19937_64& rng) {
   Arrangement a = Arrangement::start(inst);
@@ -33,8 +35,7 @@ struct MicroSamples {
 
 // The same A* query with and without labels, between two pre-grasps clear of the objects.
 void timeQueries(const LabeledRoadmap& roadmap, RoadmapPlanner& planner, const std::vector<int>& pregrasps,
-                 const SceneObjects& objects, std::mt19937_64& rng, std::vector<JointVector>& path,
-                 MicroSamples& out) {
+                 const SceneObjects& objects, std::mt19937_64& rng, std::vector<JointVector>& path, MicroSamples& out) {
   // Ends clear of the objects (drawn again, a bounded number of times): a query from inside
   // an object fails before any search.
   const auto clearPregrasp = [&] {
@@ -64,8 +65,8 @@ void timeQueries(const LabeledRoadmap& roadmap, RoadmapPlanner& planner, const s
 
 // One exact check of a roadmap configuration against shelf, itself and the objects at xy, and
 // one IK solve of its tool pose from a random seed.
-void timeCheckAndIk(const CollisionSettings& collision, const RobotModel& robot, const LabeledRoadmap& roadmap, CollisionWorld& world,
-                    const Eigen::Vector2d* xy, int n, std::mt19937_64& rng, MicroSamples& out) {
+void timeCheckAndIk(const CollisionSettings& collision, const RobotModel& robot, const LabeledRoadmap& roadmap,
+                    CollisionWorld& world, const Eigen::Vector2d* xy, int n, std::mt19937_64& rng, MicroSamples& out) {
   const JointVector q = roadmap.nodeConfig(static_cast<int>(rng() % roadmap.nodeCount()));
   auto t0 = Clock::now();
   world.setConfiguration(q);
@@ -93,8 +94,8 @@ void timeMove(const LabeledRoadmap& roadmap, CollisionWorld& world, const Manipu
   // Start grasps are made once per instance by the planner; time the move itself.
   mp.graspsAt(object, Arrangement::kAtStart);
   const auto t0 = Clock::now();
-  out.moved += mp.move(a, object, static_cast<int16_t>(inst.objects[object].goal_cell), mp.home(), Deadline::in(10.0),
-                       motion);
+  out.moved +=
+      mp.move(a, object, static_cast<int16_t>(inst.objects[object].goal_cell), mp.home(), Deadline::in(10.0), motion);
   out.moves.push_back(micros(t0, Clock::now()) / 1000.0);
 }
 

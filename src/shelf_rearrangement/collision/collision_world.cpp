@@ -28,8 +28,7 @@ std::unique_ptr<btConvexShape> makeShape(const Primitive& p) {
     case Primitive::Type::Cylinder:
       s = std::make_unique<btCylinderShapeZ>(btVector3(p.dims.x(), p.dims.x(), p.dims.y() / 2));
       break;
-    case Primitive::Type::Sphere:
-      return std::make_unique<btSphereShape>(p.dims.x());
+    case Primitive::Type::Sphere: return std::make_unique<btSphereShape>(p.dims.x());
   }
   s->setMargin(kShapeMargin);
   return s;
@@ -117,7 +116,8 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
   held_.shape = std::make_unique<btCylinderShapeZ>(
       btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2));
   held_.shape->setMargin(kShapeMargin);
-  held_.half_extents = btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2);
+  held_.half_extents =
+      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2);
   // Against the shelf and the arm the held cylinder counts as its bounding box (the box test is
   // exact and conservative; Bullet's GJK misjudged some box-cylinder contacts).
   held_.is_box = true;
@@ -273,9 +273,11 @@ CellMask CollisionWorld::cellsTouchedBy(const Shape& s, double margin) const {
   const double reach = scene_.object_radius + margin;
   // Rows and columns whose cylinders can reach the shape's box.
   const int row_lo = std::max(0, static_cast<int>(std::ceil((s.aabb_min.x() - reach - g.origin().x()) / g.step())));
-  const int row_hi = std::min(g.rows() - 1, static_cast<int>(std::floor((s.aabb_max.x() + reach - g.origin().x()) / g.step())));
+  const int row_hi =
+      std::min(g.rows() - 1, static_cast<int>(std::floor((s.aabb_max.x() + reach - g.origin().x()) / g.step())));
   const int col_lo = std::max(0, static_cast<int>(std::ceil((s.aabb_min.y() - reach - g.origin().y()) / g.step())));
-  const int col_hi = std::min(g.cols() - 1, static_cast<int>(std::floor((s.aabb_max.y() + reach - g.origin().y()) / g.step())));
+  const int col_hi =
+      std::min(g.cols() - 1, static_cast<int>(std::floor((s.aabb_max.y() + reach - g.origin().y()) / g.step())));
   for (int row = row_lo; row <= row_hi; ++row)
     for (int col = col_lo; col <= col_hi; ++col) {
       const int cell = g.index(row, col);

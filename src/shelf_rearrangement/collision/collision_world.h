@@ -1,7 +1,7 @@
 #pragma once
-#include <btBulletCollisionCommon.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <btBulletCollisionCommon.h>
 
 #include <memory>
 #include <vector>
@@ -22,8 +22,8 @@ namespace shelf {
 // object's axis comes within radius + margin of that shadow. This never misses a contact (it
 // errs by at most the margin at box corners), is the same test the edge labels use, and
 // replaces Bullet's GJK distance there, which misjudged a few box-cylinder penetrations of
-// several millimetres as clear. An upright held object against an object is two circles. Usage: setConfiguration(q[, held]) once, then any of the
-// queries. One per thread; a query allocates nothing.
+// several millimetres as clear. An upright held object against an object is two circles. Usage: setConfiguration(q[,
+// held]) once, then any of the queries. One per thread; a query allocates nothing.
 //
 // `margin` is a clearance: two shapes closer than it count as touching (negative margins are
 // not supported). Objects are the scene's upright cylinders standing on the shelf surface.
@@ -66,7 +66,7 @@ class CollisionWorld {
  private:
   struct Shape {
     std::unique_ptr<btConvexShape> shape;
-    int link = -1;  // -1 for static shelf boxes and the held object
+    int link = -1;                                   // -1 for static shelf boxes and the held object
     btTransform local = btTransform::getIdentity();  // link frame -> shape
     btTransform world = btTransform::getIdentity();
     btVector3 aabb_min{0, 0, 0}, aabb_max{0, 0, 0};

@@ -67,8 +67,7 @@ class GraspGenerator {
                JointVector& out);
   // Cells the arm (and optionally a held object) touches along q_from -> q_to at the label
   // step; false when the robot or held object hits the shelf on the way.
-  bool sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm,
-             CellMask& holding);
+  bool sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm, CellMask& holding);
 
   CollisionWorld& world_;
   GraspSettings grasp_;

@@ -1,6 +1,5 @@
 #pragma once
 #include <Eigen/Core>
-
 #include <vector>
 
 #include "shelf_rearrangement/collision/held_object.h"
@@ -16,10 +15,10 @@ class YamlReader;
 struct GraspSettings {
   std::vector<double> approach_yaws = {0 * kDegToRad,   15 * kDegToRad, -15 * kDegToRad, 30 * kDegToRad,
                                        -30 * kDegToRad, 45 * kDegToRad, -45 * kDegToRad};  // rad, from +x
-  double below_top = 0.03;          // m
-  double pregrasp_distance = 0.05;  // m back along the approach
-  double lift = 0.05;               // m
-  Eigen::Vector3d tool_up_axis = Eigen::Vector3d::UnitX();  // unit, in the tool frame
+  double below_top = 0.03;                                                                 // m
+  double pregrasp_distance = 0.05;                                                         // m back along the approach
+  double lift = 0.05;                                                                      // m
+  Eigen::Vector3d tool_up_axis = Eigen::Vector3d::UnitX();                                 // unit, in the tool frame
 };
 
 // Height of the tool point when it grasps an object standing on the scene's surface.

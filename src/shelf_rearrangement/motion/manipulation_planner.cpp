@@ -17,8 +17,8 @@ TrajectorySegment segment(TrajectorySegment::Kind kind, bool holding, std::vecto
 }  // namespace
 
 ManipulationPlanner::ManipulationPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
-                                         const ManipulationSettings& settings, const Instance& instance,
-                                         unsigned seed, std::shared_ptr<StaticEdgeVerdicts> statics)
+                                         const ManipulationSettings& settings, const Instance& instance, unsigned seed,
+                                         std::shared_ptr<StaticEdgeVerdicts> statics)
     : roadmap_(roadmap),
       world_(world),
       motion_(settings.motion),
@@ -93,14 +93,16 @@ bool ManipulationPlanner::exact(const JointVector& a, const JointVector& b, cons
 }
 
 bool ManipulationPlanner::transit(const Arrangement& before, const JointVector& q, const JointVector& to,
-                                  const SceneObjects& objects, const Deadline& deadline, std::vector<JointVector>& path) {
+                                  const SceneObjects& objects, const Deadline& deadline,
+                                  std::vector<JointVector>& path) {
   if (roadmap_planner_.query(q, to, objects, MotionMode::Transit, deadline, path)) return true;
   if (!(home_way_.before == before && home_way_.q == q)) {
     home_way_.before = before;
     home_way_.q = q;
     home_way_.found = roadmap_planner_.query(q, home(), objects, MotionMode::Transit, deadline, home_way_.path);
   }
-  if (!home_way_.found || !roadmap_planner_.query(home(), to, objects, MotionMode::Transit, deadline, path)) return false;
+  if (!home_way_.found || !roadmap_planner_.query(home(), to, objects, MotionMode::Transit, deadline, path))
+    return false;
   path.insert(path.begin(), home_way_.path.begin(), home_way_.path.end() - 1);
   return true;
 }
@@ -196,7 +198,8 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
     if (deadline.expired()) return fail("time limit");
     const Grasp& g = picks.grasps[k];
     if (intersects(g.allCells() | g.holding_cells, occupied)) continue;
-    if (!exact(g.q_pregrasp, g.q_grasp, with_self, false) || !exact(g.q_grasp, g.q_pregrasp, without_self, true)) continue;
+    if (!exact(g.q_pregrasp, g.q_grasp, with_self, false) || !exact(g.q_grasp, g.q_pregrasp, without_self, true))
+      continue;
     if (!transit(before, q_start, g.q_pregrasp, with_self, deadline, transit_path_) &&
         !sampledPath(q_start, g.q_pregrasp, with_self, false, deadline, transit_path_)) {
       stage = "no transit path to a pre-grasp";

@@ -30,8 +30,8 @@ class ManipulationPlanner : public MoveOracle {
 
   std::vector<CellMask> graspCells(int object, int16_t where) override;
   std::vector<uint32_t> graspStartBlockers(int object, int16_t where) override;
-  bool move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
-            const Deadline& deadline, Motion& out, std::string* why = nullptr) override;
+  bool move(const Arrangement& before, int object, int16_t target, const JointVector& q_start, const Deadline& deadline,
+            Motion& out, std::string* why = nullptr) override;
   JointVector home() const override { return roadmap_.nodeConfig(roadmap_.home_node); }
   // Shortcuts the roadmap paths of a finished plan (transit, and transfer from its pre-grasp on)
   // among the objects as they stand at each move; the moves' ends stay where they are. Done
@@ -83,7 +83,7 @@ class ManipulationPlanner : public MoveOracle {
   mutable MotionStats stats_;
   std::vector<JointVector> transit_path_, transfer_path_;
   std::vector<JointVector> escape_path_;  // scratch: the way home checked after placing
-  struct HomeWay {  // the last q -> home transit planned
+  struct HomeWay {                        // the last q -> home transit planned
     Arrangement before;
     JointVector q;
     bool found = false;

@@ -21,8 +21,8 @@ const char* kindName(TrajectorySegment::Kind k);
 // One pick-and-place: the object moved from where it stood (arrangement `before`) to a cell.
 struct Motion {
   int object = -1;
-  int16_t from = Arrangement::kAtStart;  // as in Arrangement::where
-  int16_t to = -1;                       // target cell
+  int16_t from = Arrangement::kAtStart;     // as in Arrangement::where
+  int16_t to = -1;                          // target cell
   std::vector<TrajectorySegment> segments;  // transit, approach, transfer, place, retreat
   JointVector start() const { return segments.front().waypoints.front(); }
   JointVector end() const { return segments.back().waypoints.back(); }
@@ -35,12 +35,12 @@ struct Solution {
 };
 
 struct MotionStats {
-  long motion_queries = 0;   // A* queries on the roadmap
-  long collision_checks = 0; // exact configuration checks
-  long moves_planned = 0;    // move() calls
+  long motion_queries = 0;    // A* queries on the roadmap
+  long collision_checks = 0;  // exact configuration checks
+  long moves_planned = 0;     // move() calls
   long moves_failed = 0;
-  long sampling_queries = 0; // queries the roadmap failed, asked of the sampling planner (thorough moves)
-  long sampling_solved = 0;  // of those, the ones it found a path for
+  long sampling_queries = 0;  // queries the roadmap failed, asked of the sampling planner (thorough moves)
+  long sampling_solved = 0;   // of those, the ones it found a path for
 };
 
 // What the rearrangement search asks of the motion layer. The real implementation plans on the

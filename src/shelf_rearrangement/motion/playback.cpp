@@ -57,8 +57,8 @@ void configurationAt(const std::vector<TrajectorySample>& samples, double t, Joi
     q = samples.back().q;
     return;
   }
-  const auto after = std::upper_bound(samples.begin(), samples.end(), t,
-                                      [](double v, const TrajectorySample& s) { return v < s.t; });
+  const auto after =
+      std::upper_bound(samples.begin(), samples.end(), t, [](double v, const TrajectorySample& s) { return v < s.t; });
   const TrajectorySample& b = *after;
   const TrajectorySample& a = *(after - 1);
   const double u = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
@@ -108,7 +108,8 @@ std::vector<Playback::CarryOffset> Playback::carryOffsets(const Scene& scene, co
     configurationAt(samples_, c.t_place, q);
     const Eigen::Vector3d place = heldObjectPose(scene, grasp, kinematics.toolPose(q)).translation();
     const Eigen::Vector2d cell = scene.grid.center(c.to_cell);
-    offsets.push_back({c.object, (pick - standing(scene, at[c.object])).norm(), (place - standing(scene, cell)).norm()});
+    offsets.push_back(
+        {c.object, (pick - standing(scene, at[c.object])).norm(), (place - standing(scene, cell)).norm()});
     at[c.object] = cell;
   }
   return offsets;

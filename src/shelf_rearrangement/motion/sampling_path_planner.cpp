@@ -141,8 +141,7 @@ bool SamplingPathPlanner::plan(const JointVector& from, const JointVector& to, c
   rrt.setNearestNeighbors<ompl::NearestNeighborsGNATNoThreadSafety>();
   rrt.setProblemDefinition(problem);
   rrt.setup();
-  const ob::PlannerTerminationCondition stop(
-      [&] { return o.query.samples >= max_samples || deadline.expired(); });
+  const ob::PlannerTerminationCondition stop([&] { return o.query.samples >= max_samples || deadline.expired(); });
   if (rrt.solve(stop) != ob::PlannerStatus::EXACT_SOLUTION) return false;
 
   path.clear();

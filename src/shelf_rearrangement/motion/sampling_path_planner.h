@@ -26,8 +26,8 @@ class SamplingPathPlanner {
 
   // A collision-free path from `from` to `to` (both included), found within
   // `max_samples` samples, or false (also when an end is not valid).
-  bool plan(const JointVector& from, const JointVector& to, const SceneObjects& objects, bool holding,
-            long max_samples, const Deadline& deadline, std::vector<JointVector>& path);
+  bool plan(const JointVector& from, const JointVector& to, const SceneObjects& objects, bool holding, long max_samples,
+            const Deadline& deadline, std::vector<JointVector>& path);
 
   long queries() const { return queries_; }
   long solved() const { return solved_; }

@@ -26,7 +26,10 @@ struct Piece {
 struct Profile {
   double length, accel, peak, t_acc, t_cruise;
   Profile(double l, double speed, double a)
-      : length(l), accel(a), peak(std::min(speed, std::sqrt(l * a))), t_acc(peak / a),
+      : length(l),
+        accel(a),
+        peak(std::min(speed, std::sqrt(l * a))),
+        t_acc(peak / a),
         t_cruise(std::max(0.0, (l - peak * t_acc) / peak)) {}
   double duration() const { return 2.0 * t_acc + t_cruise; }
   double ramp() const { return 0.5 * peak * t_acc; }  // distance covered accelerating

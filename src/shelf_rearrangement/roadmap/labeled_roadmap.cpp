@@ -1,7 +1,5 @@
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 
-#include "shelf_rearrangement/roadmap/nearest_neighbors.h"
-
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -19,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 #include "shelf_rearrangement/util/file_paths.h"
 #include "shelf_rearrangement/util/interpolation.h"
 #include "shelf_rearrangement/util/parallel.h"
@@ -52,9 +51,9 @@ bool sampleNode(const RoadmapInputs& s, CollisionWorld& world, GraspGenerator& g
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int attempt = 0; attempt < kSampleAttempts; ++attempt) {
     if (biased) {
-      const Eigen::Vector3d p = s.roadmap.biased_region_min +
-                                (s.roadmap.biased_region_max - s.roadmap.biased_region_min)
-                                    .cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
+      const Eigen::Vector3d p =
+          s.roadmap.biased_region_min + (s.roadmap.biased_region_max - s.roadmap.biased_region_min)
+                                            .cwiseProduct(Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
       const double yaw = s.grasp.approach_yaws[rng() % s.grasp.approach_yaws.size()];
       Eigen::Isometry3d target = grasps.toolTarget(p.head<2>(), yaw, 0.0);
       target.translation() = p;
@@ -268,8 +267,8 @@ namespace {
 // The node pairs to try as edges among the n nodes of rm.configs: each node with its k nearest
 // (OMPL's GNAT), k = k_scale * e * (1 + 1/d) * ln n; sorted, each pair once.
 std::vector<std::pair<int, int>> candidateEdges(const LabeledRoadmap& rm, int n, double k_scale) {
-  const int k = std::min(n - 1, static_cast<int>(std::floor(k_scale * M_E * (1.0 + 1.0 / rm.dof) *
-                                                            std::log(static_cast<double>(n)))));
+  const int k = std::min(
+      n - 1, static_cast<int>(std::floor(k_scale * M_E * (1.0 + 1.0 / rm.dof) * std::log(static_cast<double>(n)))));
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn;
   nn.setDistanceFunction([&](const int& a, const int& b) { return (rm.node(a) - rm.node(b)).norm(); });
   std::vector<int> all(n);
@@ -298,8 +297,7 @@ void addEdges(const std::vector<JointVector>& nodes, const std::vector<std::pair
     rm.transit.push_back(labels[e].transit);
     rm.transfer.push_back(labels[e].transfer);
     rm.holdable.push_back(labels[e].holdable);
-    rm.edge_length.push_back(
-        static_cast<float>((nodes[candidates[e].first] - nodes[candidates[e].second]).norm()));
+    rm.edge_length.push_back(static_cast<float>((nodes[candidates[e].first] - nodes[candidates[e].second]).norm()));
     ++degree[candidates[e].first];
     ++degree[candidates[e].second];
   }
@@ -580,7 +578,8 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
     if (!std::is_sorted(rm.offsets.begin(), rm.offsets.end())) throw std::runtime_error("decreasing offsets");
     const auto missing = [n](int v) { return v < 0 || v >= n; };
     if (std::any_of(rm.targets.begin(), rm.targets.end(), missing) ||
-        std::any_of(rm.edges.begin(), rm.edges.end(), [&](const auto& e) { return missing(e.first) || missing(e.second); }))
+        std::any_of(rm.edges.begin(), rm.edges.end(),
+                    [&](const auto& e) { return missing(e.first) || missing(e.second); }))
       throw std::runtime_error("edge to a missing node");
     if (missing(rm.home_node)) throw std::runtime_error("home node missing");
     for (int e : rm.edge_of)
@@ -617,8 +616,7 @@ LabeledRoadmap loadOrBuildRoadmap(const RoadmapInputs& inputs, std::shared_ptr<c
     try {
       saveRoadmap(rm, hash, cache_path);
     } catch (const std::exception& e) {
-      if (progress)
-        progress(std::string("warning: roadmap not cached (kept in memory only): ") + e.what() + "\n");
+      if (progress) progress(std::string("warning: roadmap not cached (kept in memory only): ") + e.what() + "\n");
     }
   }
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

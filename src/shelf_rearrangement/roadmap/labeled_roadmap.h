@@ -29,9 +29,9 @@ struct LabeledRoadmap {
   // reads a node's edges -- 81 on average -- from contiguous memory instead of scattered places.
   // Derived, not cached: indexHalfEdges() sets them (buildRoadmap and loadRoadmap call it).
   std::vector<CellMask> half_transit, half_transfer;
-  std::vector<uint8_t> holdable;  // per edge: the held object touches neither shelf nor arm
-  std::vector<std::pair<int, int>> edges;  // endpoints per undirected edge
-  std::vector<PositionGrasps> cell_grasps;  // per grid cell (its pre-grasps are nodes)
+  std::vector<uint8_t> holdable;                // per edge: the held object touches neither shelf nor arm
+  std::vector<std::pair<int, int>> edges;       // endpoints per undirected edge
+  std::vector<PositionGrasps> cell_grasps;      // per grid cell (its pre-grasps are nodes)
   std::vector<std::vector<int>> pregrasp_node;  // [cell][grasp] -> node
   int home_node = 0;
 

@@ -9,7 +9,7 @@
 
 namespace shelf {
 namespace {
-constexpr int kMaxConnections = 4;       // roadmap nodes kept per joined configuration
+constexpr int kMaxConnections = 4;          // roadmap nodes kept per joined configuration
 constexpr double kDirectTryDistance = 0.6;  // rad: try the straight motion first when this close
 constexpr int kDeadlinePollMask = 255;
 constexpr double kSamePlace = 1e-9;  // m: an object this close to a cell centre stands on the cell
@@ -36,22 +36,25 @@ SceneObjects objectsOf(const Scene& scene, const Instance& instance, const Arran
   SceneObjects objects{xy.data(), positionsExcept(scene, instance, a, except, xy), CellMask()};
   for (int k = 0; k < a.count; ++k) {
     if (k == except || a.where[k] == Arrangement::kAbsent) continue;
-    if (a.where[k] == Arrangement::kAtStart) objects.off_grid |= 1u << k;
-    else objects.occupied.set(static_cast<std::size_t>(a.where[k]));
+    if (a.where[k] == Arrangement::kAtStart)
+      objects.off_grid |= 1u << k;
+    else
+      objects.occupied.set(static_cast<std::size_t>(a.where[k]));
   }
   return objects;
 }
 
-RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world,
-                               const RoadmapQuerySettings& query, const CollisionSettings& collision,
-                               const HeldObject& held, std::shared_ptr<StaticEdgeVerdicts> statics)
+RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& world, const RoadmapQuerySettings& query,
+                               const CollisionSettings& collision, const HeldObject& held,
+                               std::shared_ptr<StaticEdgeVerdicts> statics)
     : roadmap_(roadmap),
       world_(world),
       query_(query),
       collision_(collision),
       held_(held),
       statics_(statics ? std::move(statics) : std::make_shared<StaticEdgeVerdicts>(roadmap.edgeCount())) {
-  if (roadmap_.half_transit.size() != roadmap_.targets.size() || roadmap_.half_transfer.size() != roadmap_.targets.size())
+  if (roadmap_.half_transit.size() != roadmap_.targets.size() ||
+      roadmap_.half_transfer.size() != roadmap_.targets.size())
     throw std::invalid_argument("RoadmapPlanner: the roadmap's half-edge labels are not set (indexHalfEdges)");
   const int n = roadmap_.nodeCount();
   nn_.setDistanceFunction([this](const int& a, const int& b) {
@@ -104,7 +107,8 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
     const uint32_t all = objects >= 32 ? ~0u : (1u << objects) - 1;
     const int n = interpolationSegments(qa, qb, collision_.check_step);
     for (int i = 0; i <= n && touched != all; ++i) {
-      world_.setConfiguration(qa + (qb - qa) * (static_cast<double>(i) / n), mode == MotionMode::Transfer ? &held_ : nullptr);
+      world_.setConfiguration(qa + (qb - qa) * (static_cast<double>(i) / n),
+                              mode == MotionMode::Transfer ? &held_ : nullptr);
       ++counters_.collision_checks;
       addTouchedOffGrid(touched);
     }
@@ -120,8 +124,8 @@ void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
       touched |= 1u << j;
 }
 
-bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects,
-                                  bool holding, Statics statics, bool a_checked) {
+bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding,
+                                  Statics statics, bool a_checked) {
   const int n = interpolationSegments(a, b, collision_.check_step);
   return coarseToFine(n, !a_checked, [&](int i) {
     return configurationValid(a + (b - a) * (static_cast<double>(i) / n), objects, holding, statics);
@@ -141,7 +145,8 @@ bool RoadmapPlanner::configurationValid(const JointVector& q, const SceneObjects
 RoadmapPlanner::JoinSet& RoadmapPlanner::joinSet(const JointVector& q) {
   uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes of the joint values
   const auto* bytes = reinterpret_cast<const unsigned char*>(q.data());
-  for (std::size_t i = 0; i < sizeof(double) * static_cast<std::size_t>(q.size()); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  for (std::size_t i = 0; i < sizeof(double) * static_cast<std::size_t>(q.size()); ++i)
+    h = (h ^ bytes[i]) * 1099511628211ull;
   const auto it = join_index_.try_emplace(h, -1).first;
   for (int i = it->second; i >= 0; i = joins_[static_cast<std::size_t>(i)].next)
     if (joins_[static_cast<std::size_t>(i)].q == q) return joins_[static_cast<std::size_t>(i)];
@@ -275,9 +280,10 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
   if (labeled_) {
     const CellMask& label = holding ? roadmap_.transfer[e] : roadmap_.transit[e];
     ok = ok && !intersects(label, objects.occupied);
-    for (uint32_t bits = objects.off_grid; bits && ok; bits &= bits - 1) ok = offGridClear(e, mode, __builtin_ctz(bits));
-    ok = ok && (unvouched_.empty() ||
-                segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), unvouchedObjects(), holding, Statics::None));
+    for (uint32_t bits = objects.off_grid; bits && ok; bits &= bits - 1)
+      ok = offGridClear(e, mode, __builtin_ctz(bits));
+    ok = ok && (unvouched_.empty() || segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), unvouchedObjects(),
+                                                   holding, Statics::None));
   } else {
     ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
   }
@@ -313,7 +319,9 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
   const auto heuristic = [&](int v) {
     return v == n ? 0.0 : (roadmap_.node(v) - Eigen::Map<const Eigen::VectorXd>(goal.data(), goal.size())).norm();
   };
-  const auto greater = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a.first > b.first; };
+  const auto greater = [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
+    return a.first > b.first;
+  };
   heap_.clear();
   for (const auto& [v, cost] : sinks) {
     sink_of_[v] = search_id_;
@@ -389,15 +397,16 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
   return false;
 }
 
-bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const SceneObjects& objects,
-                           MotionMode mode, const Deadline& deadline, std::vector<JointVector>& path) {
+bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const SceneObjects& objects, MotionMode mode,
+                           const Deadline& deadline, std::vector<JointVector>& path) {
   ++counters_.queries;
   ++query_id_;
   const bool holding = mode == MotionMode::Transfer;
   path.clear();
   // An end in collision has no path: say so before trying to join it to the roadmap. Both ends
   // are checked from here on, so the straight motions from them skip their first configuration.
-  if (!configurationValid(from, objects, holding, Statics::All) || !configurationValid(to, objects, holding, Statics::All))
+  if (!configurationValid(from, objects, holding, Statics::All) ||
+      !configurationValid(to, objects, holding, Statics::All))
     return false;
   sortObjects(objects);
   if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance &&
@@ -451,14 +460,15 @@ bool RoadmapPlanner::searchLazily(const JointVector& from, const JointVector& to
   return false;
 }
 
-void RoadmapPlanner::shortcut(std::vector<JointVector>& path, const SceneObjects& objects, bool holding,
-                              int iterations, std::mt19937_64& rng) {
+void RoadmapPlanner::shortcut(std::vector<JointVector>& path, const SceneObjects& objects, bool holding, int iterations,
+                              std::mt19937_64& rng) {
   for (int it = 0; it < iterations && path.size() > 2; ++it) {
     const int n = static_cast<int>(path.size());
     int i = static_cast<int>(rng() % n), j = static_cast<int>(rng() % n);
     if (i > j) std::swap(i, j);
     if (j - i < 2) continue;
-    if (segmentValid(path[i], path[j], objects, holding, Statics::All)) path.erase(path.begin() + i + 1, path.begin() + j);
+    if (segmentValid(path[i], path[j], objects, holding, Statics::All))
+      path.erase(path.begin() + i + 1, path.begin() + j);
   }
 }
 

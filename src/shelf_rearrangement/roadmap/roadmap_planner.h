@@ -1,6 +1,4 @@
 #pragma once
-#include "shelf_rearrangement/roadmap/nearest_neighbors.h"
-
 #include <array>
 #include <memory>
 #include <random>
@@ -8,6 +6,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
+#include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 #include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/util/deadline.h"
 
@@ -37,7 +36,8 @@ enum class MotionMode { Transit, Transfer };
 // checked at the coarser edge step; the fine check is made at first use. The verdicts hold for
 // every instance, so one set serves all the plans made on a roadmap, one planner at a time.
 struct StaticEdgeVerdicts {
-  explicit StaticEdgeVerdicts(int edges) : robot(static_cast<std::size_t>(edges), 0), held(static_cast<std::size_t>(edges), 0) {}
+  explicit StaticEdgeVerdicts(int edges)
+      : robot(static_cast<std::size_t>(edges), 0), held(static_cast<std::size_t>(edges), 0) {}
   std::vector<uint8_t> robot, held;
 };
 
@@ -205,7 +205,7 @@ class RoadmapPlanner {
   CellMask on_cells_, blocked_cells_;
   uint32_t present_off_grid_ = 0;
   std::vector<Eigen::Vector2d> unvouched_;
-  std::vector<JoinSet> joins_;                      // cleared by setOffGridObjects
+  std::vector<JoinSet> joins_;                    // cleared by setOffGridObjects
   std::unordered_map<uint64_t, int> join_index_;  // hash of q -> first set in joins_
   bool fineValid(int edge, bool holding);
   std::vector<std::pair<double, int>> heap_;

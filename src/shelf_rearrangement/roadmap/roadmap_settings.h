@@ -1,6 +1,5 @@
 #pragma once
 #include <Eigen/Core>
-
 #include <string>
 
 #include "shelf_rearrangement/collision/collision_settings.h"

@@ -133,8 +133,8 @@ bool Kinematics::solve(const Eigen::Isometry3d& target, const JointVector& seed,
   return solve(target, seed, rng, out, settings_.restarts);
 }
 
-bool Kinematics::solve(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng,
-                       JointVector& out, int restarts) {
+bool Kinematics::solve(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng, JointVector& out,
+                       int restarts) {
   const KDL::Frame goal = toKdl(target);
   if (solveFrom(goal, seed, target, out)) return true;
   for (int i = 0; i < restarts; ++i)

@@ -51,8 +51,7 @@ std::vector<Primitive> collisionOf(const urdf::Link& link, const std::string& fi
         p.dims = Eigen::Vector3d(s.radius, 0.0, 0.0);
         break;
       }
-      default:
-        throw InputError(file, "link " + link.name, "collision geometry must be a box, cylinder or sphere");
+      default: throw InputError(file, "link " + link.name, "collision geometry must be a box, cylinder or sphere");
     }
     if (!(p.dims.array() >= 0.0).all() || p.dims.maxCoeff() <= 0.0)
       throw InputError(file, "link " + link.name, "collision geometry has a non-positive size");
@@ -84,7 +83,8 @@ std::shared_ptr<const RobotModel> RobotModel::load(const RobotSettings& settings
   if (!model->getLink(settings.base_link))
     throw InputError(settings.source_file, "robot.base_link", "no link '" + settings.base_link + "' in " + file);
   urdf::LinkConstSharedPtr tip = model->getLink(settings.tool_link);
-  if (!tip) throw InputError(settings.source_file, "robot.tool_link", "no link '" + settings.tool_link + "' in " + file);
+  if (!tip)
+    throw InputError(settings.source_file, "robot.tool_link", "no link '" + settings.tool_link + "' in " + file);
 
   // Walk from the tool up to the base, then build the chain base -> tool.
   std::vector<urdf::LinkConstSharedPtr> path;

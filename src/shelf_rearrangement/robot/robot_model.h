@@ -1,7 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <kdl/chain.hpp>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,7 +23,7 @@ struct Primitive {
 
 struct LinkInfo {
   std::string name;
-  int parent = -1;          // index of the parent link in the chain, -1 for the base
+  int parent = -1;               // index of the parent link in the chain, -1 for the base
   bool rigid_with_tool = false;  // moves rigidly with the tool link (holds the grasped object)
   std::vector<Primitive> collision;
 };

@@ -74,16 +74,15 @@ void saveInstance(const Instance& inst, const std::string& path) {
   out << std::fixed << std::setprecision(4);
   out << "# " << inst.source << "\nobjects:\n";
   for (const ObjectSpec& o : inst.objects)
-    out << "  - {id: " << o.id << ", start: [" << o.start.x() << ", " << o.start.y()
-        << "], goal: [" << o.goal.x() << ", " << o.goal.y() << "]}\n";
+    out << "  - {id: " << o.id << ", start: [" << o.start.x() << ", " << o.start.y() << "], goal: [" << o.goal.x()
+        << ", " << o.goal.y() << "]}\n";
   if (!out) throw InputError(path, "", "write failed");
 }
 
 Instance generateInstance(const Scene& scene, int count, unsigned seed) {
   const std::string source = "generated(" + std::to_string(count) + ", " + std::to_string(seed) + ")";
   if (count <= 0 || count > static_cast<int>(scene.goal_cells.size()))
-    throw InputError(source, "objects",
-                     "object count must lie in 1.." + std::to_string(scene.goal_cells.size()));
+    throw InputError(source, "objects", "object count must lie in 1.." + std::to_string(scene.goal_cells.size()));
   const StartSampling& r = scene.sampling;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(r.x_min, r.x_max), uy(r.y_min, r.y_max);

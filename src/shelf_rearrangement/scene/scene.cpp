@@ -44,8 +44,7 @@ void readGrid(const YamlReader& root, Scene& s) {
     g.fail("rows", "rows * cols exceeds the " + std::to_string(kMaxCells) + " cells supported");
   s.grid = CellGrid(Eigen::Vector2d(origin[0], origin[1]), step, rows, cols);
   for (int c = 0; c < s.grid.size(); ++c)
-    if (!s.insideShelf(s.grid.center(c)))
-      g.fail("", "cell " + std::to_string(c) + " lies outside the shelf interior");
+    if (!s.insideShelf(s.grid.center(c))) g.fail("", "cell " + std::to_string(c) + " lies outside the shelf interior");
 
   const YamlReader goals = root.child("goals").child("goal_cells");
   for (std::size_t i = 0; i < goals.size(); ++i) {
@@ -69,8 +68,13 @@ void readSampling(const YamlReader& root, Scene& s) {
   const auto y = r.fixedNumbers<2>("y_range");
   if (!(x[0] < x[1])) r.fail("x_range", "must be increasing");
   if (!(y[0] < y[1])) r.fail("y_range", "must be increasing");
-  s.sampling = StartSampling{x[0], x[1], y[0], y[1], r.number("rounding"),
-                             r.number("min_separation"), r.integer("tries_per_object"),
+  s.sampling = StartSampling{x[0],
+                             x[1],
+                             y[0],
+                             y[1],
+                             r.number("rounding"),
+                             r.number("min_separation"),
+                             r.integer("tries_per_object"),
                              r.integerOr("max_redraws", StartSampling().max_redraws)};
   r.requirePositive("rounding", s.sampling.rounding);
   if (s.sampling.tries_per_object <= 0) r.fail("tries_per_object", "must be positive");

@@ -1,6 +1,5 @@
 #pragma once
 #include <Eigen/Geometry>
-
 #include <string>
 #include <vector>
 
@@ -38,9 +37,7 @@ class CellGrid {
   int index(int row, int col) const { return row * cols_ + col; }
   int rowOf(int cell) const { return cell / cols_; }
   int colOf(int cell) const { return cell % cols_; }
-  Eigen::Vector2d center(int cell) const {
-    return origin_ + step_ * Eigen::Vector2d(rowOf(cell), colOf(cell));
-  }
+  Eigen::Vector2d center(int cell) const { return origin_ + step_ * Eigen::Vector2d(rowOf(cell), colOf(cell)); }
   // The cell whose centre lies within `tolerance` of p, or -1.
   int cellAt(const Eigen::Vector2d& p, double tolerance) const;
   // Every cell whose disc of radius r overlaps a disc of radius r centred at p: the cells an

@@ -14,7 +14,8 @@ GraspModelSearch::GraspModelSearch(const Scene& scene, const Instance& instance,
   const double min_dist = 2.0 * scene.object_radius - 1e-9;  // touching is fine, overlap is not
   for (int c = 0; c < cells; ++c)
     for (int k = 0; k < n_; ++k)
-      if (start.where[k] == Arrangement::kAtStart && (instance.objects[k].start - scene.grid.center(c)).norm() < min_dist)
+      if (start.where[k] == Arrangement::kAtStart &&
+          (instance.objects[k].start - scene.grid.center(c)).norm() < min_dist)
         start_overlap_[static_cast<std::size_t>(c)] |= 1u << k;
   CellMask goals;
   for (int k = 0; k < n_; ++k)
@@ -67,7 +68,8 @@ bool GraspModelSearch::canPlace(int object, int16_t to, const CellMask& others_c
   ++checks_;
   const int16_t from = cur_.where[object];
   const uint32_t others_at_start = at_start_ & ~(1u << object);
-  if (others_cells.test(static_cast<std::size_t>(to)) || (start_overlap_[static_cast<std::size_t>(to)] & others_at_start))
+  if (others_cells.test(static_cast<std::size_t>(to)) ||
+      (start_overlap_[static_cast<std::size_t>(to)] & others_at_start))
     return false;
   if (!clearGrasp(placeOf(object, to), others_cells, others_at_start)) return false;
   for (int i = first_conflict_[static_cast<std::size_t>(object) * start_overlap_.size() + static_cast<std::size_t>(to)];

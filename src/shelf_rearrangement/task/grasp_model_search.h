@@ -30,8 +30,8 @@ class GraspModelSearch {
     int16_t to;
   };
   enum class Outcome {
-    Found,     // a plan within the buffers asked for
-    NoPlan,    // none exists in the model (with the moves learnt to fail left out)
+    Found,       // a plan within the buffers asked for
+    NoPlan,      // none exists in the model (with the moves learnt to fail left out)
     OutOfBudget  // the node budget or the deadline ran out first
   };
 
@@ -56,8 +56,8 @@ class GraspModelSearch {
   // way, as a roadmap search does, up to its repair bound and the robot's start `q`; a conflict
   // that does not hold hides candidates but never lets a plan through, as each is planned for
   // real. Each removal costs one move() call, counted in moves_tried.
-  void learnFailure(const Arrangement& before, int object, int16_t to, const JointVector& q,
-                    const Deadline& deadline, long& moves_tried);
+  void learnFailure(const Arrangement& before, int object, int16_t to, const JointVector& q, const Deadline& deadline,
+                    long& moves_tried);
   struct Conflict {
     uint32_t objects;   // these objects ...
     Arrangement where;  // ... standing here (and the mover at where.where[mover]) forbid the move
@@ -71,7 +71,7 @@ class GraspModelSearch {
     CellMask cells;           // cells the grasp touches (labels)
     uint32_t start_blockers;  // objects whose start positions block its straight motions
   };
-  struct Place {              // the grasps of one position: [first, first + count) of grasps_
+  struct Place {  // the grasps of one position: [first, first + count) of grasps_
     int first = 0, count = 0;
     bool loaded = false;
   };
@@ -120,8 +120,8 @@ class GraspModelSearch {
   std::vector<uint64_t> memo_keys_;  // open addressing; 0 = empty
   std::vector<uint8_t> memo_cost_;   // the lowest cost explored at (kUnexplored: none)
   std::size_t memo_filled_ = 0;
-  int memo_buffers_ = -1;            // the max_buffers the memo was made for
-  bool memo_complete_ = false;       // the last search ended within its budget
+  int memo_buffers_ = -1;       // the max_buffers the memo was made for
+  bool memo_complete_ = false;  // the last search ended within its budget
 };
 
 }  // namespace shelf

@@ -19,7 +19,10 @@ void keepMinimal(std::vector<uint32_t>& v) {
   for (uint32_t s : v) {
     bool dominated = false;
     for (uint32_t k : kept)
-      if (subsetOf(k, s)) { dominated = true; break; }
+      if (subsetOf(k, s)) {
+        dominated = true;
+        break;
+      }
     if (!dominated) kept.push_back(s);
   }
   v.swap(kept);

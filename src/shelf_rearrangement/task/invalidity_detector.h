@@ -47,9 +47,9 @@ class InvalidityDetector {
     int unmoved = -1;              // object that must not be at its goal yet (it is doomed)
   };
   struct Stats {
-    long constraint_sets = 0;      // minimal constraint sets kept (both sides, all objects)
-    long fallbacks = 0;            // object sides given up (enumeration cap)
-    long grasp_queries = 0;        // graspCells() calls (cache misses)
+    long constraint_sets = 0;  // minimal constraint sets kept (both sides, all objects)
+    long fallbacks = 0;        // object sides given up (enumeration cap)
+    long grasp_queries = 0;    // graspCells() calls (cache misses)
   };
 
   // max_sets bounds the minimal hitting sets kept per object side (and so the O(m^2)
@@ -80,8 +80,8 @@ class InvalidityDetector {
  private:
   int max_sets_;
   int n_ = 0;
-  std::vector<std::vector<uint32_t>> sets_;          // per doomed object i: constraint sets c
-  std::vector<std::vector<Constraint>> by_object_;   // per triggering object o
+  std::vector<std::vector<uint32_t>> sets_;         // per doomed object i: constraint sets c
+  std::vector<std::vector<Constraint>> by_object_;  // per triggering object o
   Stats stats_;
   Arrangement cached_goal_;
   std::map<std::pair<int, int16_t>, std::vector<CellMask>> grasp_cache_;

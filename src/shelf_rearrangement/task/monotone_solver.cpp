@@ -6,8 +6,8 @@
 
 namespace shelf {
 
-int MonotoneSolver::tryMove(SearchTree& tree, int from, int object, const Arrangement& goal,
-                            const Deadline& deadline, SolveResult& r) {
+int MonotoneSolver::tryMove(SearchTree& tree, int from, int object, const Arrangement& goal, const Deadline& deadline,
+                            SolveResult& r) {
   // Copies: tree.add may reallocate the node storage.
   const Arrangement before = tree.node(from).arrangement;
   const JointVector q = tree.node(from).q;
@@ -45,8 +45,7 @@ SolveResult MrsSolver::solve(SearchTree& tree, int root_node, const Arrangement&
   return r;
 }
 
-bool MrsSolver::recurse(SearchTree& tree, int node, const Arrangement& goal, const Deadline& deadline,
-                        SolveResult& r) {
+bool MrsSolver::recurse(SearchTree& tree, int node, const Arrangement& goal, const Deadline& deadline, SolveResult& r) {
   ++r.nodes_expanded;
   const Arrangement cur = tree.node(node).arrangement;
   for (int o = 0; o < cur.count; ++o) {

@@ -13,9 +13,9 @@ namespace shelf {
 
 struct SolveResult {
   bool solved = false;
-  bool timed_out = false;   // the deadline expired before the search ended
-  int goal_node = -1;       // node holding the goal arrangement when solved
-  long moves_tried = 0;     // oracle.move() calls
+  bool timed_out = false;  // the deadline expired before the search ended
+  int goal_node = -1;      // node holding the goal arrangement when solved
+  long moves_tried = 0;    // oracle.move() calls
   long moves_failed = 0;
   long nodes_expanded = 0;  // nodes whose children were generated
   long nodes_added = 0;     // nodes added to the tree

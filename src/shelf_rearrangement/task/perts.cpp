@@ -53,7 +53,8 @@ void Perts::bufferCells(const Arrangement& a, const Arrangement& goal, int objec
 
 const std::vector<CellMask>& Perts::graspMasks(int object, int16_t where) {
   auto it = grasp_masks_.find({object, where});
-  if (it == grasp_masks_.end()) it = grasp_masks_.emplace(std::make_pair(object, where), oracle_.graspCells(object, where)).first;
+  if (it == grasp_masks_.end())
+    it = grasp_masks_.emplace(std::make_pair(object, where), oracle_.graspCells(object, where)).first;
   return it->second;
 }
 
@@ -189,9 +190,8 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
   const bool use_model = best.goal_node < 0 && settings_.perts_model_move_budget > 0 && bound_.available();
   if (use_model) reportStage(PlanStage::GraspModel, res);
-  if (use_model &&
-      planWithModel(start, goal, q_start, std::max(1, res.stats.buffer_lower_bound), settings_.perts_model_move_budget,
-                    deadline, best.model_plan, res.stats))
+  if (use_model && planWithModel(start, goal, q_start, std::max(1, res.stats.buffer_lower_bound),
+                                 settings_.perts_model_move_budget, deadline, best.model_plan, res.stats))
     best.model_level = res.stats.model_plan_buffers;
   reportBest(best);
   if (bestLevel(best) == kNoPlan) reportStage(PlanStage::Perturbations, res);
@@ -240,7 +240,8 @@ bool Perts::perturbAndGrow(int sel, const Arrangement& goal, const Deadline& dea
   pert.where[obj] = static_cast<int16_t>(cell);
   const int level = tree_.node(sel).level + 1;
   if (tree_.explored(pert, level)) return false;  // explored already
-  const uint64_t key = (static_cast<uint64_t>(cur.hash()) * 31u + static_cast<uint64_t>(obj)) * 1021u + static_cast<uint64_t>(cell);
+  const uint64_t key =
+      (static_cast<uint64_t>(cur.hash()) * 31u + static_cast<uint64_t>(obj)) * 1021u + static_cast<uint64_t>(cell);
   if (failed_.count(key)) return false;
   Motion m;
   ++res.perturbation_attempts;
@@ -270,8 +271,8 @@ void Perts::finish(const Arrangement& start, const Arrangement& goal, const Join
   const int level = bestLevel(best);
   if (level == kNoPlan) {
     res.status = res.stats.buffer_lower_bound == BufferBound::kUnreachable ? PlanStatus::BlockedInEveryOrder
-                 : deadline.expired()                                       ? PlanStatus::TimeLimit
-                                                                            : PlanStatus::SearchExhausted;
+                 : deadline.expired()                                      ? PlanStatus::TimeLimit
+                                                                           : PlanStatus::SearchExhausted;
     return;
   }
   res.status = PlanStatus::Solved;
@@ -346,7 +347,8 @@ int Perts::dropBuffers(Solution& s, const Arrangement& start, const Arrangement&
 }
 
 bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
-                          int min_buffers, long max_moves, const Deadline& deadline, Solution& plan, PlanStatistics& stats) {
+                          int min_buffers, long max_moves, const Deadline& deadline, Solution& plan,
+                          PlanStatistics& stats) {
   GraspModelSearch model(scene_, instance_, oracle_, start, goal, bound_);
   const long end = stats.moves_tried + max_moves;
   const int to_move = start.count - __builtin_popcount(atGoalMask(start, goal));
@@ -362,11 +364,13 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   stats.model_buffer_bound = std::max(0, stats.buffer_lower_bound);
   for (int buffers = min_buffers;
        !found && buffers <= to_move && checks_left > 0 && stats.moves_tried < end && !deadline.expired();) {
-    const GraspModelSearch::Outcome outcome = model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions);
+    const GraspModelSearch::Outcome outcome =
+        model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions);
     checks_left -= model.checksMade();
     if (outcome != GraspModelSearch::Outcome::Found) {
       // None with this many buffers: a bound as long as no search before ran out of budget.
-      if (outcome == GraspModelSearch::Outcome::NoPlan && stats.model_buffer_bound == buffers) ++stats.model_buffer_bound;
+      if (outcome == GraspModelSearch::Outcome::NoPlan && stats.model_buffer_bound == buffers)
+        ++stats.model_buffer_bound;
       ++buffers;  // none left with this many (or too many to look through): one more
       continue;
     }

@@ -1,8 +1,8 @@
 #pragma once
 #include <limits>
 #include <map>
-#include <unordered_set>
 #include <random>
+#include <unordered_set>
 #include <vector>
 
 #include "shelf_rearrangement/motion/motion_types.h"
@@ -29,8 +29,8 @@ struct PertsResult {
   long perturbations = 0;          // successful perturbations (nodes added with a buffer)
   long perturbation_attempts = 0;  // perturbation moves tried
   long local_solves = 0;
-  long nodes = 0;                  // tree size at the end
-  long nodes_expanded = 0;         // summed over the local solves
+  long nodes = 0;           // tree size at the end
+  long nodes_expanded = 0;  // summed over the local solves
   bool solved() const { return status == PlanStatus::Solved; }
 };
 
@@ -127,7 +127,7 @@ class Perts {
   SearchTree tree_;
   std::mt19937 rng_;
   BufferBound bound_;
-  bool bound_keys_ = false;  // nodes keyed by the bound (after the first plan), not by level
+  bool bound_keys_ = false;                 // nodes keyed by the bound (after the first plan), not by level
   std::map<int, std::vector<int>> by_key_;  // selectable nodes per key
   std::map<int, long> attempts_;            // perturbation attempts per key
   // Perturbations whose move failed, as hashed (arrangement, object, cell) keys: drawn again
@@ -135,7 +135,7 @@ class Perts {
   // node under CIRS and DFS_DP; under mRS another node of it differs only in where the robot
   // starts).
   std::unordered_set<uint64_t> failed_;
-  int scanned_ = 0;                         // tree nodes already sorted into by_key_
+  int scanned_ = 0;  // tree nodes already sorted into by_key_
   ProgressReporter* progress_ = nullptr;
 };
 

@@ -130,8 +130,7 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   return r;
 }
 
-void RearrangementPlanner::validateAndDescribe(const Instance& instance, const Deadline& cancel,
-                                               PlanResult& r) const {
+void RearrangementPlanner::validateAndDescribe(const Instance& instance, const Deadline& cancel, PlanResult& r) const {
   const ValidationReport v =
       validateSolution(config_.scene, config_.grasp, config_.validator, robot_, instance, r.solution, cancel);
   if (cancel.cancelled()) {

@@ -9,10 +9,10 @@
 #include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/roadmap/roadmap_planner.h"
+#include "shelf_rearrangement/task/config.h"
 #include "shelf_rearrangement/task/plan_progress.h"
 #include "shelf_rearrangement/task/plan_statistics.h"
 #include "shelf_rearrangement/task/plan_status.h"
-#include "shelf_rearrangement/task/config.h"
 
 namespace shelf {
 
@@ -39,7 +39,7 @@ struct PlanResult {
   std::vector<int> buffer_cells;  // cells used as buffers
   Solution solution;
   bool solved() const { return status == PlanStatus::Solved; }  // a plan the validator passed
-  bool found() const { return planFound(status); }               // a plan, valid or not
+  bool found() const { return planFound(status); }              // a plan, valid or not
   bool unsolvable() const { return provedUnsolvable(status); }
 };
 

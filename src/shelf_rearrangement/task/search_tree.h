@@ -12,11 +12,11 @@ namespace shelf {
 // motions through its ancestors.
 struct SearchNode {
   Arrangement arrangement;
-  JointVector q;       // robot configuration at this node: the end of `motion` (root: given)
-  int parent = -1;     // -1 for a root
-  Motion motion;       // the move that reached this node from `parent` (empty for a root)
-  int level = 0;       // perturbation level: buffers used on the way from the root
-  int depth = 0;       // moves from the root
+  JointVector q;    // robot configuration at this node: the end of `motion` (root: given)
+  int parent = -1;  // -1 for a root
+  Motion motion;    // the move that reached this node from `parent` (empty for a root)
+  int level = 0;    // perturbation level: buffers used on the way from the root
+  int depth = 0;    // moves from the root
 };
 
 // The search tree over arrangements shared by all solvers (mRS, DFS_DP, CIRS, PERTS). Nodes are

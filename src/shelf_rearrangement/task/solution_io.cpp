@@ -19,7 +19,8 @@ TrajectorySegment::Kind kindFrom(const YamlReader& r, const std::string& name) {
 // `from` / `to`: the start (-1) or a cell, range-checked before the narrowing to int16_t.
 int16_t whereFrom(const YamlReader& m, const std::string& name) {
   const int v = m.integer(name);
-  if (v < Arrangement::kAtStart || v > std::numeric_limits<int16_t>::max()) m.fail(name, "neither -1 (the start) nor a cell");
+  if (v < Arrangement::kAtStart || v > std::numeric_limits<int16_t>::max())
+    m.fail(name, "neither -1 (the start) nor a cell");
   return static_cast<int16_t>(v);
 }
 
@@ -72,8 +73,7 @@ Solution loadSolution(const std::string& path, const Instance& instance, int dof
       if (wps.size() == 0) wps.fail("", "a segment needs waypoints");
       for (std::size_t k = 0; k < wps.size(); ++k) {
         const std::vector<double> q = wps.at(k).asNumbers();
-        if (static_cast<int>(q.size()) != dof)
-          wps.at(k).fail("", "expected " + std::to_string(dof) + " joint values");
+        if (static_cast<int>(q.size()) != dof) wps.at(k).fail("", "expected " + std::to_string(dof) + " joint values");
         seg.waypoints.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), dof));
       }
       motion.segments.push_back(std::move(seg));

@@ -16,7 +16,7 @@
 namespace shelf {
 namespace {
 
-constexpr double kContinuityTolerance = 1e-6;  // rad, max-norm between consecutive pieces
+constexpr double kContinuityTolerance = 1e-6;     // rad, max-norm between consecutive pieces
 constexpr double kGraspPositionTolerance = 2e-3;  // m, tool point vs the object's grasp point
 constexpr double kGraspTiltTolerance = 0.02;      // rad, tool up axis vs world +z at grasp/release
 
@@ -159,19 +159,19 @@ class ReplayWorld {
           case Primitive::Type::Cylinder:
             shape = std::make_unique<btCylinderShapeZ>(btVector3(prim.dims.x(), prim.dims.x(), prim.dims.y() / 2));
             break;
-          case Primitive::Type::Sphere:
-            shape = std::make_unique<btSphereShape>(prim.dims.x());
-            break;
+          case Primitive::Type::Sphere: shape = std::make_unique<btSphereShape>(prim.dims.x()); break;
         }
-        Entry& e = add(Kind::Link, std::move(shape), links[l].name + (links[l].collision.size() > 1 ? "[" + std::to_string(p) + "]" : ""));
+        Entry& e = add(Kind::Link, std::move(shape),
+                       links[l].name + (links[l].collision.size() > 1 ? "[" + std::to_string(p) + "]" : ""));
         e.link = static_cast<int>(l);
         e.local = prim.origin;
         e.box = prim.type == Primitive::Type::Box;
         e.half = prim.dims / 2;
       }
     for (const Box& b : scene.obstacles) {
-      Entry& e = add(Kind::Static, std::make_unique<btBoxShape>(btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2)),
-                     "shelf " + b.name);
+      Entry& e =
+          add(Kind::Static, std::make_unique<btBoxShape>(btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2)),
+              "shelf " + b.name);
       Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
       t.translation() = b.center;
       e.object->setWorldTransform(toBt(t));
@@ -256,8 +256,7 @@ class ReplayWorld {
         const btBroadphaseProxy* pb = f.object->getBroadphaseHandle();
         if (!TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax)) continue;
         double depth = 0.0;
-        if (decide(e, f, depth))
-          return e.name + " penetrates " + f.name + " by " + fmt(depth * 1000.0, 2) + " mm";
+        if (decide(e, f, depth)) return e.name + " penetrates " + f.name + " by " + fmt(depth * 1000.0, 2) + " mm";
       }
     }
     return {};
@@ -334,8 +333,8 @@ class ReplayWorld {
     std::unique_ptr<btCollisionObject> object;
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the world, as set in Bullet
-    bool box = false;              // a link's box primitive
-    Eigen::Vector3d half = Eigen::Vector3d::Zero();  // its half extents
+    bool box = false;                                        // a link's box primitive
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();          // its half extents
   };
 
   // Which pairs are checked, asked from the side of a moving query entry (a link or the held
@@ -473,16 +472,17 @@ ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp
     if (mo.object < 0 || mo.object >= n) return fail(m, -1, -1, mname + ": no object " + std::to_string(mo.object));
     const int k = mo.object;
     if (mo.from != cur.where[k])
-      return fail(m, -1, -1, mname + ": says object " + std::to_string(k) + " moves from " + where(mo.from) +
-                                 ", but it stands at " + where(cur.where[k]));
+      return fail(m, -1, -1,
+                  mname + ": says object " + std::to_string(k) + " moves from " + where(mo.from) +
+                      ", but it stands at " + where(cur.where[k]));
     if (mo.to < 0 || mo.to >= scene.grid.size()) return fail(m, -1, -1, mname + ": target is not a grid cell");
     if (mo.segments.empty()) return fail(m, -1, -1, mname + ": no trajectory");
     const Eigen::Vector2d from_xy = positionOf(scene, instance, cur, k);
     const Eigen::Vector2d to_xy = scene.grid.center(mo.to);
     for (int j = 0; j < n; ++j)
       if (j != k && (positionOf(scene, instance, cur, j) - to_xy).norm() < 2.0 * scene.object_radius - 1e-9)
-        return fail(m, -1, -1, mname + ": target cell " + std::to_string(mo.to) + " is occupied by object " +
-                                   std::to_string(j));
+        return fail(m, -1, -1,
+                    mname + ": target cell " + std::to_string(mo.to) + " is occupied by object " + std::to_string(j));
     world.placeObjects(instance, cur);
 
     bool grasped = false, released = false;
@@ -498,9 +498,9 @@ ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp
         if (!q.allFinite()) return fail(m, s, w, sname + " waypoint " + std::to_string(w) + ": not finite");
         for (int j = 0; j < dof; ++j)
           if (q[j] < robot->lower()[j] - 1e-9 || q[j] > robot->upper()[j] + 1e-9)
-            return fail(m, s, w, sname + " waypoint " + std::to_string(w) + ": joint " + robot->jointNames()[j] +
-                                     " = " + fmt(q[j]) + " outside [" + fmt(robot->lower()[j]) + ", " +
-                                     fmt(robot->upper()[j]) + "]");
+            return fail(m, s, w,
+                        sname + " waypoint " + std::to_string(w) + ": joint " + robot->jointNames()[j] + " = " +
+                            fmt(q[j]) + " outside [" + fmt(robot->lower()[j]) + ", " + fmt(robot->upper()[j]) + "]");
       }
       const double jump = (seg.waypoints.front() - prev).cwiseAbs().maxCoeff();
       if (jump > kContinuityTolerance) {
@@ -518,7 +518,8 @@ ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp
         grasped = true;
       } else if (grasped && !released) {
         if (!graspsAt(seg.waypoints.front(), to_xy, why))
-          return fail(m, s, 0, sname + ": releases the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
+          return fail(m, s, 0,
+                      sname + ": releases the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
         released = true;
       }
       // The moved object is in the hand while held; otherwise it stands where it stood up to the
@@ -543,15 +544,16 @@ ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp
           if (!hit.empty()) {
             if (i == pieces) return fail(m, s, w + 1, sname + " waypoint " + std::to_string(w + 1) + ": " + hit);
             return fail(m, s, w,
-                        sname + " between waypoints " + std::to_string(w) + " and " + std::to_string(w + 1) + " (step " +
-                            std::to_string(i) + " of " + std::to_string(pieces) + "): " + hit);
+                        sname + " between waypoints " + std::to_string(w) + " and " + std::to_string(w + 1) +
+                            " (step " + std::to_string(i) + " of " + std::to_string(pieces) + "): " + hit);
           }
         }
       }
       waypoints += static_cast<long>(seg.waypoints.size());
       prev = seg.waypoints.back();
     }
-    if (!grasped) return fail(m, -1, -1, mname + ": no holding segment, object " + std::to_string(k) + " is never grasped");
+    if (!grasped)
+      return fail(m, -1, -1, mname + ": no holding segment, object " + std::to_string(k) + " is never grasped");
     if (!released) {
       std::string why;
       if (!graspsAt(prev, to_xy, why))

@@ -5,10 +5,10 @@
 #include "shelf_rearrangement/grasps/grasp_settings.h"
 #include "shelf_rearrangement/motion/motion_types.h"
 #include "shelf_rearrangement/robot/robot_model.h"
-#include "shelf_rearrangement/util/deadline.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/scene/scene.h"
 #include "shelf_rearrangement/task/validator_settings.h"
+#include "shelf_rearrangement/util/deadline.h"
 
 namespace shelf {
 

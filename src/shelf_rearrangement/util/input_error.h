@@ -9,9 +9,7 @@ namespace shelf {
 class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, const std::string& key, const std::string& what)
-      : std::runtime_error(file + ": " + (key.empty() ? std::string() : key + ": ") + what),
-        file_(file),
-        key_(key) {}
+      : std::runtime_error(file + ": " + (key.empty() ? std::string() : key + ": ") + what), file_(file), key_(key) {}
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
 

@@ -31,10 +31,12 @@ void Progress::report(long done, bool final) {
   const double rate = secs > 0 ? done / secs : 0.0;
   std::ostringstream out;
   out.precision(3);
-  out << label_ << ": " << done << "/" << total_ << " (" << (total_ > 0 ? 100 * done / total_ : 100) << "%, "
-      << rate << "/s, ";
-  if (final) out << "done in " << secs << " s)";
-  else out << "ETA " << (rate > 0 ? (total_ - done) / rate : 0.0) << " s)";
+  out << label_ << ": " << done << "/" << total_ << " (" << (total_ > 0 ? 100 * done / total_ : 100) << "%, " << rate
+      << "/s, ";
+  if (final)
+    out << "done in " << secs << " s)";
+  else
+    out << "ETA " << (rate > 0 ? (total_ - done) / rate : 0.0) << " s)";
   sink_(out.str() + (final ? "\n" : ""));
 }
 

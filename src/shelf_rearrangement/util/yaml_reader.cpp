@@ -124,9 +124,7 @@ int YamlReader::integer(const std::string& name) const {
   return static_cast<int>(v);
 }
 
-int YamlReader::integerOr(const std::string& name, int fallback) const {
-  return has(name) ? integer(name) : fallback;
-}
+int YamlReader::integerOr(const std::string& name, int fallback) const { return has(name) ? integer(name) : fallback; }
 
 bool YamlReader::flagOr(const std::string& name, bool fallback) const {
   if (!has(name)) return fallback;
@@ -148,15 +146,12 @@ std::string YamlReader::textOr(const std::string& name, const std::string& fallb
   return has(name) ? text(name) : fallback;
 }
 
-std::vector<double> YamlReader::numbers(const std::string& name) const {
-  return child(name).asNumbers();
-}
+std::vector<double> YamlReader::numbers(const std::string& name) const { return child(name).asNumbers(); }
 
 std::vector<double> YamlReader::numbers(const std::string& name, std::size_t expected_size) const {
   std::vector<double> v = numbers(name);
   if (v.size() != expected_size)
-    fail(name, "expected " + std::to_string(expected_size) + " numbers, got " +
-                   std::to_string(v.size()));
+    fail(name, "expected " + std::to_string(expected_size) + " numbers, got " + std::to_string(v.size()));
   return v;
 }
 
@@ -165,9 +160,7 @@ Eigen::Vector3d YamlReader::vector3(const std::string& name) const {
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
-std::vector<std::string> YamlReader::texts(const std::string& name) const {
-  return child(name).asTexts();
-}
+std::vector<std::string> YamlReader::texts(const std::string& name) const { return child(name).asTexts(); }
 
 std::vector<std::string> YamlReader::asTexts() const {
   std::vector<std::string> out;

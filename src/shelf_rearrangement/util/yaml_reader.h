@@ -2,7 +2,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
-
 #include <array>
 #include <map>
 #include <memory>
