@@ -7,6 +7,19 @@
 #include "shelf_rearrangement/util/input_error.h"
 
 namespace shelf_ros {
+
+geometry_msgs::Pose poseMessage(const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.rotation());
+  geometry_msgs::Pose m;
+  m.position.x = p.translation().x();
+  m.position.y = p.translation().y();
+  m.position.z = p.translation().z();
+  m.orientation.x = q.x();
+  m.orientation.y = q.y();
+  m.orientation.z = q.z();
+  m.orientation.w = q.w();
+  return m;
+}
 namespace {
 
 Eigen::Vector2d inPlanningFrame(const geometry_msgs::Point& p, const geometry_msgs::TransformStamped& to_planning) {
@@ -62,14 +75,11 @@ void fillObjectFrames(const shelf::Scene& scene, const shelf::Instance& instance
       const Eigen::Vector2d xy = k < placement.positions.size() ? placement.positions[k] : instance.objects[k].start;
       pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene.objectCenterZ());
     }
-    const Eigen::Quaterniond q(pose.rotation());
-    f.transform.translation.x = pose.translation().x();
-    f.transform.translation.y = pose.translation().y();
-    f.transform.translation.z = pose.translation().z();
-    f.transform.rotation.x = q.x();
-    f.transform.rotation.y = q.y();
-    f.transform.rotation.z = q.z();
-    f.transform.rotation.w = q.w();
+    const geometry_msgs::Pose m = poseMessage(pose);
+    f.transform.translation.x = m.position.x;
+    f.transform.translation.y = m.position.y;
+    f.transform.translation.z = m.position.z;
+    f.transform.rotation = m.orientation;
   }
 }
 

@@ -3,6 +3,7 @@
 // as a checked instance in the planning frame, and the object frames (object_<id>) of the
 // objects as they stand or are carried. Message types only: no master, no TF listener here;
 // the node looks the transform up and passes it in.
+#include <geometry_msgs/Pose.h>
 #include <geometry_msgs/TransformStamped.h>
 
 #include <string>
@@ -14,6 +15,9 @@
 #include "shelf_rearrangement/scene/scene.h"
 
 namespace shelf_ros {
+
+// The pose message of an Eigen pose (markers and TF frames both use it).
+geometry_msgs::Pose poseMessage(const Eigen::Isometry3d& p);
 
 // The objects of `msg` as an instance named `source`: positions (and goal positions) through
 // `to_planning`, the transform from the message's frame into the planning frame (only x and y

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "instance_messages.h"
+
 namespace shelf_ros {
 namespace {
 
@@ -23,17 +25,6 @@ void setColour(visualization_msgs::Marker& m, float r, float g, float b, float a
   m.color.g = g;
   m.color.b = b;
   m.color.a = a;
-}
-
-void setPose(visualization_msgs::Marker& m, const Eigen::Isometry3d& p) {
-  const Eigen::Quaterniond q(p.rotation());
-  m.pose.position.x = p.translation().x();
-  m.pose.position.y = p.translation().y();
-  m.pose.position.z = p.translation().z();
-  m.pose.orientation.x = q.x();
-  m.pose.orientation.y = q.y();
-  m.pose.orientation.z = q.z();
-  m.pose.orientation.w = q.w();
 }
 
 Eigen::Isometry3d standing(const shelf::Scene& s, const Eigen::Vector2d& xy) {
@@ -147,7 +138,7 @@ visualization_msgs::MarkerArray buildSceneMarkers(const SceneView& v, bool delet
       const auto rgb = columnColour(col, s.grid.cols());
       // Goal ghost.
       auto g = base(v, "goals", o.id, visualization_msgs::Marker::CYLINDER);
-      setPose(g, standing(s, o.goal));
+      g.pose = poseMessage(standing(s, o.goal));
       g.scale.x = g.scale.y = 2.0 * s.object_radius;
       g.scale.z = s.object_height;
       setColour(g, rgb[0], rgb[1], rgb[2], 0.25f);
@@ -155,10 +146,10 @@ visualization_msgs::MarkerArray buildSceneMarkers(const SceneView& v, bool delet
       // The object where it is now.
       auto m = base(v, "objects", o.id, visualization_msgs::Marker::CYLINDER);
       if (int(k) == v.objects.held) {
-        setPose(m, v.objects.held_pose);
+        m.pose = poseMessage(v.objects.held_pose);
       } else {
         const Eigen::Vector2d xy = k < v.objects.positions.size() ? v.objects.positions[k] : o.start;
-        setPose(m, standing(s, xy));
+        m.pose = poseMessage(standing(s, xy));
       }
       m.scale.x = m.scale.y = 2.0 * s.object_radius;
       m.scale.z = s.object_height;
