@@ -26,7 +26,7 @@ void printSummary(const PlanResult& r, const Instance& inst) {
   const PlanStatistics& s = r.stats;
   std::cout << "  actions " << s.actions << ", buffers " << s.buffers;
   if (s.buffers_dropped > 0) std::cout << " (" << s.buffers_dropped << " fewer than in the first plan found)";
-  if (s.buffer_lower_bound >= 0) std::cout << " (at least " << s.buffer_lower_bound << " needed)";
+  if (s.relaxation_buffer_bound >= 0) std::cout << " (at least " << s.relaxation_buffer_bound << " needed)";
   std::cout << ", planning " << s.planning_seconds << " s, execution " << s.execution_seconds << " s, motion queries "
             << s.motion.motion_queries << " (" << static_cast<double>(s.motion.motion_queries) / s.actions
             << " per action)\n  order:";

@@ -43,9 +43,12 @@ class SyntheticOracle : public MoveOracle {
   }
   // A blockage no grasp reports (as a path blocked in the shelf would be): moving `object` to
   // `target` fails while `blocker` stands at `blocker_where`.
-  void addHiddenBlock(int object, int16_t target, int blocker, int16_t blocker_where) {
-    hidden_.push_back({object, target, blocker, blocker_where});
+  // With thorough_clears, only the quick moves fail (as a path the roadmap lacks and the sampling
+  // planner of the thorough moves finds).
+  void addHiddenBlock(int object, int16_t target, int blocker, int16_t blocker_where, bool thorough_clears = false) {
+    hidden_.push_back({object, target, blocker, blocker_where, thorough_clears});
   }
+  void setThorough(bool thorough) override { thorough_ = thorough; }
   int size() const { return static_cast<int>(goals_.size()); }
 
   std::vector<CellMask> graspCells(int object, int16_t where) override {
@@ -65,7 +68,9 @@ class SyntheticOracle : public MoveOracle {
     CellMask occupied;
     uint32_t at_start = 0;
     for (const HiddenBlock& h : hidden_)
-      if (h.object == object && h.target == target && before.where[h.blocker] == h.blocker_where) return false;
+      if (h.object == object && h.target == target && before.where[h.blocker] == h.blocker_where &&
+          !(thorough_ && h.thorough_clears))
+        return false;
     for (int k = 0; k < before.count; ++k) {
       if (k == object || before.where[k] == Arrangement::kAbsent) continue;
       if (before.where[k] == Arrangement::kAtStart)
@@ -161,8 +166,10 @@ class SyntheticOracle : public MoveOracle {
     int16_t target;
     int blocker;
     int16_t blocker_where;
+    bool thorough_clears;
   };
   std::vector<HiddenBlock> hidden_;
+  bool thorough_ = false;
   MotionStats stats_;
 };
 

@@ -29,6 +29,7 @@ PlanResult distinctFigures() {
   s.actions = 11;
   s.buffers = 2;
   s.buffers_dropped = 3;
+  s.relaxation_buffer_bound = 0;
   s.buffer_lower_bound = 1;
   s.first_plan_buffers = 5;
   s.model_plan_buffers = 4;
@@ -81,6 +82,7 @@ TEST(Outcome, JsonLineHasItsKeysInOrder) {
                                           "actions",
                                           "buffers",
                                           "buffers_dropped",
+                                          "relaxation_buffer_bound",
                                           "buffer_lower_bound",
                                           "first_plan_buffers",
                                           "model_plan_buffers",
@@ -113,6 +115,7 @@ TEST(Outcome, JsonLineKeysShowTheirOwnFigures) {
                                                     {"actions", "11"},
                                                     {"buffers", "2"},
                                                     {"buffers_dropped", "3"},
+                                                    {"relaxation_buffer_bound", "0"},
                                                     {"buffer_lower_bound", "1"},
                                                     {"first_plan_buffers", "5"},
                                                     {"model_plan_buffers", "4"},
@@ -146,9 +149,10 @@ TEST(Outcome, CsvHeaderAndRowComeFromTheSameFigures) {
   ASSERT_TRUE(std::getline(in, row));
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,actions,buffers,"
-            "buffers_dropped,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,"
+            "buffers_dropped,relaxation_buffer_bound,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,"
+            "sampling_queries,"
             "sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,11,2,3,1,7,44,81,84,85");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,11,2,3,0,1,7,44,81,84,85");
   std::remove(path.c_str());
 }
 

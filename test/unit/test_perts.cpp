@@ -398,5 +398,31 @@ TEST(Perts, AFailedMonotoneSearchProvesOneBuffer) {
   EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), r.solution));
 }
 
+// The same mutual blockage, but the thorough moves get through it (a way the roadmap lacks): the
+// failed monotone search raises the roadmap's bound to 1, and the grasp model, asked from the
+// relaxation's own count, finds the plan without buffers.
+TEST(Perts, TheGraspModelAsksForThePlanWithoutBuffers) {
+  Scene scene = test::syntheticScene();
+  Instance inst = test::syntheticInstance(scene, 2);
+  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
+  const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+  oracle.addHiddenBlock(0, goal.where[0], 1, Arrangement::kAtStart, /*thorough_clears=*/true);
+  oracle.addHiddenBlock(1, goal.where[1], 0, Arrangement::kAtStart, /*thorough_clears=*/true);
+  CirsSolver cirs(oracle);
+  PlannerSettings opt = firstPlanSettings();
+  opt.perts_model_move_budget = 1000;
+  Perts perts(scene, inst, oracle, cirs, opt, 1);
+  const PertsResult r = perts.solve(start, goal, oracle.home(), Deadline::in(10.0));
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.stats.relaxation_buffer_bound, 0);
+  EXPECT_EQ(r.stats.buffer_lower_bound, 1);
+  EXPECT_EQ(r.stats.model_plan_buffers, 0);
+  EXPECT_EQ(r.stats.model_buffer_bound, 0);
+  EXPECT_EQ(r.stats.buffers, 0);
+  EXPECT_EQ(r.solution.motions.size(), 2u);
+  oracle.setThorough(true);  // the replay checks the moves as they were planned
+  EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), r.solution));
+}
+
 }  // namespace
 }  // namespace shelf

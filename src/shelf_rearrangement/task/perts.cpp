@@ -177,7 +177,7 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   PertsResult res;
   reset();
   bound_.build(oracle_, start, goal, deadline);
-  if (bound_.available()) res.stats.buffer_lower_bound = bound_.remaining(start);
+  if (bound_.available()) res.stats.relaxation_buffer_bound = res.stats.buffer_lower_bound = bound_.remaining(start);
   const int root = tree_.addRoot(start, q_start, 0);
   const SolveResult r = local_.solve(tree_, root, goal, deadline);
   absorb(r, res);
@@ -187,10 +187,12 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   // A complete monotone search that ended without a plan proves, for this motion layer, that
   // one buffer is needed.
   if (!r.solved && !r.timed_out && res.stats.buffer_lower_bound == 0) res.stats.buffer_lower_bound = 1;
-  // Not monotone: first the candidates of the grasp model, planned for real (planWithModel).
+  // Not monotone on the roadmap: first the candidates of the grasp model, planned for real
+  // (planWithModel), from the relaxation's own count: the thorough moves may reach a grasp by a
+  // way the roadmap lacks, so a plan without buffers is still asked for where the grasps allow one.
   const bool use_model = best.goal_node < 0 && settings_.perts_model_move_budget > 0 && bound_.available();
   if (use_model) reportStage(PlanStage::GraspModel, res);
-  if (use_model && planWithModel(start, goal, q_start, std::max(1, res.stats.buffer_lower_bound),
+  if (use_model && planWithModel(start, goal, q_start, std::max(0, res.stats.relaxation_buffer_bound),
                                  settings_.perts_model_move_budget, deadline, best.model_plan, res.stats))
     best.model_level = res.stats.model_plan_buffers;
   reportBest(best);
@@ -359,9 +361,10 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   std::vector<Action> actions;
   Solution trial;  // the motions of the last candidate, up to the move that failed
   bool found = false;
-  // What is proven before the model: the bound (1 when a complete monotone search failed; a
-  // monotone search cut short by the deadline proves nothing, so then the model cannot raise it).
-  stats.model_buffer_bound = std::max(0, stats.buffer_lower_bound);
+  // What is proven before the model: the relaxation's count (the roadmap's raised bound holds for
+  // the roadmap's moves, not for the model's thorough ones). The model raises it by one for each
+  // count it searched through without a plan.
+  stats.model_buffer_bound = std::max(0, min_buffers);
   for (int buffers = min_buffers;
        !found && buffers <= to_move && checks_left > 0 && stats.moves_tried < end && !deadline.expired();) {
     const GraspModelSearch::Outcome outcome =

@@ -72,8 +72,8 @@ class Perts {
   // setThorough: a learnt failure costs every later candidate); a move that fails is learnt by the model,
   // which proposes again; when it has none left with that many, one more visit is allowed. Ends
   // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
-  // planned (all counted in stats.moves_tried), or at the deadline. Reads
-  // stats.buffer_lower_bound; fills the grasp model's figures of stats.
+  // planned (all counted in stats.moves_tried), or at the deadline. Fills the grasp
+  // model's figures of stats.
   bool planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start, int min_buffers,
                      long max_moves, const Deadline& deadline, Solution& plan, PlanStatistics& stats);
 
