@@ -23,7 +23,7 @@ DEBS := build-essential cmake catkin python3-catkin python3-catkin-pkg ros-core-
   libstd-msgs-dev libstd-srvs-dev ros-std-srvs ros-robot-state-publisher ros-message-generation \
   ros-message-runtime libompl-dev libbullet-dev liburdfdom-dev liburdfdom-tools \
   liborocos-kdl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev googletest libbenchmark-dev \
-  python3-matplotlib xvfb xauth imagemagick util-linux clang libclang-rt-14-dev clang-format
+  python3-matplotlib parallel xvfb xauth imagemagick util-linux clang libclang-rt-14-dev clang-format
 
 deps:
 	@missing=""; for p in $(DEBS); do \

@@ -5,10 +5,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <optional>
+#include <sstream>
 
 #include "cli.h"
 #include "shelf_rearrangement/bench/experiment.h"
+#include "shelf_rearrangement/bench/experiment_files.h"
 #include "shelf_rearrangement/bench/micro.h"
 
 namespace shelf::cli {
@@ -18,7 +21,8 @@ const char* kUsage =
     "rearrange bench --micro [--samples N] [--json]\n"
     "rearrange bench --experiment ablation|monotone|nonmonotone [--objects 6-12] [--instances N]\n"
     "                [--time-limit S] [--methods CIRS,DFSDP,mRS] [--jobs J] [--out DIR]\n"
-    "                [--classify-time-limit S] [--max-seeds K] [--json]\n"
+    "                [--classify-time-limit S] [--max-seeds K] [--shard I/N] [--json]\n"
+    "rearrange bench merge DIR... [--out DIR] [--json]\n"
     "rearrange bench --experiment soak [--instances N] [--time-limit S] [--jobs J] [--seed K]\n"
     "                [--objects 6-12] [--methods CIRS] [--out DIR] [--json]\n"
     "  --micro: medians of labeled and non-labeled A* queries (and of the labeled search alone,\n"
@@ -28,6 +32,11 @@ const char* kUsage =
     "  --experiment: the paper's protocol; writes DIR/results.csv, DIR/summary.md and PNG plots\n"
     "  (success and time per object count, with Debian's python3-matplotlib). Seeds 1..K (default\n"
     "  400) per object count are classified until N instances of the wanted kind are found.\n"
+    "  --shard I/N: plans only the runs whose index is I-1 modulo N (the classification is\n"
+    "  repeated in every slice, the same each time), for a batch engine to run the slices apart;\n"
+    "  DIR/experiment.yaml records the settings and the instances selected. `merge` joins the\n"
+    "  slices' folders into DIR (default bench_out/merged): results.csv in the order one unsharded\n"
+    "  run writes it, summary.md and the plots.\n"
     "  --experiment soak: N distinct instances, unclassified, each planned with PERTS and checked\n"
     "  by the validator. std::mt19937 seeded with K (default 1) draws for each its object count,\n"
     "  uniform over --objects, and its instance seed, uniform in 100000..999999 (no test and no\n"
@@ -36,7 +45,8 @@ const char* kUsage =
     "  validator rejected), crashes (exceptions escaping a run, with their messages), unsolved,\n"
     "  worst and 99th-percentile overrun of the limit, peak resident memory. Exit status 3 when a\n"
     "  plan was invalid or a run crashed.\n"
-    "  Common: [--scene FILE] [--cache FILE].";
+    "  Common: [--scene FILE] [--cache FILE] [--nodes N] (roadmap.nodes: a smaller roadmap builds in\n"
+    "  seconds).";
 
 // The plot script is installed beside this executable (catkin_install_python; the devel space
 // holds a relay to the source file there too).
@@ -90,6 +100,15 @@ ExperimentConfig experimentConfig(const Args& args, const Config& config) {
   cfg.jobs = args.integer("jobs", 2);
   cfg.max_seeds = args.integer("max-seeds", cfg.max_seeds);
   cfg.seed = static_cast<unsigned>(args.integer("seed", 1));
+  if (args.has("shard")) {
+    if (soak) throw UsageError("--shard is for the ablation, monotone and nonmonotone experiments");
+    const std::string text = args.text("shard");
+    char slash = 0;
+    std::istringstream in(text);
+    if (!(in >> cfg.shard >> slash >> cfg.shards) || slash != '/' || !in.eof() || cfg.shard < 1 ||
+        cfg.shard > cfg.shards)
+      throw UsageError("--shard expects I/N with 1 <= I <= N, got '" + text + "'");
+  }
   if (cfg.max_seeds <= 0) throw UsageError("--max-seeds must be positive");
   if (cfg.instances <= 0 || cfg.jobs <= 0 || cfg.time_limit <= 0)
     throw UsageError("--instances, --jobs and --time-limit must be positive");
@@ -123,10 +142,51 @@ std::string experimentJson(const ExperimentConfig& cfg, const std::vector<RunRec
   return j.str();
 }
 
+// summary.md, the plots and the line on stdout of a protocol experiment's records in `out`
+// (results.csv written already). False when the plots failed.
+bool writeSummary(const ExperimentConfig& cfg, const std::vector<RunRecord>& records,
+                  const std::map<int, SelectionCounts>& counts, const std::string& out, bool json, int instances) {
+  const std::string summary = summaryMarkdown(records, cfg, counts);
+  std::ofstream(out + "/summary.md") << summary;
+  const bool soak = cfg.kind == ExperimentKind::Soak;
+  // The soak's figures are its summary; the plots are of the protocol's tables.
+  const std::string plot = "/usr/bin/python3 '" + plotScript() + "' '" + out + "/results.csv' '" + out + "' >&2";
+  const bool plotted = !soak && std::system(plot.c_str()) == 0;
+  if (json) {
+    std::cout << experimentJson(cfg, records, instances, out, plotted) << "\n";
+  } else {
+    std::cout << summary << "\nwritten: " << out << "/results.csv, " << out << "/summary.md"
+              << (soak      ? ""
+                  : plotted ? ", plots"
+                            : " (plots failed)")
+              << "\n";
+  }
+  return plotted;
+}
+
+// `rearrange bench merge DIR... [--out DIR] [--json]`: the slices of a sharded experiment joined.
+int runMerge(int argc, char** argv) {
+  std::vector<std::string> folders;
+  int first_option = 0;
+  while (first_option < argc && std::string(argv[first_option]).rfind("--", 0) != 0)
+    folders.push_back(argv[first_option++]);
+  const Args args(argc - first_option, argv + first_option, {"out"}, {"json"});
+  if (folders.empty()) throw UsageError("merge needs the folders of the slices");
+  const MergedExperiment merged = mergeShards(folders);
+  const std::string out = args.text("out", "bench_out/merged");
+  std::system(("mkdir -p '" + out + "'").c_str());
+  writeCsv(merged.records, out + "/results.csv");
+  writeExperimentFile(merged.record, out + "/experiment.yaml");
+  writeSummary(merged.record.config, merged.records, merged.record.counts, out, args.flag("json"),
+               static_cast<int>(merged.record.instances.size()));
+  return 0;
+}
+
 int run(int argc, char** argv) {
+  if (argc > 0 && std::string(argv[0]) == "merge") return runMerge(argc - 1, argv + 1);
   const Args args(argc, argv,
                   {"experiment", "objects", "instances", "time-limit", "methods", "jobs", "out", "samples", "scene",
-                   "cache", "classify-time-limit", "seed", "max-seeds"},
+                   "cache", "classify-time-limit", "seed", "max-seeds", "shard", "nodes"},
                   {"micro", "json"});
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
@@ -144,24 +204,13 @@ int run(int argc, char** argv) {
   const auto instances =
       soak ? soakInstances(cfg) : selectInstances(ctx.config, ctx.robot, roadmap, cfg, Progress::stderrSink(), &counts);
   const auto records = runExperiment(ctx.config, ctx.robot, roadmap, cfg, instances, Progress::stderrSink());
-  if (soak)
+  if (soak) {
     writeSoakCsv(records, cfg.time_limit, out + "/results.csv");
-  else
-    writeCsv(records, out + "/results.csv");
-  const std::string summary = summaryMarkdown(records, cfg, counts);
-  std::ofstream(out + "/summary.md") << summary;
-  // The soak's figures are its summary; the plots are of the protocol's tables.
-  const std::string plot = "/usr/bin/python3 '" + plotScript() + "' '" + out + "/results.csv' '" + out + "' >&2";
-  const bool plotted = !soak && std::system(plot.c_str()) == 0;
-  if (args.flag("json")) {
-    std::cout << experimentJson(cfg, records, static_cast<int>(instances.size()), out, plotted) << "\n";
   } else {
-    std::cout << summary << "\nwritten: " << out << "/results.csv, " << out << "/summary.md"
-              << (soak      ? ""
-                  : plotted ? ", plots"
-                            : " (plots failed)")
-              << "\n";
+    writeCsv(records, out + "/results.csv");
+    writeExperimentFile({cfg, instances, counts}, out + "/experiment.yaml");
   }
+  writeSummary(cfg, records, counts, out, args.flag("json"), static_cast<int>(instances.size()));
   const SoakSummary s = summarizeSoak(records, cfg.time_limit);
   return soak && (s.invalid > 0 || s.crashes > 0) ? 3 : 0;
 }

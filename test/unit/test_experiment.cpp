@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -10,6 +12,8 @@
 #include <vector>
 
 #include "shelf_rearrangement/bench/experiment.h"
+#include "shelf_rearrangement/bench/experiment_files.h"
+#include "shelf_rearrangement/util/input_error.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 
@@ -30,7 +34,7 @@ RunRecord run(ExperimentKind kind, int objects, unsigned seed, const std::string
   r.stats.actions = solved ? objects + buffers : 0;
   r.stats.buffers = buffers;
   r.stats.buffers_dropped = dropped;
-  r.stats.buffer_lower_bound = bound;
+  r.stats.relaxation_buffer_bound = r.stats.buffer_lower_bound = bound;
   r.stats.model_buffer_bound = model_bound;
   return r;
 }
@@ -102,9 +106,24 @@ TEST(Experiment, NonMonotoneSummaryReportsBuffers) {
   // The lower bound is averaged over the same solved runs as the buffers.
   EXPECT_TRUE(contains(md, "| 9 | 3 | 3.00 (3.00) / 66.67% | – / 0.00% | 1.50 (≥ 1.00) | – |"));
   EXPECT_TRUE(contains(md, "removed from PERTS's first plan (solved runs): PERTS(CIRS) 0.50;"));
-  EXPECT_TRUE(contains(md, "as few buffers as the lower bound allows: PERTS(CIRS) 1 of 2; PERTS(mRS) 0 of 0;"));
+  EXPECT_TRUE(contains(md, "as the grasp relaxation allows (its bound, averaged): PERTS(CIRS) 1 of 2 (1.00);"));
+  EXPECT_TRUE(contains(md, "found no plan; averaged): PERTS(CIRS) 1 of 2 (1.00);"));
   // The grasp model ruled out one buffer on the second run: both plans are as short as it allows.
-  EXPECT_TRUE(contains(md, "the larger of the two bounds, averaged): PERTS(CIRS) 2 of 2 (1.50);"));
+  EXPECT_TRUE(contains(md, "failed left out; averaged): PERTS(CIRS) 2 of 2 (1.50);"));
+  EXPECT_TRUE(contains(md, "(the grasp model's thorough moves did): PERTS(CIRS) 0 of 2; PERTS(mRS) 0 of 0;"));
+}
+
+// A plan without buffers where the roadmap's monotone search failed (its bound 1, the
+// relaxation's 0) is counted as such, and as at or below both bounds.
+TEST(Experiment, NonMonotoneSummaryCountsPlansWithoutBuffersBeyondTheRoadmap) {
+  ExperimentConfig config = configOf(kNonMonotone, {9});
+  RunRecord free = run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 0, 0, 0, 0);
+  free.stats.buffer_lower_bound = 1;
+  const std::vector<RunRecord> runs{free, run(kNonMonotone, 9, 2, "PERTS(CIRS)", true, true, 4.0, 1, 0, 1, 1)};
+  const std::string md = summaryMarkdown(runs, config);
+  EXPECT_TRUE(contains(md, "(the grasp model's thorough moves did): PERTS(CIRS) 1 of 2;"));
+  EXPECT_TRUE(contains(md, "as the grasp relaxation allows (its bound, averaged): PERTS(CIRS) 2 of 2 (0.50);"));
+  EXPECT_TRUE(contains(md, "found no plan; averaged): PERTS(CIRS) 2 of 2 (1.00);"));
 }
 
 TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
@@ -128,8 +147,9 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,actions,buffers,"
             "buffers_dropped,"
-            "buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,10,1,2,1,1,0,0,0,0");
+            "relaxation_buffer_bound,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,"
+            "sampling_solved");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,10,1,2,1,1,1,0,0,0,0");
   std::remove(path.c_str());
 }
 
@@ -254,4 +274,152 @@ TEST(Experiment, SoakCountsAnExceptionInARunAsACrashAndGoesOn) {
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(crash_rows, 2);
   std::remove(path.c_str());
+}
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A non-monotone experiment of 3 instances x 2 methods, each run with its own figures.
+ExperimentRecord shardableExperiment() {
+  ExperimentRecord e;
+  e.config = configOf(kNonMonotone, {9, 10});
+  e.config.methods = {"CIRS", "mRS"};
+  e.instances = {{9, 2}, {9, 7}, {10, 3}};
+  e.counts[9] = {8, 6, 2, 0, 0};
+  e.counts[10] = {4, 3, 1, 0, 0};
+  return e;
+}
+
+std::vector<RunRecord> runsOf(const ExperimentRecord& e) {
+  std::vector<RunRecord> runs;
+  int k = 0;
+  for (const ExperimentJob& j : experimentJobs(e.config, e.instances)) {
+    ++k;
+    RunRecord r = run(kNonMonotone, j.instance.objects, j.instance.seed, "PERTS(" + j.method + ")", j.labeled, k != 4,
+                      0.25 * k, k % 3, k % 2, 1, 1 + k % 2);
+    r.stats.motion.motion_queries = 100 + k;
+    r.stats.moves_tried = 1000 + k;
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+// Writes slice `shard` of `shards` of e's runs into a folder of its own, as `--shard` does.
+std::string writeSlice(ExperimentRecord e, const std::vector<RunRecord>& all, int shard, int shards) {
+  e.config.shard = shard;
+  e.config.shards = shards;
+  std::vector<RunRecord> mine;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (inShard(e.config, i)) mine.push_back(all[i]);
+  const std::string folder = test::tempPath("slice_" + std::to_string(shard) + "_of_" + std::to_string(shards));
+  std::filesystem::create_directories(folder);
+  writeCsv(mine, folder + "/results.csv");
+  writeExperimentFile(e, folder + "/experiment.yaml");
+  return folder;
+}
+
+}  // namespace
+
+TEST(Experiment, MergedSlicesGiveTheUnshardedCsvAndSummary) {
+  const ExperimentRecord e = shardableExperiment();
+  const std::vector<RunRecord> all = runsOf(e);
+  const std::string whole = test::tempPath("unsharded.csv");
+  writeCsv(all, whole);
+  for (int shards : {1, 2, 4, 7}) {
+    std::vector<std::string> folders;
+    for (int k = shards; k >= 1; --k) folders.push_back(writeSlice(e, all, k, shards));  // any order
+    const MergedExperiment m = mergeShards(folders);
+    const std::string merged = test::tempPath("merged_" + std::to_string(shards) + ".csv");
+    writeCsv(m.records, merged);
+    EXPECT_EQ(readFile(merged), readFile(whole)) << shards << " slices";
+    EXPECT_EQ(summaryMarkdown(m.records, m.record.config, m.record.counts), summaryMarkdown(all, e.config, e.counts))
+        << shards << " slices";
+    EXPECT_EQ(m.record.config.shards, 1);
+  }
+}
+
+TEST(Experiment, ExperimentFileReadsBackWhatWasWritten) {
+  ExperimentRecord e = shardableExperiment();
+  e.config.shard = 2;
+  e.config.shards = 3;
+  const std::string path = test::tempPath("experiment.yaml");
+  writeExperimentFile(e, path);
+  const ExperimentRecord back = readExperimentFile(path);
+  const std::string again = test::tempPath("experiment_again.yaml");
+  writeExperimentFile(back, again);
+  EXPECT_EQ(readFile(again), readFile(path));
+  EXPECT_EQ(back.config.shard, 2);
+  EXPECT_EQ(back.config.shards, 3);
+  ASSERT_EQ(back.instances.size(), 3u);
+  EXPECT_EQ(back.instances[2].seed, 3u);
+  EXPECT_EQ(back.counts.at(10).nonmonotone, 1);
+}
+
+// Each refusal names the file at fault.
+TEST(Experiment, MergeRefusesMissingRepeatedOrForeignSlices) {
+  const ExperimentRecord e = shardableExperiment();
+  const std::vector<RunRecord> all = runsOf(e);
+  const std::string one = writeSlice(e, all, 1, 3), two = writeSlice(e, all, 2, 3), three = writeSlice(e, all, 3, 3);
+  const auto refusal = [](const std::vector<std::string>& folders) -> std::string {
+    try {
+      mergeShards(folders);
+    } catch (const InputError& err) {
+      return err.what();
+    }
+    return "";
+  };
+  EXPECT_NE(refusal({one, three}).find("slice 2 of 3 is missing"), std::string::npos);
+  EXPECT_NE(refusal({one, two, two, three}).find("slice 2 given twice"), std::string::npos);
+  ExperimentRecord other = e;
+  other.config.time_limit = 100;
+  other.config.shard = 2;
+  other.config.shards = 3;
+  writeExperimentFile(other, two + "/experiment.yaml");
+  EXPECT_NE(refusal({one, two, three}).find(two + "/experiment.yaml: run with other settings"), std::string::npos);
+  other = e;
+  other.instances[1].seed = 8;
+  other.config.shard = 2;
+  other.config.shards = 3;
+  writeExperimentFile(other, two + "/experiment.yaml");
+  EXPECT_NE(refusal({one, two, three}).find("other instances"), std::string::npos);
+  writeSlice(e, all, 2, 3);
+  std::ofstream(three + "/results.csv", std::ios::app) << "nonmonotone,9,2,PERTS(CIRS),1,1,1\n";
+  EXPECT_NE(refusal({one, two, three}).find(three + "/results.csv: row"), std::string::npos);
+}
+
+// The real thing: `rearrange bench --shard I/N` slices run by GNU parallel, joined by
+// `rearrange bench merge`, give the unsharded run's results.csv (the planning seconds aside).
+TEST(Experiment, ShardedUnderGnuParallelMergesToTheUnshardedRun) {
+  if (std::system("parallel --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel is not installed";
+  test::smallRoadmap();  // its cache serves the command-line runs
+  const std::string base = std::string("'") + REARRANGE_BIN +
+                           "' bench --experiment monotone --objects 6 --instances 2 --methods CIRS,DFSDP --jobs 1 "
+                           "--time-limit 60 --classify-time-limit 30 --nodes " +
+                           std::to_string(test::kSmallRoadmapNodes) + " --cache '" + test::smallRoadmapCachePath() +
+                           "' --json";
+  const std::string dir = test::tempPath("sharded");
+  ASSERT_EQ(std::system((base + " --out '" + dir + "/whole' > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system(("parallel --halt now,fail=1 " + base + " --shard {}/2 --out '" + dir +
+                         "/slice{}' '>' /dev/null ::: 1 2")
+                            .c_str()),
+            0);
+  ASSERT_EQ(std::system(("'" + std::string(REARRANGE_BIN) + "' bench merge '" + dir + "/slice1' '" + dir +
+                         "/slice2' --out '" + dir + "/merged' --json > /dev/null")
+                            .c_str()),
+            0);
+  std::vector<RunRecord> whole = readCsv(dir + "/whole/results.csv"), merged = readCsv(dir + "/merged/results.csv");
+  ASSERT_EQ(whole.size(), 4u);
+  for (std::vector<RunRecord>* runs : {&whole, &merged})
+    for (RunRecord& r : *runs) r.stats.planning_seconds = 0;  // the one figure that varies
+  const std::string a = test::tempPath("whole.csv"), b = test::tempPath("merged.csv");
+  writeCsv(whole, a);
+  writeCsv(merged, b);
+  EXPECT_EQ(readFile(b), readFile(a));
+  EXPECT_EQ(readFile(dir + "/merged/experiment.yaml"), readFile(dir + "/whole/experiment.yaml"));
 }

@@ -18,12 +18,6 @@
 namespace shelf {
 namespace {
 
-struct Job {
-  ClassifiedInstance instance;
-  std::string method;
-  bool labeled = true;
-};
-
 std::vector<std::unique_ptr<RearrangementPlanner>> planners(const Config& setup,
                                                             std::shared_ptr<const RobotModel> robot,
                                                             const LabeledRoadmap& roadmap, int jobs) {
@@ -119,22 +113,31 @@ std::vector<ClassifiedInstance> selectInstances(const Config& setup, std::shared
   return chosen;
 }
 
+std::vector<ExperimentJob> experimentJobs(const ExperimentConfig& config,
+                                          const std::vector<ClassifiedInstance>& instances) {
+  std::vector<ExperimentJob> jobs;
+  for (const ClassifiedInstance& inst : instances)
+    for (const std::string& m : config.methods) {
+      jobs.push_back({inst, m, true});
+      if (config.kind == ExperimentKind::Ablation) jobs.push_back({inst, m, false});
+    }
+  return jobs;
+}
+
 std::vector<RunRecord> runExperiment(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                      const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                      const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress) {
   const bool ablation = config.kind == ExperimentKind::Ablation;
-  std::vector<Job> jobs;
-  for (const ClassifiedInstance& inst : instances)
-    for (const std::string& m : config.methods) {
-      jobs.push_back({inst, m, true});
-      if (ablation) jobs.push_back({inst, m, false});
-    }
+  std::vector<ExperimentJob> jobs;
+  const std::vector<ExperimentJob> all = experimentJobs(config, instances);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (inShard(config, i)) jobs.push_back(all[i]);
   const int threads = std::max(1, config.jobs);
   auto pool = planners(setup, robot, roadmap, threads);
   std::vector<RunRecord> records(jobs.size());
   Progress bar(experimentName(config.kind), static_cast<long>(jobs.size()), progress);
   parallelFor(static_cast<int>(jobs.size()), threads, [&](int t, int i) {
-    const Job& job = jobs[i];
+    const ExperimentJob& job = jobs[i];
     PlanRequest req;
     req.method = job.method;
     req.local_only = ablation || config.kind == ExperimentKind::Monotone;
@@ -233,15 +236,18 @@ struct SummaryInput {
 
 void writeIntroduction(std::ostream& md, const SummaryInput& in, const std::map<int, SelectionCounts>& counts) {
   const ExperimentConfig& config = in.config;
-  md << "# " << experimentName(config.kind) << " experiment\n\n"
-     << "Time limit " << config.time_limit << " s per run, up to " << config.instances
+  md << "# " << experimentName(config.kind) << " experiment\n\n";
+  if (config.shards > 1)
+    md << "Slice " << config.shard << " of " << config.shards
+       << " (its runs only; `rearrange bench merge` joins the slices).\n\n";
+  md << "Time limit " << config.time_limit << " s per run, up to " << config.instances
      << " instances per object count (seeds in order, classified by a complete monotone CIRS solve), " << config.jobs
      << " runs in parallel. Cells: mean seconds of the solved runs (median in brackets) / "
         "success rate; every solved run passed the independent validator.";
   if (in.reports_buffers)
     md << " Buffers: mean over the solved runs (in brackets the mean lower bound on the buffers these "
           "instances need on the roadmap's paths: the relaxation PERTS computes, at least 1 where the complete "
-          "monotone search found no plan; the sampling planner of the thorough moves may do with fewer).";
+          "monotone search found no plan; the grasp model's thorough moves may do with fewer).";
   md << "\n\n";
   if (!counts.empty()) {
     md << "Seeds classified per object count: monotone / non-monotone / an object ungraspable where it stands "
@@ -351,7 +357,7 @@ void writeMeansOverSolved(std::ostream& md, const SummaryInput& in, const char* 
   }
 }
 
-// Per method, the solved runs whose plan has as many buffers as a bound on the same run (runs
+// Per method, the solved runs whose plan has no more buffers than a bound on the same run (runs
 // with the relaxation's bound), and optionally the bound's mean over them.
 void writeRunsAtBound(std::ostream& md, const SummaryInput& in, const char* title,
                       int (*bound_of)(const PlanStatistics&), bool with_mean) {
@@ -362,11 +368,27 @@ void writeRunsAtBound(std::ostream& md, const SummaryInput& in, const char* titl
     for (const RunRecord& r : in.records)
       if (r.method == m && r.solved() && r.stats.buffer_lower_bound >= 0) {
         bounds.push_back(bound_of(r.stats));
-        tight += r.stats.buffers == bounds.back();
+        tight += r.stats.buffers <= bounds.back();
       }
     md << ' ' << m << ' ' << tight << " of " << bounds.size();
     if (with_mean) md << " (" << mean(bounds) << ")";
     md << ';';
+  }
+}
+
+// The instances are classified by the complete monotone search on the roadmap; the grasp
+// model's thorough moves may still find a plan without buffers for some of them.
+void writeBufferFreeBeyondRoadmap(std::ostream& md, const SummaryInput& in) {
+  md << "\nSolved runs without buffers although the monotone search on the roadmap found no plan (the grasp "
+        "model's thorough moves did):";
+  for (const auto& m : in.methods) {
+    int free = 0, solved = 0;
+    for (const RunRecord& r : in.records)
+      if (r.method == m && r.solved()) {
+        ++solved;
+        free += r.stats.buffers == 0 && r.stats.buffer_lower_bound >= 1;
+      }
+    md << ' ' << m << ' ' << free << " of " << solved << ';';
   }
 }
 
@@ -375,15 +397,21 @@ void writeBufferFigures(std::ostream& md, const SummaryInput& in) {
   writeMeansOverSolved(md, in, "Mean buffer visits removed from PERTS's first plan (solved runs)",
                        &PlanStatistics::buffers_dropped);
   writeRunsAtBound(
-      md, in, "Solved runs whose plan has as few buffers as the lower bound allows",
-      [](const PlanStatistics& s) { return s.buffer_lower_bound; }, false);
+      md, in, "Solved runs whose plan has as few buffers as the grasp relaxation allows (its bound, averaged)",
+      [](const PlanStatistics& s) { return s.relaxation_buffer_bound; }, true);
+  writeRunsAtBound(
+      md, in,
+      "Solved runs whose plan has no more buffers than the roadmap's moves need (the relaxation's bound, at "
+      "least 1 where the complete monotone search on the roadmap found no plan; averaged)",
+      [](const PlanStatistics& s) { return s.buffer_lower_bound; }, true);
   // The grasp model's count holds for PERTS's moves on this motion layer: with the moves it
   // planned and saw fail left out, no plan with fewer buffers was left in the model.
   writeRunsAtBound(
       md, in,
       "Solved runs whose plan has as few buffers as PERTS's moves allow here (the grasp model found none "
-      "with fewer, the moves the motion layer failed left out; the larger of the two bounds, averaged)",
-      [](const PlanStatistics& s) { return std::max(s.buffer_lower_bound, s.model_buffer_bound); }, true);
+      "with fewer, the moves the motion layer failed left out; averaged)",
+      [](const PlanStatistics& s) { return std::max(s.relaxation_buffer_bound, s.model_buffer_bound); }, true);
+  writeBufferFreeBeyondRoadmap(md, in);
   md << "\n";
 }
 

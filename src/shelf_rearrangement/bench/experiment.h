@@ -28,6 +28,7 @@ struct ExperimentConfig {
   double classify_time_limit = 60.0;  // for the monotone classification solve
   int max_seeds = 400;                // seeds tried per object count before giving up
   unsigned seed = 1;                  // soak: seeds the draw of its instances
+  int shard = 1, shards = 1;          // this run plans the runs whose index is shard - 1 modulo shards
 };
 
 // How the classification's monotone solve of a seed's instance fell: Undecided when it ended
@@ -67,7 +68,21 @@ std::vector<ClassifiedInstance> selectInstances(const Config& setup, std::shared
                                                 const Progress::Sink& progress,
                                                 std::map<int, SelectionCounts>* counts = nullptr);
 
-// Runs every (instance, method[, labels on/off]) of the experiment on config.jobs threads.
+// One run of an experiment before it ran: an instance, a method, labels on or off.
+struct ExperimentJob {
+  ClassifiedInstance instance;
+  std::string method;
+  bool labeled = true;
+};
+// Every run of the experiment, in the order results.csv lists them.
+std::vector<ExperimentJob> experimentJobs(const ExperimentConfig& config,
+                                          const std::vector<ClassifiedInstance>& instances);
+inline bool inShard(const ExperimentConfig& config, std::size_t job_index) {
+  return static_cast<int>(job_index % static_cast<std::size_t>(config.shards)) == config.shard - 1;
+}
+
+// Runs every (instance, method[, labels on/off]) of the experiment, of its shard, on config.jobs
+// threads.
 std::vector<RunRecord> runExperiment(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                      const LabeledRoadmap& roadmap, const ExperimentConfig& config,
                                      const std::vector<ClassifiedInstance>& instances, const Progress::Sink& progress);
