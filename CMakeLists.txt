@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp visualization_msgs trajectory_msgs sensor_msgs geometry_msgs std_msgs std_srvs
-  message_generation)
+  interactive_markers message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(ompl REQUIRED)
@@ -91,11 +91,12 @@ target_link_libraries(rearrange shelf_rearrangement_core)
 # The messages made from the library's results (markers, trajectory, ~plan response) use message
 # types only: a library of their own, which the unit tests link without a master. Static, so the
 # node carries it and nothing more is installed.
-add_library(planner_node_messages STATIC src/ros/plan_messages.cpp src/ros/scene_markers.cpp)
+add_library(planner_node_messages STATIC src/ros/plan_messages.cpp src/ros/scene_markers.cpp
+  src/ros/plan_markers.cpp src/ros/instance_edits.cpp src/ros/editor_markers.cpp)
 target_include_directories(planner_node_messages PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(planner_node_messages PUBLIC shelf_rearrangement_core ${catkin_LIBRARIES})
 add_dependencies(planner_node_messages ${PROJECT_NAME}_generate_messages_cpp)
-add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_node_main.cpp)
+add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_node_main.cpp src/ros/instance_editor.cpp)
 target_link_libraries(planner_node planner_node_messages)
 
 # ---- Install space ----

@@ -17,7 +17,7 @@ DEBS := build-essential cmake catkin python3-catkin python3-catkin-pkg ros-core-
   libroscpp-dev python3-rostest python3-rosunit rosbash python3-roslaunch python3-rosparam \
   python3-rosnode python3-rosservice python3-rostopic python3-trajectory-msgs python3-geometry-msgs \
   python3-std-srvs rospack-tools libtf2-ros-dev \
-  libtf2-geometry-msgs-dev librviz-dev rviz \
+  libtf2-geometry-msgs-dev librviz-dev rviz libinteractive-markers-dev python3-interactive-markers \
   libvisualization-msgs-dev libtrajectory-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev \
   libstd-msgs-dev libstd-srvs-dev ros-std-srvs ros-robot-state-publisher ros-message-generation \
   ros-message-runtime libompl-dev libbullet-dev liburdfdom-dev liburdfdom-tools \

@@ -40,6 +40,8 @@
   <exec_depend>geometry_msgs</exec_depend>
   <build_depend>std_srvs</build_depend>
   <exec_depend>std_srvs</exec_depend>
+  <build_depend>interactive_markers</build_depend>
+  <exec_depend>interactive_markers</exec_depend>
 
   <!-- The launch files. -->
   <exec_depend>robot_state_publisher</exec_depend>

@@ -31,6 +31,7 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
 
 PlannerNode::~PlannerNode() {
   if (planner_thread_.joinable()) planner_thread_.join();
+  if (editor_plan_thread_.joinable()) editor_plan_thread_.join();
 }
 
 bool PlannerNode::init() {
@@ -42,6 +43,7 @@ bool PlannerNode::init() {
     state_.q = robot_->home();
   }
   advertise();
+  startEditor();
   showStartupInstance();
   ROS_INFO("planner_node: scene services ready in %.3f s; loading the planner", secondsSince(t0));
   planner_thread_ = std::thread([this, t0] { buildPlanner(t0); });
@@ -128,16 +130,70 @@ void PlannerNode::buildPlanner(Clock::time_point t0) {
 }
 
 void PlannerNode::planOnStart() {
+  std::string message;
+  if (!planShownInstance("at start", message)) return;
+  std_srvs::Trigger trigger;
+  onExecute(trigger.request, trigger.response);
+}
+
+bool PlannerNode::planShownInstance(const char* when, std::string& message) {
   shelf_rearrangement::Plan plan;
   plan.request.method = params_.method;
   plan.request.time_limit = params_.time_limit;
   onPlan(plan.request, plan.response);
-  if (!plan.response.success) {
-    ROS_ERROR("planner_node: plan failed at start: %s", plan.response.message.c_str());
-    return;
-  }
-  std_srvs::Trigger trigger;
-  onExecute(trigger.request, trigger.response);
+  message = plan.response.message;
+  if (plan.response.success) return true;
+  ROS_ERROR("planner_node: plan failed %s: %s", when, message.c_str());
+  return false;
+}
+
+// ---- the RViz editor's requests ----
+
+void PlannerNode::startEditor() {
+  InstanceEditor::Callbacks callbacks;
+  callbacks.edit = [this](const shelf::Instance& edited, std::string& why) { return applyEdit(edited, why); };
+  callbacks.refused = [this](const std::string& why) { showStatus("refused: " + why); };
+  callbacks.plan = [this] { planInBackground(); };
+  callbacks.execute = [this] {
+    std_srvs::Trigger trigger;
+    onExecute(trigger.request, trigger.response);
+    if (!trigger.response.success) showStatus(trigger.response.message);
+  };
+  callbacks.new_random_instance = [this] { newRandomInstance(); };
+  editor_seed_ = params_.seed + 1;
+  editor_ = std::make_unique<InstanceEditor>(nh_, pnh_.resolveName("editor"), scene_, SceneView().frame_id,
+                                             std::move(callbacks));
+}
+
+bool PlannerNode::applyEdit(const shelf::Instance& edited, std::string& why) {
+  if (busy(why)) return false;
+  setInstance(edited);
+  return true;
+}
+
+// A plan takes seconds: it must not hold the marker server (and a spinner thread) meanwhile.
+void PlannerNode::planInBackground() {
+  std::string why;
+  if (busy(why) || editor_planning_.exchange(true)) return showStatus("Plan: a plan is running");
+  if (editor_plan_thread_.joinable()) editor_plan_thread_.join();  // finished: the flag was clear
+  editor_plan_thread_ = std::thread([this] {
+    std::string message;
+    if (!planShownInstance("from the editor", message)) showStatus("Plan: " + message);
+    editor_planning_ = false;
+  });
+}
+
+void PlannerNode::newRandomInstance() {
+  std::string why;
+  const int objects = std::max(1, shownObjects());
+  if (busy(why) || !generate(objects, editor_seed_, why)) return showStatus("New random instance: " + why);
+  ++editor_seed_;
+}
+
+void PlannerNode::showStatus(const std::string& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_ = status;
+  publishScene(false);
 }
 
 // ---- instances ----
@@ -190,6 +246,8 @@ void PlannerNode::showInstance(shelf::Instance instance, const std::string& stat
   playing_ = false;
   plan_.reset();
   buffers_.clear();
+  plan_moves_.clear();
+  if (editor_) editor_->show(instance_);
   state_.q = robot_->home();
   state_.objects = shelf::ObjectPlacement();
   for (const shelf::ObjectSpec& o : instance_.objects) state_.objects.positions.push_back(o.start);
@@ -394,9 +452,10 @@ void PlannerNode::showPlanOutcome(const shelf::PlanResult& result, const std::st
     if (c.at_pick > 0.01 || c.at_place > 0.01)
       ROS_WARN("planner_node: carried object %d is shown %.3f m off at the pick and %.3f m at the place", c.object,
                c.at_pick, c.at_place);
+  plan_moves_ = plannedMoves(result.solution, instance_, scene_);  // instance_ is the one planned
+  status_ = planStatusText(result, method, playback->duration());
   plan_ = std::move(playback);
   buffers_ = std::move(buffers);
-  status_ = planSummary(result, method);
   publishScene(false);
 }
 
@@ -432,6 +491,7 @@ void PlannerNode::publishScene(bool delete_all) {
   v.instance = has_instance_ ? &instance_ : nullptr;
   v.objects = state_.objects;
   v.buffer_cells = buffers_;
+  v.plan_moves = plan_moves_;
   v.status = status_;
   scene_pub_.publish(buildSceneMarkers(v, delete_all));
 }

@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "instance_editor.h"
+#include "plan_markers.h"
 #include "plan_messages.h"
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/LoadInstance.h"
@@ -64,6 +66,16 @@ class PlannerNode {
   void showStartupInstance();
   void buildPlanner(Clock::time_point t0);
   void planOnStart();
+  // Plans the instance shown with ~method and ~time_limit; false (logged) when there is no
+  // plan. `message` is ~plan's.
+  bool planShownInstance(const char* when, std::string& message);
+
+  // ---- the RViz editor's requests ----
+  void startEditor();
+  bool applyEdit(const shelf::Instance& edited, std::string& why);
+  void planInBackground();
+  void newRandomInstance();
+  void showStatus(const std::string& status);
 
   // ---- instances ----
   bool load(const std::string& path, std::string& message);
@@ -113,6 +125,7 @@ class PlannerNode {
   bool has_instance_ = false;
   shelf::PlaybackState state_;  // the robot and objects as shown now
   std::vector<int> buffers_;
+  std::vector<PlannedMove> plan_moves_;  // the last plan's actions, drawn numbered
   std::string status_;
   std::shared_ptr<const shelf::Playback> plan_;  // the last plan, for ~execute
   bool playing_ = false;
@@ -125,6 +138,11 @@ class PlannerNode {
   std::string planner_error_;
   std::thread planner_thread_;
   std::atomic<bool> planning_{false};
+  std::thread editor_plan_thread_;  // the editor's Plan runs here, not on the marker server's lock
+  std::atomic<bool> editor_planning_{false};
+  int editor_seed_ = 1;  // the next New random instance's seed: ~seed + 1, + 2, ...
+
+  std::unique_ptr<InstanceEditor> editor_;
 
   ros::Publisher scene_pub_, joint_pub_, trajectory_pub_, ready_pub_;
   ros::ServiceServer load_srv_, generate_srv_, plan_srv_, execute_srv_;

@@ -2,44 +2,49 @@
 
 #include <cmath>
 
+#include "marker_parts.h"
+
 namespace shelf_ros {
 namespace {
 
 visualization_msgs::Marker base(const SceneView& v, const std::string& ns, int id, int type) {
-  visualization_msgs::Marker m;
-  m.header.frame_id = v.frame_id;
-  m.header.stamp = ros::Time(0);
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.pose.orientation.w = 1.0;
-  m.frame_locked = false;
-  return m;
+  return makeMarker(v.frame_id, ns, id, type);
 }
 
-void setColour(visualization_msgs::Marker& m, float r, float g, float b, float a) {
-  m.color.r = r;
-  m.color.g = g;
-  m.color.b = b;
-  m.color.a = a;
-}
-
-void setPose(visualization_msgs::Marker& m, const Eigen::Isometry3d& p) {
-  const Eigen::Quaterniond q(p.rotation());
-  m.pose.position.x = p.translation().x();
-  m.pose.position.y = p.translation().y();
-  m.pose.position.z = p.translation().z();
-  m.pose.orientation.x = q.x();
-  m.pose.orientation.y = q.y();
-  m.pose.orientation.z = q.z();
-  m.pose.orientation.w = q.w();
-}
+void setPose(visualization_msgs::Marker& m, const Eigen::Isometry3d& p) { shelf_ros::setPose(m.pose, p); }
 
 Eigen::Isometry3d standing(const shelf::Scene& s, const Eigen::Vector2d& xy) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
   p.translation() = Eigen::Vector3d(xy.x(), xy.y(), s.objectCenterZ());
   return p;
+}
+
+// Per action k (from 1): an arrow above the objects from where the object stood to where it is
+// put, and a label "k: #id from -> to" over its middle; buffer visits in their own colour.
+void addPlanMarkers(const SceneView& v, visualization_msgs::MarkerArray& out) {
+  const shelf::Scene& s = *v.scene;
+  const double z = s.surface_z + s.object_height + 0.03;
+  for (std::size_t k = 0; k < v.plan_moves.size(); ++k) {
+    const PlannedMove& move = v.plan_moves[k];
+    const auto& rgb = move.to_buffer ? kBufferMoveColour : kGoalMoveColour;
+    const int number = int(k) + 1;
+    auto arrow = base(v, "plan_moves", number, visualization_msgs::Marker::ARROW);
+    arrow.points.push_back(point(move.from.x(), move.from.y(), z));
+    arrow.points.push_back(point(move.to.x(), move.to.y(), z));
+    arrow.scale.x = 0.006;  // shaft diameter
+    arrow.scale.y = 0.016;  // head diameter
+    arrow.scale.z = 0.025;  // head length
+    setColour(arrow, rgb[0], rgb[1], rgb[2], 0.9f);
+    out.markers.push_back(arrow);
+    auto label = base(v, "plan_labels", number, visualization_msgs::Marker::TEXT_VIEW_FACING);
+    const Eigen::Vector2d middle = 0.5 * (move.from + move.to);
+    label.pose.position = point(middle.x(), middle.y(), z + 0.03 + 0.012 * (k % 3));  // near labels apart
+    label.scale.z = 0.03;
+    setColour(label, rgb[0], rgb[1], rgb[2], 1.0f);
+    label.text = std::to_string(number) + ": #" + std::to_string(move.object_id) + " " + move.from_name + " -> " +
+                 move.to_name;
+    out.markers.push_back(label);
+  }
 }
 
 }  // namespace
@@ -142,6 +147,8 @@ visualization_msgs::MarkerArray buildSceneMarkers(const SceneView& v, bool delet
       out.markers.push_back(m);
     }
   }
+
+  addPlanMarkers(v, out);
 
   // Status text above the shelf.
   {
