@@ -61,12 +61,14 @@ visualization_msgs::InteractiveMarker objectHandle(const shelf::Scene& scene, co
   drag.orientation.w = drag.orientation.y = std::sqrt(0.5);
   drag.interaction_mode = visualization_msgs::InteractiveMarkerControl::MOVE_PLANE;
   drag.always_visible = true;
-  auto body = makeMarker("", "", 0, visualization_msgs::Marker::CYLINDER);  // no frame: relative to the handle
-  body.scale.x = body.scale.y = 2.0 * scene.object_radius + 0.012;
-  body.scale.z = scene.object_height + 0.006;
+  // A disc on the floor around the object's foot: what one grabs, clear of the object itself.
+  auto disc = makeMarker("", "", 0, visualization_msgs::Marker::CYLINDER);  // no frame: relative to the handle
+  disc.pose.position.z = 0.004 - 0.5 * scene.object_height;
+  disc.scale.x = disc.scale.y = 2.0 * scene.object_radius + 0.03;
+  disc.scale.z = 0.008;
   const auto& rgba = refused ? kRefusedHandleColour : kHandleColour;
-  setColour(body, rgba[0], rgba[1], rgba[2], rgba[3]);
-  drag.markers.push_back(body);
+  setColour(disc, rgba[0], rgba[1], rgba[2], rgba[3]);
+  drag.markers.push_back(disc);
   handle.controls.push_back(drag);
   addMenu(handle);
   return handle;

@@ -21,15 +21,15 @@ const char* editorCommandTitle(EditorCommand command);
 
 // Handle colours (r, g, b, a): where the object may stand, and where it may not (outside the
 // shelf or overlapping another object).
-constexpr std::array<float, 4> kHandleColour = {0.55f, 0.9f, 1.0f, 0.35f};
-constexpr std::array<float, 4> kRefusedHandleColour = {1.0f, 0.0f, 0.0f, 0.75f};
+constexpr std::array<float, 4> kHandleColour = {0.9f, 0.9f, 0.9f, 0.85f};
+constexpr std::array<float, 4> kRefusedHandleColour = {1.0f, 0.0f, 0.0f, 0.9f};
 
 // "object_<id>", and back: the object id of a handle's name, -1 for any other name.
 std::string handleName(int object_id);
 int handleObjectId(const std::string& name);
 
-// The handle of `object` standing at `xy`: a translucent cylinder a little larger than the
-// object, moved in the horizontal plane, red when `refused`, labelled with the object's id.
+// The handle of `object` standing at `xy`: a light grey disc around its foot, moved in the
+// horizontal plane, red when `refused`, labelled with the object's id.
 visualization_msgs::InteractiveMarker objectHandle(const shelf::Scene& scene, const shelf::ObjectSpec& object,
                                                    const Eigen::Vector2d& xy, bool refused,
                                                    const std::string& frame_id);

@@ -35,10 +35,11 @@ std::string planStatusText(const shelf::PlanResult& result, const std::string& m
   std::sort(cells.begin(), cells.end());
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   std::string buffers;
-  for (int cell : cells) buffers += (buffers.empty() ? "; buffers c" : ", c") + std::to_string(cell);
+  for (int cell : cells) buffers += (buffers.empty() ? "buffers c" : ", c") + std::to_string(cell);
   char execution[64];
   std::snprintf(execution, sizeof execution, "; executes in %.1f s", execution_seconds);
-  return planSummary(result, method) + " planning" + buffers + execution;
+  // Two lines: the whole text stays within the view above the shelf.
+  return planSummary(result, method) + " planning\n" + (buffers.empty() ? "no buffers" : buffers) + execution;
 }
 
 }  // namespace shelf_ros

@@ -26,7 +26,7 @@ std::vector<PlannedMove> plannedMoves(const shelf::Solution& solution, const she
                                       const shelf::Scene& scene);
 
 // The scene's status text for a solved plan: planSummary's counts (actions, buffers, planning
-// seconds), then the buffer cells used and the trajectory's duration.
+// seconds); on a second line the buffer cells used and the trajectory's duration.
 std::string planStatusText(const shelf::PlanResult& result, const std::string& method, double execution_seconds);
 
 }  // namespace shelf_ros

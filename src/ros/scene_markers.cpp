@@ -38,8 +38,8 @@ void addPlanMarkers(const SceneView& v, visualization_msgs::MarkerArray& out) {
     out.markers.push_back(arrow);
     auto label = base(v, "plan_labels", number, visualization_msgs::Marker::TEXT_VIEW_FACING);
     const Eigen::Vector2d middle = 0.5 * (move.from + move.to);
-    label.pose.position = point(middle.x(), middle.y(), z + 0.03 + 0.012 * (k % 3));  // near labels apart
-    label.scale.z = 0.03;
+    label.pose.position = point(middle.x(), middle.y(), z + 0.03 + 0.02 * (k % 3));  // near labels apart
+    label.scale.z = 0.035;
     setColour(label, rgb[0], rgb[1], rgb[2], 1.0f);
     label.text = std::to_string(number) + ": #" + std::to_string(move.object_id) + " " + move.from_name + " -> " +
                  move.to_name;

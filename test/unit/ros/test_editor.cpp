@@ -183,6 +183,10 @@ TEST(PlanMarkers, EveryActionNumberedWithBufferVisitsInTheirColour) {
   result.stats.planning_seconds = 0.5;
   result.buffer_cells = {buffer, buffer};
   EXPECT_EQ(planStatusText(result, "CIRS", 12.34),
-            "PERTS(CIRS): 2 objects, 3 actions, 1 buffers, 0.50 s planning; buffers c" + std::to_string(buffer) +
+            "PERTS(CIRS): 2 objects, 3 actions, 1 buffers, 0.50 s planning\nbuffers c" + std::to_string(buffer) +
                 "; executes in 12.3 s");
+  result.buffer_cells.clear();
+  result.stats.buffers = 0;
+  EXPECT_EQ(planStatusText(result, "CIRS", 12.34),
+            "PERTS(CIRS): 2 objects, 3 actions, 0 buffers, 0.50 s planning\nno buffers; executes in 12.3 s");
 }
