@@ -1,6 +1,7 @@
 #include "plan_messages.h"
 
 #include <cstdio>
+#include <utility>
 
 namespace shelf_ros {
 
@@ -60,6 +61,20 @@ void fillPlanResponse(const shelf::PlanResult& result, const std::string& method
   res.execution_seconds = timed.back().t;
   res.success = true;
   res.message = "solved: " + planSummary(result, method);
+}
+
+shelf_rearrangement::RearrangeResult rearrangeResult(shelf_rearrangement::Plan::Response&& res) {
+  shelf_rearrangement::RearrangeResult result;
+  result.success = res.success;
+  result.message = std::move(res.message);
+  result.objects = res.objects;
+  result.actions = res.actions;
+  result.buffers = res.buffers;
+  result.planning_time = res.planning_time;
+  result.execution_seconds = res.execution_seconds;
+  result.order = std::move(res.order);
+  result.trajectory = std::move(res.trajectory);
+  return result;
 }
 
 }  // namespace shelf_ros

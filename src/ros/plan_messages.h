@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "shelf_rearrangement/Plan.h"
+#include "shelf_rearrangement/RearrangeAction.h"
 #include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/task/planning.h"
 
@@ -40,5 +41,9 @@ std::string planSummary(const shelf::PlanResult& result, const std::string& meth
 void fillPlanResponse(const shelf::PlanResult& result, const std::string& method,
                       const std::vector<shelf::TrajectorySample>& timed, const std::string& timing_error,
                       const RobotNames& names, shelf_rearrangement::Plan::Response& res);
+
+// The ~rearrange result of a job that ~plan would have answered with `res`: every field of the
+// response, the order and trajectory moved out of it.
+shelf_rearrangement::RearrangeResult rearrangeResult(shelf_rearrangement::Plan::Response&& res);
 
 }  // namespace shelf_ros

@@ -3,6 +3,7 @@
 // one more, so that this one can send feedback and watch for a cancel at a steady rate.
 #include <chrono>
 #include <thread>
+#include <utility>
 
 #include "planner_node.h"
 
@@ -35,18 +36,10 @@ void PlannerNode::onRearrangeGoal(const shelf_rearrangement::RearrangeGoalConstP
   }
   shelf_rearrangement::Plan::Response res;
   const bool cancelled = planWithFeedback(job, *planner, t0, res);
-  result.success = res.success;
-  result.message = res.message;
-  result.objects = res.objects;
-  result.actions = res.actions;
-  result.buffers = res.buffers;
-  result.planning_time = res.planning_time;
-  result.execution_seconds = res.execution_seconds;
-  result.order = res.order;
-  result.trajectory = res.trajectory;
+  result = rearrangeResult(std::move(res));
   if (cancelled)
     rearrange_server_->setPreempted(result, result.message);
-  else if (res.success)
+  else if (result.success)
     rearrange_server_->setSucceeded(result, result.message);
   else
     rearrange_server_->setAborted(result, result.message);

@@ -1,6 +1,7 @@
 // The node's messages built without a master: the ~plan response from a planner result, the
-// joint trajectory from timed samples, joint states.
+// ~rearrange result from that response, the joint trajectory from timed samples, joint states.
 #include <gtest/gtest.h>
+#include <ros/serialization.h>
 
 #include <string>
 #include <vector>
@@ -44,6 +45,15 @@ shelf::PlanResult solved() {
   r.stats.planning_seconds = 1.5;
   r.order = {7, 4, 7};
   return r;
+}
+
+// A message as it goes on the wire.
+template <class Message>
+std::vector<uint8_t> wireBytes(const Message& m) {
+  std::vector<uint8_t> bytes(ros::serialization::serializationLength(m));
+  ros::serialization::OStream stream(bytes.data(), static_cast<uint32_t>(bytes.size()));
+  ros::serialization::serialize(stream, m);
+  return bytes;
 }
 
 }  // namespace
@@ -132,4 +142,20 @@ TEST(PlanMessages, SolvedPlanThatCouldNotBeTimedFails) {
   EXPECT_EQ(res.message, "the plan could not be timed: empty");
   EXPECT_EQ(res.objects, 2);
   EXPECT_TRUE(res.trajectory.points.empty());
+}
+
+// The action's result lists the response's fields in the same order: equal bytes on the wire
+// mean every field was carried over, including one added to both later.
+TEST(PlanMessages, RearrangeResultCarriesEveryFieldOfThePlanResponse) {
+  for (const bool timed : {true, false}) {
+    shelf_rearrangement::Plan::Response res;
+    fillPlanResponse(solved(), "CIRS", timed ? twoSamples() : std::vector<shelf::TrajectorySample>(), "not timed",
+                     names(), res);
+    const std::vector<uint8_t> expected = wireBytes(res);
+    const shelf_rearrangement::RearrangeResult result = rearrangeResult(std::move(res));
+    EXPECT_EQ(wireBytes(result), expected) << (timed ? "solved" : "not timed");
+    EXPECT_EQ(result.success, timed);
+    EXPECT_EQ(result.order, (std::vector<int>{7, 4, 7}));
+    EXPECT_EQ(result.trajectory.points.size(), timed ? 2u : 0u);
+  }
 }
