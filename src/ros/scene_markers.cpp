@@ -46,6 +46,86 @@ void addPlanMarkers(const SceneView& v, visualization_msgs::MarkerArray& out) {
   }
 }
 
+// Shelf boxes, translucent grey; the pedestal a little darker.
+void addShelfMarkers(const SceneView& v, visualization_msgs::MarkerArray& out) {
+  const shelf::Scene& s = *v.scene;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const shelf::Box& b = s.obstacles[i];
+    auto m = base(v, "shelf", int(i), visualization_msgs::Marker::CUBE);
+    m.pose.position = point(b.center.x(), b.center.y(), b.center.z());
+    m.scale.x = b.size.x();
+    m.scale.y = b.size.y();
+    m.scale.z = b.size.z();
+    const bool pedestal = b.name == "pedestal";
+    setColour(m, pedestal ? 0.35f : 0.75f, pedestal ? 0.35f : 0.65f, pedestal ? 0.38f : 0.5f, pedestal ? 0.9f : 0.3f);
+    out.markers.push_back(m);
+  }
+}
+
+// The candidate grid, faint: one marker for all cells, on the shelf surface.
+void addGridMarker(const SceneView& v, visualization_msgs::MarkerArray& out) {
+  const shelf::Scene& s = *v.scene;
+  auto m = base(v, "grid", 0, visualization_msgs::Marker::SPHERE_LIST);
+  m.scale.x = m.scale.y = m.scale.z = 0.012;
+  setColour(m, 0.2f, 0.2f, 0.2f, 0.35f);
+  for (int c = 0; c < s.grid.size(); ++c)
+    m.points.push_back(point(s.grid.center(c).x(), s.grid.center(c).y(), s.surface_z + 0.003));
+  out.markers.push_back(m);
+}
+
+// Buffer cells the plan uses: flat orange discs.
+void addBufferMarkers(const SceneView& v, visualization_msgs::MarkerArray& out) {
+  const shelf::Scene& s = *v.scene;
+  for (int cell : v.buffer_cells) {
+    if (cell < 0 || cell >= s.grid.size()) continue;
+    auto m = base(v, "buffers", cell, visualization_msgs::Marker::CYLINDER);
+    m.pose.position = point(s.grid.center(cell).x(), s.grid.center(cell).y(), s.surface_z + 0.004);
+    m.scale.x = m.scale.y = 2.0 * s.object_radius + 0.006;
+    m.scale.z = 0.006;
+    setColour(m, 1.0f, 0.55f, 0.0f, 0.8f);
+    out.markers.push_back(m);
+  }
+}
+
+// Per object, in its goal column's colour: a faint ghost at its goal and the object where it is
+// now (the carried one where the gripper holds it).
+void addObjectMarkers(const SceneView& v, const shelf::Instance& instance, visualization_msgs::MarkerArray& out) {
+  const shelf::Scene& s = *v.scene;
+  for (std::size_t k = 0; k < instance.objects.size(); ++k) {
+    const shelf::ObjectSpec& o = instance.objects[k];
+    const int col = o.goal_cell >= 0 ? s.grid.colOf(o.goal_cell) : 0;
+    const auto rgb = columnColour(col, s.grid.cols());
+    auto g = base(v, "goals", o.id, visualization_msgs::Marker::CYLINDER);
+    g.pose = poseMessage(standing(s, o.goal));
+    g.scale.x = g.scale.y = 2.0 * s.object_radius;
+    g.scale.z = s.object_height;
+    setColour(g, rgb[0], rgb[1], rgb[2], 0.25f);
+    out.markers.push_back(g);
+    auto m = base(v, "objects", o.id, visualization_msgs::Marker::CYLINDER);
+    if (int(k) == v.objects.held) {
+      m.pose = poseMessage(v.objects.held_pose);
+    } else {
+      const Eigen::Vector2d xy = k < v.objects.positions.size() ? v.objects.positions[k] : o.start;
+      m.pose = poseMessage(standing(s, xy));
+    }
+    m.scale.x = m.scale.y = 2.0 * s.object_radius;
+    m.scale.z = s.object_height;
+    setColour(m, rgb[0], rgb[1], rgb[2], 1.0f);
+    out.markers.push_back(m);
+  }
+}
+
+// Status text above the shelf.
+void addStatusMarker(const SceneView& v, visualization_msgs::MarkerArray& out) {
+  const shelf::Scene& s = *v.scene;
+  auto m = base(v, "status", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
+  m.pose.position = point(0.5 * (s.interior_min.x() + s.interior_max.x()), 0.0, s.interior_max.z() + 0.15);
+  m.scale.z = 0.06;
+  setColour(m, 1.0f, 1.0f, 1.0f, 1.0f);
+  m.text = v.status;
+  out.markers.push_back(m);
+}
+
 }  // namespace
 
 std::array<float, 3> columnColour(int col, int cols) {
@@ -98,92 +178,12 @@ visualization_msgs::MarkerArray buildSceneMarkers(const SceneView& v, bool delet
     d.action = visualization_msgs::Marker::DELETEALL;
     out.markers.push_back(d);
   }
-  const shelf::Scene& s = *v.scene;
-
-  // Shelf boxes, translucent grey; the pedestal a little darker.
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-    const shelf::Box& b = s.obstacles[i];
-    auto m = base(v, "shelf", int(i), visualization_msgs::Marker::CUBE);
-    m.pose.position.x = b.center.x();
-    m.pose.position.y = b.center.y();
-    m.pose.position.z = b.center.z();
-    m.scale.x = b.size.x();
-    m.scale.y = b.size.y();
-    m.scale.z = b.size.z();
-    const bool pedestal = b.name == "pedestal";
-    setColour(m, pedestal ? 0.35f : 0.75f, pedestal ? 0.35f : 0.65f, pedestal ? 0.38f : 0.5f, pedestal ? 0.9f : 0.3f);
-    out.markers.push_back(m);
-  }
-
-  // The candidate grid, faint: one marker for all cells, on the shelf surface.
-  {
-    auto m = base(v, "grid", 0, visualization_msgs::Marker::SPHERE_LIST);
-    m.scale.x = m.scale.y = m.scale.z = 0.012;
-    setColour(m, 0.2f, 0.2f, 0.2f, 0.35f);
-    for (int c = 0; c < s.grid.size(); ++c) {
-      geometry_msgs::Point p;
-      p.x = s.grid.center(c).x();
-      p.y = s.grid.center(c).y();
-      p.z = s.surface_z + 0.003;
-      m.points.push_back(p);
-    }
-    out.markers.push_back(m);
-  }
-
-  // Buffer cells the plan uses: flat orange discs.
-  for (int cell : v.buffer_cells) {
-    if (cell < 0 || cell >= s.grid.size()) continue;
-    auto m = base(v, "buffers", cell, visualization_msgs::Marker::CYLINDER);
-    m.pose.position.x = s.grid.center(cell).x();
-    m.pose.position.y = s.grid.center(cell).y();
-    m.pose.position.z = s.surface_z + 0.004;
-    m.scale.x = m.scale.y = 2.0 * s.object_radius + 0.006;
-    m.scale.z = 0.006;
-    setColour(m, 1.0f, 0.55f, 0.0f, 0.8f);
-    out.markers.push_back(m);
-  }
-
-  if (v.instance) {
-    const auto& objs = v.instance->objects;
-    for (std::size_t k = 0; k < objs.size(); ++k) {
-      const shelf::ObjectSpec& o = objs[k];
-      const int col = o.goal_cell >= 0 ? s.grid.colOf(o.goal_cell) : 0;
-      const auto rgb = columnColour(col, s.grid.cols());
-      // Goal ghost.
-      auto g = base(v, "goals", o.id, visualization_msgs::Marker::CYLINDER);
-      g.pose = poseMessage(standing(s, o.goal));
-      g.scale.x = g.scale.y = 2.0 * s.object_radius;
-      g.scale.z = s.object_height;
-      setColour(g, rgb[0], rgb[1], rgb[2], 0.25f);
-      out.markers.push_back(g);
-      // The object where it is now.
-      auto m = base(v, "objects", o.id, visualization_msgs::Marker::CYLINDER);
-      if (int(k) == v.objects.held) {
-        m.pose = poseMessage(v.objects.held_pose);
-      } else {
-        const Eigen::Vector2d xy = k < v.objects.positions.size() ? v.objects.positions[k] : o.start;
-        m.pose = poseMessage(standing(s, xy));
-      }
-      m.scale.x = m.scale.y = 2.0 * s.object_radius;
-      m.scale.z = s.object_height;
-      setColour(m, rgb[0], rgb[1], rgb[2], 1.0f);
-      out.markers.push_back(m);
-    }
-  }
-
+  addShelfMarkers(v, out);
+  addGridMarker(v, out);
+  addBufferMarkers(v, out);
+  if (v.instance) addObjectMarkers(v, *v.instance, out);
   addPlanMarkers(v, out);
-
-  // Status text above the shelf.
-  {
-    auto m = base(v, "status", 0, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    m.pose.position.x = 0.5 * (s.interior_min.x() + s.interior_max.x());
-    m.pose.position.y = 0.0;
-    m.pose.position.z = s.interior_max.z() + 0.15;
-    m.scale.z = 0.06;
-    setColour(m, 1.0f, 1.0f, 1.0f, 1.0f);
-    m.text = v.status;
-    out.markers.push_back(m);
-  }
+  addStatusMarker(v, out);
   return out;
 }
 
