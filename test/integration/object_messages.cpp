@@ -46,6 +46,24 @@ geometry_msgs::Point point(const Eigen::Vector3d& p) {
   return out;
 }
 
+// `child`'s pose in `parent` as the static transform TF keeps.
+geometry_msgs::TransformStamped staticTransform(const std::string& parent, const std::string& child,
+                                                const Eigen::Isometry3d& child_in_parent) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = ros::Time::now();
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  const Eigen::Quaterniond q(child_in_parent.rotation());
+  t.transform.translation.x = child_in_parent.translation().x();
+  t.transform.translation.y = child_in_parent.translation().y();
+  t.transform.translation.z = child_in_parent.translation().z();
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  t.transform.rotation.w = q.w();
+  return t;
+}
+
 // `instance` as a message in `frame`, whose pose in the planning frame is `frame_in_base`; the
 // first object's goal by cell (when it has one), the others' by position.
 shelf_rearrangement::ShelfObjects toMessage(const shelf::Instance& instance, const std::string& frame,
@@ -93,20 +111,7 @@ class ObjectMessages : public ::testing::Test {
     config_ = new shelf::Config(shelf::loadConfig(scene_file));
     scene_ = &config_->scene;
     broadcaster_ = new tf2_ros::StaticTransformBroadcaster();
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = ros::Time::now();
-    t.header.frame_id = config_->robot.base_link;
-    t.child_frame_id = kCamera;
-    const Eigen::Isometry3d c = cameraInBase();
-    const Eigen::Quaterniond q(c.rotation());
-    t.transform.translation.x = c.translation().x();
-    t.transform.translation.y = c.translation().y();
-    t.transform.translation.z = c.translation().z();
-    t.transform.rotation.x = q.x();
-    t.transform.rotation.y = q.y();
-    t.transform.rotation.z = q.z();
-    t.transform.rotation.w = q.w();
-    broadcaster_->sendTransform(t);
+    broadcaster_->sendTransform(staticTransform(config_->robot.base_link, kCamera, cameraInBase()));
     tf_buffer_ = new tf2_ros::Buffer();
     tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
     ASSERT_TRUE(shelf_test::waitForPlannerReady(600)) << "planner_node never became ready";
@@ -141,6 +146,13 @@ class ObjectMessages : public ::testing::Test {
     }
   }
   static Eigen::Vector3d standing(const Eigen::Vector2d& xy) { return {xy.x(), xy.y(), scene_->objectCenterZ()}; }
+  // Every object's frame stands at its start.
+  static void expectObjectFramesAtStarts(const shelf::Instance& instance) {
+    for (const shelf::ObjectSpec& o : instance.objects) {
+      const Eigen::Vector3d at = objectFrame(o.id, standing(o.start));
+      EXPECT_NEAR((at - standing(o.start)).norm(), 0.0, 1e-3) << "object_" << o.id;
+    }
+  }
 
   static shelf::Config* config_;
   static const shelf::Scene* scene_;
@@ -174,10 +186,7 @@ TEST_F(ObjectMessages, GoalInACameraFrameIsPlannedAtTheTransformedPositions) {
   ASSERT_TRUE(result->success) << result->message;
   EXPECT_EQ(result->objects, 6);
 
-  for (const shelf::ObjectSpec& o : drawn.objects) {
-    const Eigen::Vector3d at = objectFrame(o.id, standing(o.start));
-    EXPECT_NEAR((at - standing(o.start)).norm(), 0.0, 1e-3) << "object_" << o.id;
-  }
+  expectObjectFramesAtStarts(drawn);
   const auto srv = shelf_test::callPlan(shelf_test::drawnRequest(6, 2, 120));
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   EXPECT_EQ(srv.response.order, result->order) << "not the plan of the instance the message came from";
@@ -218,10 +227,7 @@ TEST_F(ObjectMessages, SetInstanceInACameraFrameShowsTheTransformedPositions) {
   ASSERT_TRUE(ros::service::call("/planner_node/set_instance", srv));
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   EXPECT_EQ(srv.response.objects, 4);
-  for (const shelf::ObjectSpec& o : drawn.objects) {
-    const Eigen::Vector3d at = objectFrame(o.id, standing(o.start));
-    EXPECT_NEAR((at - standing(o.start)).norm(), 0.0, 1e-3) << "object_" << o.id;
-  }
+  expectObjectFramesAtStarts(drawn);
 }
 
 // The latest message on ~objects becomes the instance shown.
@@ -237,10 +243,7 @@ TEST_F(ObjectMessages, StreamedObjectsBecomeTheInstanceShown) {
     pub.publish(msg);
     ros::WallDuration(0.1).sleep();
   }
-  for (const shelf::ObjectSpec& o : drawn.objects) {
-    const Eigen::Vector3d at = objectFrame(o.id, standing(o.start));
-    EXPECT_NEAR((at - standing(o.start)).norm(), 0.0, 1e-3) << "object_" << o.id;
-  }
+  expectObjectFramesAtStarts(drawn);
 }
 
 // A frame TF does not know: a clear error from ~set_instance and an aborted goal.
