@@ -13,6 +13,7 @@
   <arg name="playback_rate" default="1.0"/>
   <arg name="roadmap_nodes" default="0"/>
   <arg name="roadmap_cache" default=""/>
+  <arg name="shelf_frame" default=""/>
 
   <include file="$(find shelf_rearrangement)/launch_files/planner.launch">
     <arg name="scene_file" value="$(arg scene_file)"/>
@@ -26,6 +27,7 @@
     <arg name="playback_rate" value="$(arg playback_rate)"/>
     <arg name="roadmap_nodes" value="$(arg roadmap_nodes)"/>
     <arg name="roadmap_cache" value="$(arg roadmap_cache)"/>
+    <arg name="shelf_frame" value="$(arg shelf_frame)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"

@@ -13,6 +13,7 @@
   <arg name="playback_rate" default="1.0"/>  <!-- trajectory seconds per wall second -->
   <arg name="roadmap_nodes" default="0"/>    <!-- 0 takes the scene's roadmap.nodes -->
   <arg name="roadmap_cache" default=""/>     <!-- empty: the scene's cache folder -->
+  <arg name="shelf_frame" default=""/>       <!-- frame of the scene and markers; empty: the base link -->
 
   <param name="robot_description" textfile="$(find shelf_rearrangement)/urdf/robot.urdf"/>
 
@@ -30,5 +31,6 @@
     <param name="playback_rate" value="$(arg playback_rate)"/>
     <param name="roadmap_nodes" value="$(arg roadmap_nodes)"/>
     <param name="roadmap_cache" value="$(arg roadmap_cache)"/>
+    <param name="shelf_frame" value="$(arg shelf_frame)"/>
   </node>
 </launch>

@@ -82,6 +82,8 @@ void PlannerNode::readParameters() {
   pnh_.param("objects_rate", params_.objects_rate, 2.0);
   if (!(params_.objects_rate > 0)) params_.objects_rate = 2.0;
   pnh_.param("transform_timeout", params_.transform_timeout, 0.2);
+  pnh_.param<std::string>("shelf_frame", params_.shelf_frame, config_.robot.base_link);
+  if (params_.shelf_frame.empty()) params_.shelf_frame = config_.robot.base_link;
 }
 
 void PlannerNode::advertise() {
@@ -164,7 +166,7 @@ void PlannerNode::startEditor() {
   };
   callbacks.new_random_instance = [this] { newRandomInstance(); };
   editor_seed_ = params_.seed + 1;
-  editor_ = std::make_unique<InstanceEditor>(nh_, pnh_.resolveName("editor"), scene_, SceneView().frame_id,
+  editor_ = std::make_unique<InstanceEditor>(nh_, pnh_.resolveName("editor"), scene_, params_.shelf_frame,
                                              std::move(callbacks));
 }
 
@@ -518,6 +520,7 @@ void PlannerNode::publishScene(bool delete_all) {
   v.buffer_cells = buffers_;
   v.plan_moves = plan_moves_;
   v.status = status_;
+  v.frame_id = params_.shelf_frame;
   scene_pub_.publish(buildSceneMarkers(v, delete_all));
 }
 

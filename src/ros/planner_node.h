@@ -54,6 +54,9 @@ struct NodeParameters {
   int seed = 1;
   double objects_rate = 2.0;       // ~objects messages processed per second at most
   double transform_timeout = 0.2;  // seconds to wait for a message's transform
+  // The frame of the scene's coordinates: markers, editor handles, object frames and the
+  // instances made from messages are in it. Empty: the robot's base link (the scene's frame).
+  std::string shelf_frame;
 };
 
 inline double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -154,7 +157,7 @@ class PlannerNode {
 
   // ---- instances from messages: ~set_instance, ~objects (planner_node_objects.cpp) ----
   void advertiseObjectInterfaces();
-  // msg's objects as a checked instance in the planning frame, through TF; false with why (a
+  // msg's objects as a checked instance in the planning frame (~shelf_frame), through TF; false with why (a
   // missing or too old transform, or what an instance file would be rejected for).
   bool messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
                        shelf::Instance& instance, std::string& why);

@@ -23,7 +23,7 @@ void PlannerNode::advertiseObjectInterfaces() {
 
 bool PlannerNode::messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
                                   shelf::Instance& instance, std::string& why) {
-  const std::string& planning = config_.robot.base_link;
+  const std::string& planning = params_.shelf_frame;  // the frame the scene's coordinates are in
   const std::string& frame = msg.header.frame_id.empty() ? planning : msg.header.frame_id;
   geometry_msgs::Transform to_planning;
   to_planning.rotation.w = 1.0;
@@ -92,7 +92,7 @@ bool PlannerNode::playingBack() {
 
 void PlannerNode::publishObjectFrames() {
   if (!has_instance_ || !tf_broadcaster_) return;
-  fillObjectFrames(scene_, instance_, state_.objects, config_.robot.base_link, ros::Time::now(), object_frames_);
+  fillObjectFrames(scene_, instance_, state_.objects, params_.shelf_frame, ros::Time::now(), object_frames_);
   tf_broadcaster_->sendTransform(object_frames_);
 }
 

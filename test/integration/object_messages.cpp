@@ -1,17 +1,21 @@
-// Integration test of instances from messages against a real master: ShelfObjects in a camera
-// frame (a static transform this test publishes) planned through ~rearrange and shown through
-// ~set_instance and ~objects at the transformed positions; a frame TF does not know and bad
-// objects rejected with clear messages (the same as for a file); the object_<id> frames, the
-// carried one moving during playback.
+// Integration test of instances from messages against a real master, the shelf placed in the
+// robot's TF tree (~shelf_frame, a static transform from the base link this test publishes):
+// ShelfObjects in a camera frame (another static transform) planned through ~rearrange and
+// shown through ~set_instance and ~objects at their positions in the shelf frame; the markers
+// and editor handles in that frame; a frame TF does not know and bad objects rejected with clear
+// messages (the same as for a file); the object_<id> frames, the carried one moving during playback.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/InteractiveMarkerInit.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <mutex>
 
 #include "planner_client.h"
 #include "shelf_rearrangement/LoadInstance.h"
@@ -28,7 +32,15 @@ using Client = actionlib::SimpleActionClient<shelf_rearrangement::RearrangeActio
 
 constexpr const char* kCamera = "test_camera";
 
-// The camera's pose in the planning frame: off to the side, above, turned about two axes.
+// The shelf's pose in the robot's base link: shifted and turned about z.
+Eigen::Isometry3d shelfInBase() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(0.15, -0.1, 0.05);
+  t.linear() = Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+// The camera's pose in the base link: off to the side, above, turned about two axes.
 Eigen::Isometry3d cameraInBase() {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(0.4, -0.3, 0.9);
@@ -37,6 +49,9 @@ Eigen::Isometry3d cameraInBase() {
           .toRotationMatrix();
   return t;
 }
+
+// The camera's pose in the shelf frame, through the base link as TF chains them.
+Eigen::Isometry3d cameraInShelf() { return shelfInBase().inverse() * cameraInBase(); }
 
 geometry_msgs::Point point(const Eigen::Vector3d& p) {
   geometry_msgs::Point out;
@@ -64,21 +79,21 @@ geometry_msgs::TransformStamped staticTransform(const std::string& parent, const
   return t;
 }
 
-// `instance` as a message in `frame`, whose pose in the planning frame is `frame_in_base`; the
+// `instance` as a message in `frame`, whose pose in the shelf frame is `frame_in_shelf`; the
 // first object's goal by cell (when it has one), the others' by position.
 shelf_rearrangement::ShelfObjects toMessage(const shelf::Instance& instance, const std::string& frame,
-                                            const Eigen::Isometry3d& frame_in_base, double z) {
+                                            const Eigen::Isometry3d& frame_in_shelf, double z) {
   shelf_rearrangement::ShelfObjects msg;
   msg.header.frame_id = frame;
-  const Eigen::Isometry3d base_to_frame = frame_in_base.inverse();
+  const Eigen::Isometry3d shelf_to_frame = frame_in_shelf.inverse();
   for (std::size_t k = 0; k < instance.objects.size(); ++k) {
     const shelf::ObjectSpec& o = instance.objects[k];
     shelf_rearrangement::ShelfObject m;
     m.id = o.id;
-    m.position = point(base_to_frame * Eigen::Vector3d(o.start.x(), o.start.y(), z));
+    m.position = point(shelf_to_frame * Eigen::Vector3d(o.start.x(), o.start.y(), z));
     m.has_goal_cell = k == 0 && o.goal_cell >= 0;
     m.goal_cell = o.goal_cell;
-    m.goal_position = point(base_to_frame * Eigen::Vector3d(o.goal.x(), o.goal.y(), z));
+    m.goal_position = point(shelf_to_frame * Eigen::Vector3d(o.goal.x(), o.goal.y(), z));
     msg.objects.push_back(m);
   }
   return msg;
@@ -111,11 +126,14 @@ class ObjectMessages : public ::testing::Test {
     config_ = new shelf::Config(shelf::loadConfig(scene_file));
     scene_ = &config_->scene;
     broadcaster_ = new tf2_ros::StaticTransformBroadcaster();
-    broadcaster_->sendTransform(staticTransform(config_->robot.base_link, kCamera, cameraInBase()));
+    ros::param::get("~shelf_frame", shelf_frame_);
+    ASSERT_NE(shelf_frame_, config_->robot.base_link) << "the test places the shelf in a frame of its own";
+    broadcaster_->sendTransform({staticTransform(config_->robot.base_link, shelf_frame_, shelfInBase()),
+                                 staticTransform(config_->robot.base_link, kCamera, cameraInBase())});
     tf_buffer_ = new tf2_ros::Buffer();
     tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
     ASSERT_TRUE(shelf_test::waitForPlannerReady(600)) << "planner_node never became ready";
-    ASSERT_TRUE(tf_buffer_->canTransform(config_->robot.base_link, kCamera, ros::Time(0), ros::Duration(30)));
+    ASSERT_TRUE(tf_buffer_->canTransform(shelf_frame_, kCamera, ros::Time(0), ros::Duration(30)));
   }
   static void TearDownTestSuite() {
     delete tf_listener_;
@@ -125,7 +143,7 @@ class ObjectMessages : public ::testing::Test {
     scene_ = nullptr;
   }
 
-  // object_<id>'s position in the planning frame, once TF has it within 1 mm of `expected`
+  // object_<id>'s position in the shelf frame, once TF has it within 1 mm of `expected`
   // (NaN when it never has: the node broadcasts at 30 Hz, so 30 s only bound a broken node).
   static Eigen::Vector3d objectFrame(int id, const Eigen::Vector3d& expected) {
     Eigen::Vector3d at = Eigen::Vector3d::Constant(std::nan(""));
@@ -138,8 +156,8 @@ class ObjectMessages : public ::testing::Test {
   }
   static Eigen::Vector3d lookup(int id) {
     try {
-      const auto t = tf_buffer_->lookupTransform(config_->robot.base_link, "object_" + std::to_string(id), ros::Time(0),
-                                                 ros::Duration(0.5));
+      const auto t =
+          tf_buffer_->lookupTransform(shelf_frame_, "object_" + std::to_string(id), ros::Time(0), ros::Duration(0.5));
       return {t.transform.translation.x, t.transform.translation.y, t.transform.translation.z};
     } catch (const tf2::TransformException&) {
       return Eigen::Vector3d::Constant(std::nan(""));
@@ -156,12 +174,14 @@ class ObjectMessages : public ::testing::Test {
 
   static shelf::Config* config_;
   static const shelf::Scene* scene_;
+  static std::string shelf_frame_;
   static tf2_ros::StaticTransformBroadcaster* broadcaster_;
   static tf2_ros::Buffer* tf_buffer_;
   static tf2_ros::TransformListener* tf_listener_;
 };
 shelf::Config* ObjectMessages::config_ = nullptr;
 const shelf::Scene* ObjectMessages::scene_ = nullptr;
+std::string ObjectMessages::shelf_frame_;
 tf2_ros::StaticTransformBroadcaster* ObjectMessages::broadcaster_ = nullptr;
 tf2_ros::Buffer* ObjectMessages::tf_buffer_ = nullptr;
 tf2_ros::TransformListener* ObjectMessages::tf_listener_ = nullptr;
@@ -169,12 +189,12 @@ tf2_ros::TransformListener* ObjectMessages::tf_listener_ = nullptr;
 }  // namespace
 
 // A goal whose objects are given in the camera frame is planned at their positions in the
-// planning frame: the same plan as for the drawn instance they came from; the object frames
+// shelf frame: the same plan as for the drawn instance they came from; the object frames
 // stand where the objects do; during playback the carried one moves with the gripper.
 TEST_F(ObjectMessages, GoalInACameraFrameIsPlannedAtTheTransformedPositions) {
   const shelf::Instance drawn = shelf::generateInstance(*scene_, 6, 2);
   shelf_rearrangement::RearrangeGoal goal;
-  goal.objects = toMessage(drawn, kCamera, cameraInBase(), 0.3);
+  goal.objects = toMessage(drawn, kCamera, cameraInShelf(), 0.3);
   goal.method = "CIRS";
   goal.time_limit = 120;
   Client client("/planner_node/rearrange", true);
@@ -219,15 +239,63 @@ TEST_F(ObjectMessages, GoalInACameraFrameIsPlannedAtTheTransformedPositions) {
   EXPECT_GT(farthest, 0.02) << "object_" << carried << " never moved during playback";
 }
 
-// ~set_instance shows objects given in the camera frame where they are in the planning frame.
+// ~set_instance shows objects given in the camera frame where they are in the shelf frame.
 TEST_F(ObjectMessages, SetInstanceInACameraFrameShowsTheTransformedPositions) {
   const shelf::Instance drawn = shelf::generateInstance(*scene_, 4, 5);
   shelf_rearrangement::SetInstance srv;
-  srv.request.objects = toMessage(drawn, kCamera, cameraInBase(), -0.2);
+  srv.request.objects = toMessage(drawn, kCamera, cameraInShelf(), -0.2);
   ASSERT_TRUE(ros::service::call("/planner_node/set_instance", srv));
   ASSERT_TRUE(srv.response.success) << srv.response.message;
   EXPECT_EQ(srv.response.objects, 4);
   expectObjectFramesAtStarts(drawn);
+}
+
+// The scene's markers and the editor's handles are in the shelf frame, the objects of a message
+// in the camera frame at their positions there.
+TEST_F(ObjectMessages, MarkersAndHandlesAreInTheShelfFrame) {
+  struct Latest {
+    std::mutex m;
+    visualization_msgs::MarkerArray scene;
+    visualization_msgs::InteractiveMarkerInit handles;
+  } latest;
+  ros::NodeHandle nh;
+  const ros::Subscriber scene_sub = nh.subscribe<visualization_msgs::MarkerArray>(
+      "/planner_node/scene", 10, [&](const visualization_msgs::MarkerArray::ConstPtr& a) {
+        std::lock_guard<std::mutex> l(latest.m);
+        latest.scene = *a;
+      });
+  const ros::Subscriber handles_sub = nh.subscribe<visualization_msgs::InteractiveMarkerInit>(
+      "/planner_node/editor/update_full", 10, [&](const visualization_msgs::InteractiveMarkerInit::ConstPtr& h) {
+        std::lock_guard<std::mutex> l(latest.m);
+        latest.handles = *h;
+      });
+  const shelf::Instance drawn = shelf::generateInstance(*scene_, 5, 9);
+  shelf_rearrangement::SetInstance srv;
+  srv.request.objects = toMessage(drawn, kCamera, cameraInShelf(), 0.1);
+  ASSERT_TRUE(ros::service::call("/planner_node/set_instance", srv));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+
+  // Each object's marker and handle stand at its start (1 µm: the transforms' rounding).
+  const auto standsAt = [](const geometry_msgs::Pose& p, const Eigen::Vector2d& xy) {
+    return std::hypot(p.position.x - xy.x(), p.position.y - xy.y()) < 1e-6;
+  };
+  const auto showsDrawn = [&] {
+    std::lock_guard<std::mutex> l(latest.m);
+    int found = 0;
+    for (const shelf::ObjectSpec& o : drawn.objects) {
+      for (const auto& mk : latest.scene.markers)
+        found += mk.ns == "objects" && mk.id == o.id && standsAt(mk.pose, o.start);
+      for (const auto& h : latest.handles.markers)
+        found += h.name == "object_" + std::to_string(o.id) && standsAt(h.pose, o.start);
+    }
+    return found == 2 * drawn.size();
+  };
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(30);  // bounds a broken node only
+  while (!showsDrawn() && ros::WallTime::now() < until) ros::WallDuration(0.05).sleep();
+  ASSERT_TRUE(showsDrawn()) << "the scene and handles never showed the objects at their shelf-frame positions";
+  std::lock_guard<std::mutex> l(latest.m);
+  for (const auto& mk : latest.scene.markers) EXPECT_EQ(mk.header.frame_id, shelf_frame_) << mk.ns << " " << mk.id;
+  for (const auto& handle : latest.handles.markers) EXPECT_EQ(handle.header.frame_id, shelf_frame_) << handle.name;
 }
 
 // The latest message on ~objects becomes the instance shown.
@@ -236,7 +304,7 @@ TEST_F(ObjectMessages, StreamedObjectsBecomeTheInstanceShown) {
   for (shelf::ObjectSpec& o : drawn.objects) o.id += 100;  // ids no earlier test used
   ros::NodeHandle nh;
   ros::Publisher pub = nh.advertise<shelf_rearrangement::ShelfObjects>("/planner_node/objects", 1);
-  const shelf_rearrangement::ShelfObjects msg = toMessage(drawn, kCamera, cameraInBase(), 0.0);
+  const shelf_rearrangement::ShelfObjects msg = toMessage(drawn, kCamera, cameraInShelf(), 0.0);
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(30);
   while (!(lookup(drawn.objects[0].id) - standing(drawn.objects[0].start)).allFinite() &&
          ros::WallTime::now() < until) {
@@ -249,11 +317,10 @@ TEST_F(ObjectMessages, StreamedObjectsBecomeTheInstanceShown) {
 // A frame TF does not know: a clear error from ~set_instance and an aborted goal.
 TEST_F(ObjectMessages, AFrameWithoutTransformIsAClearError) {
   shelf_rearrangement::SetInstance srv;
-  srv.request.objects = toMessage(shelf::generateInstance(*scene_, 3, 1), "no_such_frame", cameraInBase(), 0.0);
+  srv.request.objects = toMessage(shelf::generateInstance(*scene_, 3, 1), "no_such_frame", cameraInShelf(), 0.0);
   ASSERT_TRUE(ros::service::call("/planner_node/set_instance", srv));
   EXPECT_FALSE(srv.response.success);
-  EXPECT_NE(srv.response.message.find("no transform from 'no_such_frame' to '" + config_->robot.base_link + "'"),
-            std::string::npos)
+  EXPECT_NE(srv.response.message.find("no transform from 'no_such_frame' to '" + shelf_frame_ + "'"), std::string::npos)
       << srv.response.message;
 
   Client client("/planner_node/rearrange", true);
