@@ -85,6 +85,11 @@ target_compile_options(shelf_rearrangement_core PRIVATE -fno-semantic-interposit
 target_link_libraries(shelf_rearrangement_core PUBLIC
   ${orocos_kdl_LIBRARIES} BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES}
   ${YAML_CPP_LIBRARIES} Threads::Threads)
+# An executable's own list decides first, and CMake puts orocos-kdl after the ROS libraries that
+# need it, behind OMPL. So whatever links the library names orocos-kdl first of all, kept even
+# where nothing of the executable's own calls it.
+target_link_options(shelf_rearrangement_core INTERFACE
+  "LINKER:--push-state,--no-as-needed" ${orocos_kdl_LIBRARIES} "LINKER:--pop-state")
 
 # ---- Command-line tool ----
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)

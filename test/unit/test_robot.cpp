@@ -1,11 +1,13 @@
 // Kinematics of the 8-DOF robot: FK against a chain product computed here independently of KDL
 // (from FACTS.md's joint table, hard-coded), the Jacobian against finite differences of FK, and
 // the IK round trip.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "test_support.h"
@@ -176,4 +178,17 @@ TEST(Kinematics, IkRoundTripOnThousandRandomConfigurations) {
   }
   EXPECT_GE(solved, 990) << solved << " of " << n << " solved";
   RecordProperty("ik_solved", solved);
+}
+
+// KDL's IK calls Eigen's JacobiSVD<MatrixXd>::allocate, which OMPL exports too, built from a
+// different Eigen: the dynamic linker binds KDL's call to the library loaded first, and OMPL's
+// corrupts KDL's solver. Every binary of the package names orocos-kdl first; this one is checked.
+TEST(Kinematics, KdlsEigenInstantiationsAreKdlsOwn) {
+  const char* allocate = "_ZN5Eigen9JacobiSVDINS_6MatrixIdLin1ELin1ELi0ELin1ELin1EEELi2EE8allocateEllj";
+  void* bound = dlsym(RTLD_DEFAULT, allocate);
+  ASSERT_NE(bound, nullptr) << "orocos-kdl no longer exports " << allocate;
+  Dl_info info;
+  ASSERT_NE(dladdr(bound, &info), 0);
+  EXPECT_NE(std::string(info.dli_fname).find("orocos-kdl"), std::string::npos)
+      << "KDL's IK would run OMPL's instantiation, from " << info.dli_fname;
 }
