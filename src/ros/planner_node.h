@@ -54,8 +54,9 @@ struct NodeParameters {
   int seed = 1;
   double objects_rate = 2.0;       // ~objects messages processed per second at most
   double transform_timeout = 0.2;  // seconds to wait for a message's transform
-  // The frame of the scene's coordinates: markers, editor handles, object frames and the
-  // instances made from messages are in it. Empty: the robot's base link (the scene's frame).
+  // The frame of the scene's coordinates (the planner puts the robot's base at its origin):
+  // markers, editor handles, object frames and the instances made from messages are in it.
+  // Empty: the robot's base link, as the scene file names it.
   std::string shelf_frame;
 };
 
