@@ -20,6 +20,30 @@ TEST(Scene, DefaultSceneHasThePapersGrid) {
   EXPECT_NEAR(graspZ(s, c.grasp), 1.255, 1e-12);
 }
 
+// A measured shelf pose: every position moves with it, the instance drawn from the same seed
+// moves with it, nothing else changes.
+TEST(Scene, MovedSceneCarriesItsPositionsAndDrawsTheSameInstanceMoved) {
+  const Scene& s = test::scene();
+  const Eigen::Vector3d offset(0.05, -0.02, 0.01);
+  const Scene m = s.movedBy(offset);
+  ASSERT_EQ(m.obstacles.size(), s.obstacles.size());
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    EXPECT_TRUE(m.obstacles[i].center.isApprox(s.obstacles[i].center + offset));
+    EXPECT_EQ(m.obstacles[i].size, s.obstacles[i].size);
+  }
+  EXPECT_NEAR(m.objectCenterZ(), s.objectCenterZ() + 0.01, 1e-12);
+  EXPECT_TRUE(m.grid.center(146).isApprox(s.grid.center(146) + offset.head<2>()));
+  EXPECT_EQ(m.goal_cells, s.goal_cells);
+  EXPECT_TRUE(m.insideShelf(s.grid.center(70) + offset.head<2>()));
+  EXPECT_FALSE(m.insideShelf(Eigen::Vector2d(s.interior_min.x() - 0.001 + offset.x(), 0.0)));
+  const Instance a = generateInstance(s, 8, 3), b = generateInstance(m, 8, 3);
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t k = 0; k < a.objects.size(); ++k) {
+    EXPECT_TRUE(b.objects[k].start.isApprox(a.objects[k].start + offset.head<2>(), 1e-9)) << k;
+    EXPECT_EQ(b.objects[k].goal_cell, a.objects[k].goal_cell);
+  }
+}
+
 TEST(Scene, OffGridObjectOccupiesEveryOverlappingCell) {
   const Scene& s = test::scene();
   const Eigen::Vector2d between = 0.5 * (s.grid.center(0) + s.grid.center(22));  // diagonal gap

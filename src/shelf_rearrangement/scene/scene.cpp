@@ -105,6 +105,20 @@ bool Scene::insideShelf(const Eigen::Vector2d& p) const {
          p.y() - r >= interior_min.y() - 1e-9 && p.y() + r <= interior_max.y() + 1e-9;
 }
 
+Scene Scene::movedBy(const Eigen::Vector3d& offset) const {
+  Scene moved = *this;
+  for (Box& b : moved.obstacles) b.center += offset;
+  moved.surface_z += offset.z();
+  moved.interior_min += offset;
+  moved.interior_max += offset;
+  moved.grid = grid.movedBy(offset.head<2>());
+  moved.sampling.x_min += offset.x();
+  moved.sampling.x_max += offset.x();
+  moved.sampling.y_min += offset.y();
+  moved.sampling.y_max += offset.y();
+  return moved;
+}
+
 Scene readScene(const YamlReader& root) {
   Scene s;
   s.source_file = root.file();

@@ -29,6 +29,7 @@ class CellGrid {
   CellGrid() = default;
   CellGrid(Eigen::Vector2d origin, double step, int rows, int cols)
       : origin_(origin), step_(step), rows_(rows), cols_(cols) {}
+  CellGrid movedBy(const Eigen::Vector2d& offset) const { return CellGrid(origin_ + offset, step_, rows_, cols_); }
   const Eigen::Vector2d& origin() const { return origin_; }
   int rows() const { return rows_; }
   int cols() const { return cols_; }
@@ -65,6 +66,9 @@ struct Scene {
   StartSampling sampling;
 
   double objectCenterZ() const { return surface_z + 0.5 * object_height; }
+  // The same shelf, objects' places and goals moved by `offset` in the base frame (a shelf whose
+  // pose was measured): every position of the scene, none of its sizes.
+  Scene movedBy(const Eigen::Vector3d& offset) const;
   // True when an object of this scene standing at p lies inside the shelf's free interior.
   bool insideShelf(const Eigen::Vector2d& p) const;
 };
