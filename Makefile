@@ -54,13 +54,17 @@ build: workspace
 install: build
 	cd $(WS) && $(CATKIN) -DCMAKE_INSTALL_PREFIX=$(abspath $(PREFIX)) -j$(JOBS) install
 
+# The unit-test binaries share one small roadmap: `make test` builds it afresh in its first binary
+# that needs it, `make test-sanitize` loads it when it is there.
+SMALL_ROADMAP := SHELF_TEST_SMALL_ROADMAP_CACHE=$(WS)/test_small_roadmap.bin
+
 # Unit tests (gtest), integration tests (rostest) and the packaging checks (launch by package
 # name, the install space alone, a downstream package). catkin_make run_tests exits 0 even on
 # failures, so the verdict comes from catkin_test_results.
 test: deps build
-	@rm -rf $(WS)/build/test_results
+	@rm -rf $(WS)/build/test_results $(WS)/test_small_roadmap.bin
 	cd $(WS) && $(CATKIN) -j$(JOBS) tests
-	cd $(WS) && $(RUN) $(CATKIN) -j1 run_tests
+	cd $(WS) && $(RUN) export $(SMALL_ROADMAP) && $(CATKIN) -j1 run_tests
 	@prefix=$$(mktemp -d /tmp/$(PKG)_install.XXXXXX); \
 	$(MAKE) --no-print-directory install PREFIX=$$prefix > $(WS)/test_install.log 2>&1 \
 	  || { tail -30 $(WS)/test_install.log; echo "make install failed"; }; \
@@ -101,7 +105,7 @@ test-sanitize: deps workspace
 	( cd $(WS) && $(SAN_MAKE) -j$(JOBS) && $(SAN_MAKE) -j$(JOBS) tests ) || exit 1; \
 	t1=$$(date +%s); \
 	( cd $(WS) && source $(SAN_DEVEL)/setup.bash && \
-	  export $(SAN_ENV) && $(SAN_MAKE) -j1 run_tests ); \
+	  export $(SAN_ENV) $(SMALL_ROADMAP) && $(SAN_MAKE) -j1 run_tests ); \
 	t2=$$(date +%s); \
 	$(PYTHON) test/summarize_results.py $(SAN_BUILD)/test_results; tests=$$?; \
 	reports=$$(find $(SAN_REPORTS) -type f | wc -l); \
