@@ -13,7 +13,7 @@
   <arg name="playback_rate" default="1.0"/>  <!-- trajectory seconds per wall second -->
   <arg name="roadmap_nodes" default="0"/>    <!-- 0 takes the scene's roadmap.nodes -->
   <arg name="roadmap_cache" default=""/>     <!-- empty: the scene's cache folder -->
-  <arg name="shelf_frame" default=""/>       <!-- frame of the scene and markers; empty: the base link -->
+  <arg name="shelf_frame" default=""/>       <!-- a measured shelf's TF frame; empty: the scene file as it is -->
 
   <param name="robot_description" textfile="$(find shelf_rearrangement)/urdf/robot.urdf"/>
 

@@ -2,7 +2,9 @@
 
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
+#include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "shelf_rearrangement/util/input_error.h"
 
@@ -20,6 +22,21 @@ geometry_msgs::Pose poseMessage(const Eigen::Isometry3d& p) {
   m.orientation.w = q.w();
   return m;
 }
+bool shelfOffset(const geometry_msgs::Transform& shelf_in_base, Eigen::Vector3d& offset, std::string& why) {
+  const Eigen::Quaterniond q(shelf_in_base.rotation.w, shelf_in_base.rotation.x, shelf_in_base.rotation.y,
+                             shelf_in_base.rotation.z);
+  const double turned = Eigen::AngleAxisd(q.normalized()).angle() * 180.0 / M_PI;
+  if (!(turned <= kMaxShelfTurnDegrees)) {
+    std::ostringstream text;
+    text << "the shelf frame is turned by " << turned << " degrees against the base link; the planner's shelf "
+         << "stands axis-aligned with it (at most " << kMaxShelfTurnDegrees << " degrees)";
+    why = text.str();
+    return false;
+  }
+  offset = Eigen::Vector3d(shelf_in_base.translation.x, shelf_in_base.translation.y, shelf_in_base.translation.z);
+  return true;
+}
+
 namespace {
 
 Eigen::Vector2d inPlanningFrame(const geometry_msgs::Point& p, const geometry_msgs::TransformStamped& to_planning) {

@@ -27,6 +27,13 @@ geometry_msgs::Pose poseMessage(const Eigen::Isometry3d& p);
 shelf::Instance toInstance(const shelf_rearrangement::ShelfObjects& msg, const geometry_msgs::Transform& to_planning,
                            const shelf::Scene& scene, const std::string& source);
 
+// Where a measured shelf stands: the offset by which the scene file's positions move, from the
+// shelf frame's pose in the base link (`shelf_in_base`, from TF). The planner's shelf is
+// axis-aligned with the base, so a pose turned by more than kMaxShelfTurnDegrees about any axis
+// is refused: false with why.
+constexpr double kMaxShelfTurnDegrees = 0.5;
+bool shelfOffset(const geometry_msgs::Transform& shelf_in_base, Eigen::Vector3d& offset, std::string& why);
+
 // The frame object_<id> of each object of `instance` in `parent` (the planning frame) at
 // `stamp`: a standing one at its cylinder's centre, the carried one where the gripper holds it.
 // Fills `frames` (resized to one per object; its storage is kept from call to call).

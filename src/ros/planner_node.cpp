@@ -39,6 +39,7 @@ bool PlannerNode::init() {
     state_.q = robot_->home();
   }
   advertise();
+  if (!placeShelf()) return false;
   startEditor();
   showStartupInstance();
   ROS_INFO("planner_node: scene services ready in %.3f s; loading the planner", secondsSince(t0));
@@ -82,8 +83,7 @@ void PlannerNode::readParameters() {
   pnh_.param("objects_rate", params_.objects_rate, 2.0);
   if (!(params_.objects_rate > 0)) params_.objects_rate = 2.0;
   pnh_.param("transform_timeout", params_.transform_timeout, 0.2);
-  pnh_.param<std::string>("shelf_frame", params_.shelf_frame, config_.robot.base_link);
-  if (params_.shelf_frame.empty()) params_.shelf_frame = config_.robot.base_link;
+  pnh_.param<std::string>("shelf_frame", params_.shelf_frame, "");
 }
 
 void PlannerNode::advertise() {
@@ -166,7 +166,7 @@ void PlannerNode::startEditor() {
   };
   callbacks.new_random_instance = [this] { newRandomInstance(); };
   editor_seed_ = params_.seed + 1;
-  editor_ = std::make_unique<InstanceEditor>(nh_, pnh_.resolveName("editor"), scene_, params_.shelf_frame,
+  editor_ = std::make_unique<InstanceEditor>(nh_, pnh_.resolveName("editor"), scene_, config_.robot.base_link,
                                              std::move(callbacks));
 }
 
@@ -209,7 +209,7 @@ bool PlannerNode::load(const std::string& path, std::string& message) {
     return false;
   }
   try {
-    setInstance(shelf::loadInstance(path, scene_));
+    setInstance(instanceFromFile(path));
   } catch (const std::exception& e) {  // InputError names the file and the key at fault
     message = e.what();
     return false;
@@ -394,7 +394,7 @@ bool PlannerNode::requestedInstance(const PlanJob& job, shelf::Instance& instanc
   }
   try {
     if (!job.instance_file.empty()) {
-      instance = shelf::loadInstance(job.instance_file, scene_);
+      instance = instanceFromFile(job.instance_file);
       return true;
     }
     if (job.objects != 0) {
@@ -520,7 +520,7 @@ void PlannerNode::publishScene(bool delete_all) {
   v.buffer_cells = buffers_;
   v.plan_moves = plan_moves_;
   v.status = status_;
-  v.frame_id = params_.shelf_frame;
+  v.frame_id = config_.robot.base_link;
   scene_pub_.publish(buildSceneMarkers(v, delete_all));
 }
 

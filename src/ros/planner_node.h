@@ -54,9 +54,8 @@ struct NodeParameters {
   int seed = 1;
   double objects_rate = 2.0;       // ~objects messages processed per second at most
   double transform_timeout = 0.2;  // seconds to wait for a message's transform
-  // The frame of the scene's coordinates (the planner puts the robot's base at its origin):
-  // markers, editor handles, object frames and the instances made from messages are in it.
-  // Empty: the robot's base link, as the scene file names it.
+  // A measured shelf: the scene file's positions (and an instance file's) are in this frame, which
+  // the node looks up in TF at start-up and moves the scene to. Empty: the scene file as it is.
   std::string shelf_frame;
 };
 
@@ -79,6 +78,9 @@ struct PlanJob {
   const std::atomic<bool>* cancel = nullptr;
 };
 
+// How long the node waits at start-up for ~shelf_frame's transform.
+constexpr double kShelfLookupSeconds = 10.0;
+
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
@@ -96,6 +98,9 @@ class PlannerNode {
   bool loadSceneAndRobot();
   void readParameters();
   void advertise();
+  // Moves the scene to where TF puts ~shelf_frame (no-op without it); false, logged, when TF has
+  // no transform within kShelfLookupSeconds or the shelf is turned.
+  bool placeShelf();
   void showStartupInstance();
   void buildPlanner(Clock::time_point t0);
   void planOnStart();
@@ -112,6 +117,8 @@ class PlannerNode {
 
   // ---- instances ----
   bool load(const std::string& path, std::string& message);
+  // An instance file (positions as the scene file's) in the scene as placed; throws InputError.
+  shelf::Instance instanceFromFile(const std::string& path) const;
   bool generate(int objects, int seed, std::string& message);
   bool objectCountFits(int objects, std::string& why) const;
   void setInstance(shelf::Instance instance);
@@ -158,7 +165,7 @@ class PlannerNode {
 
   // ---- instances from messages: ~set_instance, ~objects (planner_node_objects.cpp) ----
   void advertiseObjectInterfaces();
-  // msg's objects as a checked instance in the planning frame (~shelf_frame), through TF; false with why (a
+  // msg's objects as a checked instance in the planning frame (the base link), through TF; false with why (a
   // missing or too old transform, or what an instance file would be rejected for).
   bool messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
                        shelf::Instance& instance, std::string& why);
@@ -176,8 +183,9 @@ class PlannerNode {
 
   ros::NodeHandle nh_, pnh_;
   NodeParameters params_;
-  shelf::Config config_;                       // the whole config file
-  const shelf::Scene& scene_ = config_.scene;  // what the node shows and draws instances in
+  shelf::Config config_;                                    // the whole config file
+  const shelf::Scene& scene_ = config_.scene;               // what the node shows and draws instances in
+  Eigen::Vector3d shelf_offset_ = Eigen::Vector3d::Zero();  // scene_ from the scene file's positions
   std::shared_ptr<const shelf::RobotModel> robot_;
   RobotNames names_;
 

@@ -21,9 +21,40 @@ void PlannerNode::advertiseObjectInterfaces() {
       nh_.createWallTimer(ros::WallDuration(1.0 / params_.objects_rate), &PlannerNode::onObjectsTimer, this);
 }
 
+bool PlannerNode::placeShelf() {
+  if (params_.shelf_frame.empty()) return true;
+  const std::string& base = config_.robot.base_link;
+  std::string why;
+  try {
+    const geometry_msgs::TransformStamped shelf =
+        tf_buffer_.lookupTransform(base, params_.shelf_frame, ros::Time(0), ros::Duration(kShelfLookupSeconds));
+    if (shelfOffset(shelf.transform, shelf_offset_, why)) {
+      config_.scene = config_.scene.movedBy(shelf_offset_);
+      ROS_INFO(
+          "planner_node: the shelf placed where ~shelf_frame '%s' stands: (%.4f, %.4f, %.4f) m from the scene file",
+          params_.shelf_frame.c_str(), shelf_offset_.x(), shelf_offset_.y(), shelf_offset_.z());
+      return true;
+    }
+  } catch (const tf2::TransformException& e) {
+    why = "no transform from '" + params_.shelf_frame + "' to '" + base + "' within " +
+          std::to_string(static_cast<int>(kShelfLookupSeconds)) + " s: " + e.what();
+  }
+  ROS_FATAL("planner_node: ~shelf_frame: %s", why.c_str());
+  return false;
+}
+
+shelf::Instance PlannerNode::instanceFromFile(const std::string& path) const {
+  shelf::Instance instance = shelf::loadInstance(path, scene_.movedBy(-shelf_offset_));
+  for (shelf::ObjectSpec& o : instance.objects) {
+    o.start += shelf_offset_.head<2>();
+    o.goal += shelf_offset_.head<2>();
+  }
+  return instance;
+}
+
 bool PlannerNode::messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
                                   shelf::Instance& instance, std::string& why) {
-  const std::string& planning = params_.shelf_frame;  // the frame the scene's coordinates are in
+  const std::string& planning = config_.robot.base_link;
   const std::string& frame = msg.header.frame_id.empty() ? planning : msg.header.frame_id;
   geometry_msgs::Transform to_planning;
   to_planning.rotation.w = 1.0;
@@ -92,7 +123,7 @@ bool PlannerNode::playingBack() {
 
 void PlannerNode::publishObjectFrames() {
   if (!has_instance_ || !tf_broadcaster_) return;
-  fillObjectFrames(scene_, instance_, state_.objects, params_.shelf_frame, ros::Time::now(), object_frames_);
+  fillObjectFrames(scene_, instance_, state_.objects, config_.robot.base_link, ros::Time::now(), object_frames_);
   tf_broadcaster_->sendTransform(object_frames_);
 }
 

@@ -1,9 +1,10 @@
-// Integration test of instances from messages against a real master, the shelf placed in the
-// robot's TF tree (~shelf_frame, a static transform from the base link this test publishes):
-// ShelfObjects in a camera frame (another static transform) planned through ~rearrange and
-// shown through ~set_instance and ~objects at their positions in the shelf frame; the markers
-// and editor handles in that frame; a frame TF does not know and bad objects rejected with clear
-// messages (the same as for a file); the object_<id> frames, the carried one moving during playback.
+// Integration test of instances from messages against a real master, with a measured shelf
+// (~shelf_frame, a static transform from the base link this test publishes, which the node moves
+// its scene to): ShelfObjects in a camera frame (another static transform) planned through
+// ~rearrange and shown through ~set_instance and ~objects where they stand in the shelf frame;
+// the markers and editor handles in the base link at the shelf's place; a frame TF does not know
+// and bad objects rejected with clear messages (the same as for a file); the object_<id> frames,
+// the carried one moving during playback.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -32,11 +33,11 @@ using Client = actionlib::SimpleActionClient<shelf_rearrangement::RearrangeActio
 
 constexpr const char* kCamera = "test_camera";
 
-// The shelf's pose in the robot's base link: shifted and turned about z.
+// The measured shelf's pose in the robot's base link: 1 cm to the right of where the scene file
+// has it and 2 mm higher (the planner's shelf stays axis-aligned with the base).
 Eigen::Isometry3d shelfInBase() {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(0.15, -0.1, 0.05);
-  t.linear() = Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(0.0, -0.01, 0.002);
   return t;
 }
 
@@ -250,9 +251,9 @@ TEST_F(ObjectMessages, SetInstanceInACameraFrameShowsTheTransformedPositions) {
   expectObjectFramesAtStarts(drawn);
 }
 
-// The scene's markers and the editor's handles are in the shelf frame, the objects of a message
-// in the camera frame at their positions there.
-TEST_F(ObjectMessages, MarkersAndHandlesAreInTheShelfFrame) {
+// The scene's markers and the editor's handles are in the base link, the shelf where TF puts
+// it, the objects of a message in the camera frame at their positions there.
+TEST_F(ObjectMessages, TheShelfAndTheObjectsAreShownWhereTfPutsThem) {
   struct Latest {
     std::mutex m;
     visualization_msgs::MarkerArray scene;
@@ -275,9 +276,11 @@ TEST_F(ObjectMessages, MarkersAndHandlesAreInTheShelfFrame) {
   ASSERT_TRUE(ros::service::call("/planner_node/set_instance", srv));
   ASSERT_TRUE(srv.response.success) << srv.response.message;
 
-  // Each object's marker and handle stand at its start (1 µm: the transforms' rounding).
-  const auto standsAt = [](const geometry_msgs::Pose& p, const Eigen::Vector2d& xy) {
-    return std::hypot(p.position.x - xy.x(), p.position.y - xy.y()) < 1e-6;
+  // Each object's marker and handle stand at its start, moved with the shelf (1 µm: the
+  // transforms' rounding).
+  const Eigen::Vector2d shelf_offset = shelfInBase().translation().head<2>();
+  const auto standsAt = [&](const geometry_msgs::Pose& p, const Eigen::Vector2d& xy) {
+    return std::hypot(p.position.x - xy.x() - shelf_offset.x(), p.position.y - xy.y() - shelf_offset.y()) < 1e-6;
   };
   const auto showsDrawn = [&] {
     std::lock_guard<std::mutex> l(latest.m);
@@ -292,10 +295,20 @@ TEST_F(ObjectMessages, MarkersAndHandlesAreInTheShelfFrame) {
   };
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(30);  // bounds a broken node only
   while (!showsDrawn() && ros::WallTime::now() < until) ros::WallDuration(0.05).sleep();
-  ASSERT_TRUE(showsDrawn()) << "the scene and handles never showed the objects at their shelf-frame positions";
+  ASSERT_TRUE(showsDrawn()) << "the scene and handles never showed the objects where the shelf stands";
   std::lock_guard<std::mutex> l(latest.m);
-  for (const auto& mk : latest.scene.markers) EXPECT_EQ(mk.header.frame_id, shelf_frame_) << mk.ns << " " << mk.id;
-  for (const auto& handle : latest.handles.markers) EXPECT_EQ(handle.header.frame_id, shelf_frame_) << handle.name;
+  const std::string& base = config_->robot.base_link;
+  int boxes = 0;
+  for (const auto& mk : latest.scene.markers) {
+    EXPECT_EQ(mk.header.frame_id, base) << mk.ns << " " << mk.id;
+    if (mk.ns != "shelf" || mk.action != visualization_msgs::Marker::ADD) continue;
+    const Eigen::Vector3d at(mk.pose.position.x, mk.pose.position.y, mk.pose.position.z);
+    ASSERT_LT(static_cast<std::size_t>(mk.id), scene_->obstacles.size());
+    EXPECT_LT((at - shelfInBase() * scene_->obstacles[mk.id].center).norm(), 1e-9) << scene_->obstacles[mk.id].name;
+    ++boxes;
+  }
+  EXPECT_EQ(boxes, static_cast<int>(scene_->obstacles.size()));
+  for (const auto& handle : latest.handles.markers) EXPECT_EQ(handle.header.frame_id, base) << handle.name;
 }
 
 // The latest message on ~objects becomes the instance shown.
@@ -320,7 +333,8 @@ TEST_F(ObjectMessages, AFrameWithoutTransformIsAClearError) {
   srv.request.objects = toMessage(shelf::generateInstance(*scene_, 3, 1), "no_such_frame", cameraInShelf(), 0.0);
   ASSERT_TRUE(ros::service::call("/planner_node/set_instance", srv));
   EXPECT_FALSE(srv.response.success);
-  EXPECT_NE(srv.response.message.find("no transform from 'no_such_frame' to '" + shelf_frame_ + "'"), std::string::npos)
+  EXPECT_NE(srv.response.message.find("no transform from 'no_such_frame' to '" + config_->robot.base_link + "'"),
+            std::string::npos)
       << srv.response.message;
 
   Client client("/planner_node/rearrange", true);
@@ -334,7 +348,8 @@ TEST_F(ObjectMessages, AFrameWithoutTransformIsAClearError) {
       << client.getResult()->message;
 }
 
-// Objects that overlap or stand outside the shelf: the same message as for the file with them.
+// Objects that overlap or stand outside the shelf: the same message as for the file with them
+// (a file's positions are in the shelf frame, so the message's are too).
 TEST_F(ObjectMessages, BadObjectsGetTheMessagesOfABadFile) {
   std::string folder;
   ros::param::get("~bad_instances", folder);
@@ -347,7 +362,7 @@ TEST_F(ObjectMessages, BadObjectsGetTheMessagesOfABadFile) {
     ASSERT_TRUE(ros::service::call("/planner_node/load_instance", load));
     ASSERT_FALSE(load.response.success) << file;
     shelf_rearrangement::SetInstance set;
-    set.request.objects = toMessage(instance, "", Eigen::Isometry3d::Identity(), 0.0);
+    set.request.objects = toMessage(instance, shelf_frame_, Eigen::Isometry3d::Identity(), 0.0);
     ASSERT_TRUE(ros::service::call("/planner_node/set_instance", set));
     EXPECT_FALSE(set.response.success) << file;
     std::printf("[objects] %s: file: %s | message: %s\n", file.c_str(), load.response.message.c_str(),

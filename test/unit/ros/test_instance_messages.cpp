@@ -119,3 +119,28 @@ TEST(InstanceMessages, ObjectFramesStandOrFollowTheGripper) {
   EXPECT_DOUBLE_EQ(frames[1].transform.translation.z, 1.2);
   EXPECT_DOUBLE_EQ(frames[2].transform.rotation.w, 1.0);
 }
+
+// A measured shelf moves the scene by its translation; one turned beyond the limit is refused.
+TEST(InstanceMessages, AShelfPoseGivesItsOffsetOrIsRefusedWhenTurned) {
+  geometry_msgs::Transform t;
+  t.translation.x = 0.03;
+  t.translation.y = -0.02;
+  t.translation.z = 0.01;
+  const auto turn = [&](double degrees, const Eigen::Vector3d& axis) {
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(degrees * M_PI / 180.0, axis.normalized()));
+    t.rotation.x = q.x();
+    t.rotation.y = q.y();
+    t.rotation.z = q.z();
+    t.rotation.w = q.w();
+  };
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  std::string why;
+  turn(0.0, Eigen::Vector3d::UnitZ());
+  ASSERT_TRUE(shelfOffset(t, offset, why)) << why;
+  EXPECT_TRUE(offset.isApprox(Eigen::Vector3d(0.03, -0.02, 0.01)));
+  turn(0.4, Eigen::Vector3d(1, 1, 0));
+  EXPECT_TRUE(shelfOffset(t, offset, why)) << why;
+  turn(2.0, Eigen::Vector3d::UnitZ());
+  EXPECT_FALSE(shelfOffset(t, offset, why));
+  EXPECT_NE(why.find("turned by 2 degrees"), std::string::npos) << why;
+}
