@@ -27,6 +27,7 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh
 
 PlannerNode::~PlannerNode() {
   if (planner_thread_.joinable()) planner_thread_.join();
+  if (editor_plan_thread_.joinable()) editor_plan_thread_.join();
 }
 
 bool PlannerNode::init() {
@@ -38,6 +39,8 @@ bool PlannerNode::init() {
     state_.q = robot_->home();
   }
   advertise();
+  if (!placeShelf()) return false;
+  startEditor();
   showStartupInstance();
   ROS_INFO("planner_node: scene services ready in %.3f s; loading the planner", secondsSince(t0));
   planner_thread_ = std::thread([this, t0] { buildPlanner(t0); });
@@ -80,6 +83,7 @@ void PlannerNode::readParameters() {
   pnh_.param("objects_rate", params_.objects_rate, 2.0);
   if (!(params_.objects_rate > 0)) params_.objects_rate = 2.0;
   pnh_.param("transform_timeout", params_.transform_timeout, 0.2);
+  pnh_.param<std::string>("shelf_frame", params_.shelf_frame, "");
 }
 
 void PlannerNode::advertise() {
@@ -131,16 +135,70 @@ void PlannerNode::buildPlanner(Clock::time_point t0) {
 }
 
 void PlannerNode::planOnStart() {
+  std::string message;
+  if (!planShownInstance("at start", message)) return;
+  std_srvs::Trigger trigger;
+  onExecute(trigger.request, trigger.response);
+}
+
+bool PlannerNode::planShownInstance(const char* when, std::string& message) {
   shelf_rearrangement::Plan plan;
   plan.request.method = params_.method;
   plan.request.time_limit = params_.time_limit;
   onPlan(plan.request, plan.response);
-  if (!plan.response.success) {
-    ROS_ERROR("planner_node: plan failed at start: %s", plan.response.message.c_str());
-    return;
-  }
-  std_srvs::Trigger trigger;
-  onExecute(trigger.request, trigger.response);
+  message = plan.response.message;
+  if (plan.response.success) return true;
+  ROS_ERROR("planner_node: plan failed %s: %s", when, message.c_str());
+  return false;
+}
+
+// ---- the RViz editor's requests ----
+
+void PlannerNode::startEditor() {
+  InstanceEditor::Callbacks callbacks;
+  callbacks.edit = [this](const shelf::Instance& edited, std::string& why) { return applyEdit(edited, why); };
+  callbacks.refused = [this](const std::string& why) { showStatus("refused: " + why); };
+  callbacks.plan = [this] { planInBackground(); };
+  callbacks.execute = [this] {
+    std_srvs::Trigger trigger;
+    onExecute(trigger.request, trigger.response);
+    if (!trigger.response.success) showStatus(trigger.response.message);
+  };
+  callbacks.new_random_instance = [this] { newRandomInstance(); };
+  editor_seed_ = params_.seed + 1;
+  editor_ = std::make_unique<InstanceEditor>(nh_, pnh_.resolveName("editor"), scene_, config_.robot.base_link,
+                                             std::move(callbacks));
+}
+
+bool PlannerNode::applyEdit(const shelf::Instance& edited, std::string& why) {
+  if (busy(why)) return false;
+  setInstance(edited);
+  return true;
+}
+
+// A plan takes seconds: it must not hold the marker server (and a spinner thread) meanwhile.
+void PlannerNode::planInBackground() {
+  std::string why;
+  if (busy(why) || editor_planning_.exchange(true)) return showStatus("Plan: a plan is running");
+  if (editor_plan_thread_.joinable()) editor_plan_thread_.join();  // finished: the flag was clear
+  editor_plan_thread_ = std::thread([this] {
+    std::string message;
+    if (!planShownInstance("from the editor", message)) showStatus("Plan: " + message);
+    editor_planning_ = false;
+  });
+}
+
+void PlannerNode::newRandomInstance() {
+  std::string why;
+  const int objects = std::max(1, shownObjects());
+  if (busy(why) || !generate(objects, editor_seed_, why)) return showStatus("New random instance: " + why);
+  ++editor_seed_;
+}
+
+void PlannerNode::showStatus(const std::string& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_ = status;
+  publishScene(false);
 }
 
 // ---- instances ----
@@ -151,7 +209,7 @@ bool PlannerNode::load(const std::string& path, std::string& message) {
     return false;
   }
   try {
-    setInstance(shelf::loadInstance(path, scene_));
+    setInstance(instanceFromFile(path));
   } catch (const std::exception& e) {  // InputError names the file and the key at fault
     message = e.what();
     return false;
@@ -193,6 +251,8 @@ void PlannerNode::showInstance(shelf::Instance instance, const std::string& stat
   playing_ = false;
   plan_.reset();
   buffers_.clear();
+  plan_moves_.clear();
+  if (editor_) editor_->show(instance_);
   state_.q = robot_->home();
   state_.objects = shelf::ObjectPlacement();
   for (const shelf::ObjectSpec& o : instance_.objects) state_.objects.positions.push_back(o.start);
@@ -334,7 +394,7 @@ bool PlannerNode::requestedInstance(const PlanJob& job, shelf::Instance& instanc
   }
   try {
     if (!job.instance_file.empty()) {
-      instance = shelf::loadInstance(job.instance_file, scene_);
+      instance = instanceFromFile(job.instance_file);
       return true;
     }
     if (job.objects != 0) {
@@ -419,9 +479,10 @@ void PlannerNode::showPlanOutcome(const shelf::PlanResult& result, const std::st
     if (c.at_pick > 0.01 || c.at_place > 0.01)
       ROS_WARN("planner_node: carried object %d is shown %.3f m off at the pick and %.3f m at the place", c.object,
                c.at_pick, c.at_place);
+  plan_moves_ = plannedMoves(result.solution, instance_, scene_);  // instance_ is the one planned
+  status_ = planStatusText(result, method, playback->duration());
   plan_ = std::move(playback);
   buffers_ = std::move(buffers);
-  status_ = planSummary(result, method);
   publishScene(false);
 }
 
@@ -457,7 +518,9 @@ void PlannerNode::publishScene(bool delete_all) {
   v.instance = has_instance_ ? &instance_ : nullptr;
   v.objects = state_.objects;
   v.buffer_cells = buffers_;
+  v.plan_moves = plan_moves_;
   v.status = status_;
+  v.frame_id = config_.robot.base_link;
   scene_pub_.publish(buildSceneMarkers(v, delete_all));
 }
 

@@ -21,6 +21,8 @@
 #include <thread>
 #include <vector>
 
+#include "instance_editor.h"
+#include "plan_markers.h"
 #include "plan_messages.h"
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/LoadInstance.h"
@@ -52,6 +54,9 @@ struct NodeParameters {
   int seed = 1;
   double objects_rate = 2.0;       // ~objects messages processed per second at most
   double transform_timeout = 0.2;  // seconds to wait for a message's transform
+  // A measured shelf: the scene file's positions (and an instance file's) are in this frame, which
+  // the node looks up in TF at start-up and moves the scene to. Empty: the scene file as it is.
+  std::string shelf_frame;
 };
 
 inline double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -73,6 +78,9 @@ struct PlanJob {
   const std::atomic<bool>* cancel = nullptr;
 };
 
+// How long the node waits at start-up for ~shelf_frame's transform.
+constexpr double kShelfLookupSeconds = 10.0;
+
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
@@ -90,12 +98,27 @@ class PlannerNode {
   bool loadSceneAndRobot();
   void readParameters();
   void advertise();
+  // Moves the scene to where TF puts ~shelf_frame (no-op without it); false, logged, when TF has
+  // no transform within kShelfLookupSeconds or the shelf is turned.
+  bool placeShelf();
   void showStartupInstance();
   void buildPlanner(Clock::time_point t0);
   void planOnStart();
+  // Plans the instance shown with ~method and ~time_limit; false (logged) when there is no
+  // plan. `message` is ~plan's.
+  bool planShownInstance(const char* when, std::string& message);
+
+  // ---- the RViz editor's requests ----
+  void startEditor();
+  bool applyEdit(const shelf::Instance& edited, std::string& why);
+  void planInBackground();
+  void newRandomInstance();
+  void showStatus(const std::string& status);
 
   // ---- instances ----
   bool load(const std::string& path, std::string& message);
+  // An instance file (positions as the scene file's) in the scene as placed; throws InputError.
+  shelf::Instance instanceFromFile(const std::string& path) const;
   bool generate(int objects, int seed, std::string& message);
   bool objectCountFits(int objects, std::string& why) const;
   void setInstance(shelf::Instance instance);
@@ -142,7 +165,7 @@ class PlannerNode {
 
   // ---- instances from messages: ~set_instance, ~objects (planner_node_objects.cpp) ----
   void advertiseObjectInterfaces();
-  // msg's objects as a checked instance in the planning frame, through TF; false with why (a
+  // msg's objects as a checked instance in the planning frame (the base link), through TF; false with why (a
   // missing or too old transform, or what an instance file would be rejected for).
   bool messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
                        shelf::Instance& instance, std::string& why);
@@ -160,8 +183,9 @@ class PlannerNode {
 
   ros::NodeHandle nh_, pnh_;
   NodeParameters params_;
-  shelf::Config config_;                       // the whole config file
-  const shelf::Scene& scene_ = config_.scene;  // what the node shows and draws instances in
+  shelf::Config config_;                                    // the whole config file
+  const shelf::Scene& scene_ = config_.scene;               // what the node shows and draws instances in
+  Eigen::Vector3d shelf_offset_ = Eigen::Vector3d::Zero();  // scene_ from the scene file's positions
   std::shared_ptr<const shelf::RobotModel> robot_;
   RobotNames names_;
 
@@ -171,6 +195,7 @@ class PlannerNode {
   bool has_instance_ = false;
   shelf::PlaybackState state_;  // the robot and objects as shown now
   std::vector<int> buffers_;
+  std::vector<PlannedMove> plan_moves_;  // the last plan's actions, drawn numbered
   std::string status_;
   std::shared_ptr<const shelf::Playback> plan_;  // the last plan, for ~execute
   bool playing_ = false;
@@ -183,6 +208,11 @@ class PlannerNode {
   std::string planner_error_;
   std::thread planner_thread_;
   std::atomic<bool> planning_{false};
+  std::thread editor_plan_thread_;  // the editor's Plan runs here, not on the marker server's lock
+  std::atomic<bool> editor_planning_{false};
+  int editor_seed_ = 1;  // the next New random instance's seed: ~seed + 1, + 2, ...
+
+  std::unique_ptr<InstanceEditor> editor_;
 
   ros::Publisher scene_pub_, joint_pub_, trajectory_pub_, ready_pub_;
   ros::ServiceServer load_srv_, generate_srv_, plan_srv_, execute_srv_;
