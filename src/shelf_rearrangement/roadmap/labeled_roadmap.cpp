@@ -118,6 +118,8 @@ struct EdgeLabeler {
 
 // --- binary cache ---
 
+// The two ends of the payload's field list (payloadFields): the writer appends each field given,
+// the reader fills each field from the bytes, throwing on anything short or out of bounds.
 class Writer {
  public:
   template <class T>
@@ -146,6 +148,18 @@ class Writer {
     pod<uint64_t>(s.size());
     buf_.insert(buf_.end(), s.begin(), s.end());
   }
+  void dof(int dof) { pod<int32_t>(dof); }
+  // The length of a list written element by element (the bound is the reader's to check).
+  uint64_t count(std::size_t n, uint64_t = 0, const char* = nullptr) {
+    pod<uint64_t>(n);
+    return n;
+  }
+  template <class T>
+  void resize(const std::vector<T>&, std::size_t) {}
+  template <class T>
+  const T& element(const std::vector<T>& v, std::size_t i) {
+    return v[i];
+  }
   const std::vector<char>& data() const { return buf_; }
 
  private:
@@ -154,57 +168,123 @@ class Writer {
 
 class Reader {
  public:
-  Reader(const char* p, std::size_t n) : p_(p), end_(p + n) {}
+  // `dof`: the robot's, which the payload must name.
+  Reader(const char* p, std::size_t n, int dof) : p_(p), end_(p + n), dof_(dof) {}
   template <class T>
-  T pod() {
+  void pod(T& v) {
     need(sizeof(T));
-    T v;
     std::memcpy(&v, p_, sizeof(T));
     p_ += sizeof(T);
-    return v;
   }
   template <class T>
-  std::vector<T> vec() {
-    const uint64_t n = pod<uint64_t>();
+  void vec(std::vector<T>& v) {
+    const uint64_t n = read<uint64_t>();
     if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T)) throw std::runtime_error("truncated");
-    std::vector<T> v(n);
+    v.resize(n);
     // An empty vector's data() may be null, which memcpy must not get even for 0 bytes.
     if (n > 0) std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
     p_ += n * sizeof(T);
-    return v;
   }
-  CellMask mask() {
-    CellMask m;
+  void mask(CellMask& m) {
+    m.reset();
     for (std::size_t w = 0; w < kMaxCells / 64; ++w) {
-      const uint64_t word = pod<uint64_t>();
+      const uint64_t word = read<uint64_t>();
       for (int b = 0; b < 64; ++b)
         if (word >> b & 1u) m.set(w * 64 + b);
     }
-    return m;
   }
-  JointVector joints() {
-    const uint32_t n = pod<uint32_t>();
+  void joints(JointVector& q) {
+    const uint32_t n = read<uint32_t>();
     if (n > kMaxDof) throw std::runtime_error("bad joint vector");
-    JointVector q(n);
-    for (uint32_t i = 0; i < n; ++i) q[i] = pod<double>();
-    return q;
+    q.resize(n);
+    for (uint32_t i = 0; i < n; ++i) q[i] = read<double>();
   }
-  std::string text() {
-    const uint64_t n = pod<uint64_t>();
+  void text(std::string& s) {
+    const uint64_t n = read<uint64_t>();
     need(n);
-    std::string s(p_, p_ + n);
+    s.assign(p_, p_ + n);
     p_ += n;
-    return s;
+  }
+  void dof(int& dof) {
+    dof = read<int32_t>();
+    if (dof != dof_) throw std::runtime_error("dof mismatch");
+  }
+  // A list's length, refused (`too_many`) above `limit` when one is given.
+  uint64_t count(std::size_t, uint64_t limit = 0, const char* too_many = nullptr) {
+    const uint64_t n = read<uint64_t>();
+    if (too_many && n > limit) throw std::runtime_error(too_many);
+    return n;
+  }
+  template <class T>
+  void resize(std::vector<T>& v, std::size_t n) {
+    v.resize(n);
+  }
+  // Grown one element at a time: a damaged count runs out of bytes before it runs out of memory.
+  template <class T>
+  T& element(std::vector<T>& v, std::size_t) {
+    return v.emplace_back();
   }
   bool atEnd() const { return p_ == end_; }
 
  private:
+  template <class T>
+  T read() {
+    T v;
+    pod(v);
+    return v;
+  }
   void need(std::size_t n) const {
     if (static_cast<std::size_t>(end_ - p_) < n) throw std::runtime_error("truncated");
   }
   const char* p_;
   const char* end_;
+  int dof_;
 };
+
+// The payload's fields in file order, written (Io = Writer, a const roadmap) or read (Io =
+// Reader) by the same list, so that the two cannot drift apart.
+template <class Io, class Roadmap>
+void payloadFields(Io& io, Roadmap& rm) {
+  static_assert(sizeof(int) == sizeof(int32_t), "ints are stored as 32 bits");
+  io.dof(rm.dof);
+  io.vec(rm.configs);
+  io.vec(rm.offsets);
+  io.vec(rm.targets);
+  io.vec(rm.edge_of);
+  io.vec(rm.edge_length);
+  io.vec(rm.holdable);
+  io.vec(rm.edges);
+  io.resize(rm.transit, rm.edges.size());
+  io.resize(rm.transfer, rm.edges.size());
+  for (std::size_t e = 0; e < rm.edges.size(); ++e) {
+    io.mask(rm.transit[e]);
+    io.mask(rm.transfer[e]);
+  }
+  io.pod(rm.home_node);
+  const uint64_t cells = io.count(rm.cell_grasps.size(), kMaxCells, "more cells than a grid holds");
+  io.resize(rm.cell_grasps, cells);
+  io.resize(rm.pregrasp_node, cells);
+  for (uint64_t c = 0; c < cells; ++c) {
+    auto& p = rm.cell_grasps[c];
+    io.pod(p.xy.x());
+    io.pod(p.xy.y());
+    io.pod(p.cell);
+    io.mask(p.footprint);
+    io.text(p.failure);
+    const uint64_t count = io.count(p.grasps.size());
+    for (uint64_t i = 0; i < count; ++i) {
+      auto& g = io.element(p.grasps, i);
+      io.pod(g.yaw);
+      io.joints(g.q_grasp);
+      io.joints(g.q_pregrasp);
+      io.mask(g.grasp_cells);
+      io.mask(g.pregrasp_cells);
+      io.mask(g.approach_cells);
+      io.mask(g.holding_cells);
+    }
+    io.vec(rm.pregrasp_node[c]);
+  }
+}
 
 // write(2) may write fewer bytes than asked.
 void writeAll(int fd, const char* p, std::size_t n, const std::string& path) {
@@ -404,39 +484,7 @@ void LabeledRoadmap::indexHalfEdges() {
 
 void saveRoadmap(const LabeledRoadmap& rm, uint64_t source_hash, const std::string& path) {
   Writer w;
-  w.pod<int32_t>(rm.dof);
-  w.vec(rm.configs);
-  w.vec(rm.offsets);
-  w.vec(rm.targets);
-  w.vec(rm.edge_of);
-  w.vec(rm.edge_length);
-  w.vec(rm.holdable);
-  w.vec(rm.edges);
-  for (int e = 0; e < rm.edgeCount(); ++e) {
-    w.mask(rm.transit[e]);
-    w.mask(rm.transfer[e]);
-  }
-  w.pod<int32_t>(rm.home_node);
-  w.pod<uint64_t>(rm.cell_grasps.size());
-  for (std::size_t c = 0; c < rm.cell_grasps.size(); ++c) {
-    const PositionGrasps& p = rm.cell_grasps[c];
-    w.pod(p.xy.x());
-    w.pod(p.xy.y());
-    w.pod<int32_t>(p.cell);
-    w.mask(p.footprint);
-    w.text(p.failure);
-    w.pod<uint64_t>(p.grasps.size());
-    for (const Grasp& g : p.grasps) {
-      w.pod(g.yaw);
-      w.joints(g.q_grasp);
-      w.joints(g.q_pregrasp);
-      w.mask(g.grasp_cells);
-      w.mask(g.pregrasp_cells);
-      w.mask(g.approach_cells);
-      w.mask(g.holding_cells);
-    }
-    w.vec(rm.pregrasp_node[c]);
-  }
+  payloadFields(w, rm);
   const std::vector<char>& payload = w.data();
   const std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
@@ -480,7 +528,10 @@ bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, Labeled
   return loadRoadmap(in, path, source_hash, dof, out, why);
 }
 
-bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
+namespace {
+
+// The header checked and the payload read, or false with the reason.
+bool readPayload(std::istream& in, const std::string& path, uint64_t source_hash, std::vector<char>& payload,
                  std::string& why) {
   char magic[8];
   uint32_t version = 0;
@@ -512,7 +563,7 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
     return false;
   }
   in.seekg(payload_at);
-  std::vector<char> payload(size);
+  payload.resize(size);
   in.read(payload.data(), static_cast<std::streamsize>(size));
   if (static_cast<uint64_t>(in.gcount()) != size) {
     why = path + " is truncated (changed while being read)";
@@ -524,73 +575,46 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
     return false;
   }
 #endif
+  return true;
+}
+
+// Every index the search and the planners follow without a check; throws on the first missing.
+void checkIndices(const LabeledRoadmap& rm, int dof, bool read_to_end) {
+  const int n = rm.nodeCount();
+  const std::size_t edges = rm.edges.size();
+  if (!read_to_end || n <= 0 || rm.configs.size() != static_cast<std::size_t>(n) * dof || rm.offsets.front() != 0 ||
+      rm.offsets.back() != static_cast<int>(rm.targets.size()) || rm.targets.size() != rm.edge_of.size() ||
+      rm.edge_length.size() != edges || rm.holdable.size() != edges)
+    throw std::runtime_error("inconsistent sizes");
+  if (!std::is_sorted(rm.offsets.begin(), rm.offsets.end())) throw std::runtime_error("decreasing offsets");
+  const auto missing = [n](int v) { return v < 0 || v >= n; };
+  if (std::any_of(rm.targets.begin(), rm.targets.end(), missing) ||
+      std::any_of(rm.edges.begin(), rm.edges.end(),
+                  [&](const auto& e) { return missing(e.first) || missing(e.second); }))
+    throw std::runtime_error("edge to a missing node");
+  if (missing(rm.home_node)) throw std::runtime_error("home node missing");
+  for (int e : rm.edge_of)
+    if (e < 0 || e >= rm.edgeCount()) throw std::runtime_error("half-edge of a missing edge");
+  for (std::size_t c = 0; c < rm.cell_grasps.size(); ++c) {
+    const std::vector<int>& nodes = rm.pregrasp_node[c];
+    if (nodes.size() != rm.cell_grasps[c].grasps.size() || std::any_of(nodes.begin(), nodes.end(), missing))
+      throw std::runtime_error("pre-grasp of a missing node");
+    for (const Grasp& g : rm.cell_grasps[c].grasps)
+      if (g.q_grasp.size() != dof || g.q_pregrasp.size() != dof) throw std::runtime_error("grasp of another dof");
+  }
+}
+
+}  // namespace
+
+bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
+                 std::string& why) {
+  std::vector<char> payload;
+  if (!readPayload(in, path, source_hash, payload, why)) return false;
   try {
-    Reader r(payload.data(), payload.size());
+    Reader r(payload.data(), payload.size(), dof);
     LabeledRoadmap rm;
-    rm.dof = r.pod<int32_t>();
-    if (rm.dof != dof) throw std::runtime_error("dof mismatch");
-    rm.configs = r.vec<double>();
-    rm.offsets = r.vec<int>();
-    rm.targets = r.vec<int>();
-    rm.edge_of = r.vec<int>();
-    rm.edge_length = r.vec<float>();
-    rm.holdable = r.vec<uint8_t>();
-    rm.edges = r.vec<std::pair<int, int>>();
-    rm.transit.resize(rm.edges.size());
-    rm.transfer.resize(rm.edges.size());
-    for (std::size_t e = 0; e < rm.edges.size(); ++e) {
-      rm.transit[e] = r.mask();
-      rm.transfer[e] = r.mask();
-    }
-    rm.home_node = r.pod<int32_t>();
-    const uint64_t cells = r.pod<uint64_t>();
-    if (cells > kMaxCells) throw std::runtime_error("more cells than a grid holds");
-    rm.cell_grasps.resize(cells);
-    rm.pregrasp_node.resize(cells);
-    for (uint64_t c = 0; c < cells; ++c) {
-      PositionGrasps& p = rm.cell_grasps[c];
-      p.xy.x() = r.pod<double>();
-      p.xy.y() = r.pod<double>();
-      p.cell = r.pod<int32_t>();
-      p.footprint = r.mask();
-      p.failure = r.text();
-      const uint64_t count = r.pod<uint64_t>();
-      for (uint64_t i = 0; i < count; ++i) {
-        Grasp g;
-        g.yaw = r.pod<double>();
-        g.q_grasp = r.joints();
-        g.q_pregrasp = r.joints();
-        g.grasp_cells = r.mask();
-        g.pregrasp_cells = r.mask();
-        g.approach_cells = r.mask();
-        g.holding_cells = r.mask();
-        p.grasps.push_back(g);
-      }
-      rm.pregrasp_node[c] = r.vec<int>();
-    }
-    // Every index the search and the planners follow without a check.
-    const int n = rm.nodeCount();
-    const std::size_t edges = rm.edges.size();
-    if (!r.atEnd() || n <= 0 || rm.configs.size() != static_cast<std::size_t>(n) * dof || rm.offsets.front() != 0 ||
-        rm.offsets.back() != static_cast<int>(rm.targets.size()) || rm.targets.size() != rm.edge_of.size() ||
-        rm.edge_length.size() != edges || rm.holdable.size() != edges)
-      throw std::runtime_error("inconsistent sizes");
-    if (!std::is_sorted(rm.offsets.begin(), rm.offsets.end())) throw std::runtime_error("decreasing offsets");
-    const auto missing = [n](int v) { return v < 0 || v >= n; };
-    if (std::any_of(rm.targets.begin(), rm.targets.end(), missing) ||
-        std::any_of(rm.edges.begin(), rm.edges.end(),
-                    [&](const auto& e) { return missing(e.first) || missing(e.second); }))
-      throw std::runtime_error("edge to a missing node");
-    if (missing(rm.home_node)) throw std::runtime_error("home node missing");
-    for (int e : rm.edge_of)
-      if (e < 0 || e >= rm.edgeCount()) throw std::runtime_error("half-edge of a missing edge");
-    for (uint64_t c = 0; c < cells; ++c) {
-      const std::vector<int>& nodes = rm.pregrasp_node[c];
-      if (nodes.size() != rm.cell_grasps[c].grasps.size() || std::any_of(nodes.begin(), nodes.end(), missing))
-        throw std::runtime_error("pre-grasp of a missing node");
-      for (const Grasp& g : rm.cell_grasps[c].grasps)
-        if (g.q_grasp.size() != dof || g.q_pregrasp.size() != dof) throw std::runtime_error("grasp of another dof");
-    }
+    payloadFields(r, rm);
+    checkIndices(rm, dof, r.atEnd());
     rm.indexHalfEdges();
     out = std::move(rm);
     return true;
