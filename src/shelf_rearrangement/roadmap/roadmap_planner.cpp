@@ -309,19 +309,8 @@ bool RoadmapPlanner::anyEdgeUsable(int v, const SceneObjects& objects, MotionMod
   return false;
 }
 
-bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
-                           const std::vector<std::pair<int, double>>& sinks, const JointVector& goal,
-                           const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
-                           std::vector<int>& nodes, std::vector<int>& edges) {
-  ++counters_.searches;
-  ++search_id_;
-  const int n = roadmap_.nodeCount();  // index n is the goal configuration itself
-  const auto heuristic = [&](int v) {
-    return v == n ? 0.0 : (roadmap_.node(v) - Eigen::Map<const Eigen::VectorXd>(goal.data(), goal.size())).norm();
-  };
-  const auto greater = [](const std::pair<double, int>& a, const std::pair<double, int>& b) {
-    return a.first > b.first;
-  };
+bool RoadmapPlanner::seedSearch(const std::vector<std::pair<int, double>>& sources,
+                                const std::vector<std::pair<int, double>>& sinks, const JointVector& goal) {
   heap_.clear();
   for (const auto& [v, cost] : sinks) {
     sink_of_[v] = search_id_;
@@ -333,8 +322,8 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
     g_[v] = cost;
     parent_[v] = -1;
     parent_edge_[v] = -1;
-    heap_.emplace_back(cost + heuristic(v), v);
-    std::push_heap(heap_.begin(), heap_.end(), greater);
+    heap_.emplace_back(cost + heuristic(v, goal), v);
+    std::push_heap(heap_.begin(), heap_.end(), HeapOrder());
   }
   flood_queue_.clear();
   bool flooding = true;
@@ -344,37 +333,55 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
     flood_queue_.push_back(v);
     flooding = flooding && seen_[v] != search_id_;  // a source is a sink: nothing to prove
   }
+  return flooding;
+}
+
+bool RoadmapPlanner::floodStep(std::size_t& next, const SceneObjects& objects, MotionMode mode, bool& flooding) {
+  if (next == flood_queue_.size()) return false;  // the sinks' side is closed, with no source in it
+  const int w = flood_queue_[next++];
+  ++counters_.search_steps;
+  for (int h = roadmap_.offsets[w]; h < roadmap_.offsets[w + 1] && flooding; ++h) {
+    const int u = roadmap_.targets[h];
+    if (flooded_[u] == search_id_ || !edgeUsable(h, objects, mode)) continue;
+    flooded_[u] = search_id_;
+    flood_queue_.push_back(u);
+    flooding = seen_[u] != search_id_;  // met A*: the sides may join, A* alone decides
+  }
+  return true;
+}
+
+void RoadmapPlanner::tracePath(std::vector<int>& nodes, std::vector<int>& edges) const {
+  nodes.clear();
+  edges.clear();
+  for (int u = parent_[roadmap_.nodeCount()]; u >= 0; u = parent_[u]) {
+    nodes.push_back(u);
+    edges.push_back(parent_edge_[u]);
+  }
+  std::reverse(nodes.begin(), nodes.end());
+  std::reverse(edges.begin(), edges.end());  // edges[i] joins nodes[i-1] and nodes[i]; edges[0] = -1
+}
+
+bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
+                           const std::vector<std::pair<int, double>>& sinks, const JointVector& goal,
+                           const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
+                           std::vector<int>& nodes, std::vector<int>& edges) {
+  ++counters_.searches;
+  ++search_id_;
+  const int n = roadmap_.nodeCount();  // index n is the goal configuration itself
+  bool flooding = seedSearch(sources, sinks, goal);
   std::size_t flood_next = 0;
   long pops = 0;
   while (!heap_.empty()) {
     if ((++pops & kDeadlinePollMask) == 0 && deadline.expired()) return false;
-    if (flooding) {
-      if (flood_next == flood_queue_.size()) return false;  // the sinks' side is closed, with no source in it
-      const int w = flood_queue_[flood_next++];
-      ++counters_.search_steps;
-      for (int h = roadmap_.offsets[w]; h < roadmap_.offsets[w + 1] && flooding; ++h) {
-        const int u = roadmap_.targets[h];
-        if (flooded_[u] == search_id_ || !edgeUsable(h, objects, mode)) continue;
-        flooded_[u] = search_id_;
-        flood_queue_.push_back(u);
-        flooding = seen_[u] != search_id_;  // met A*: the sides may join, A* alone decides
-      }
-    }
-    std::pop_heap(heap_.begin(), heap_.end(), greater);
+    if (flooding && !floodStep(flood_next, objects, mode, flooding)) return false;
+    std::pop_heap(heap_.begin(), heap_.end(), HeapOrder());
     const int v = heap_.back().second;
     heap_.pop_back();
     if (closed_[v] == search_id_) continue;
     closed_[v] = search_id_;
     ++counters_.search_steps;
     if (v == n) {
-      nodes.clear();
-      edges.clear();
-      for (int u = parent_[n]; u >= 0; u = parent_[u]) {
-        nodes.push_back(u);
-        edges.push_back(parent_edge_[u]);
-      }
-      std::reverse(nodes.begin(), nodes.end());
-      std::reverse(edges.begin(), edges.end());  // edges[i] joins nodes[i-1] and nodes[i]; edges[0] = -1
+      tracePath(nodes, edges);
       return true;
     }
     auto relax = [&](int u, double ng, int edge) {
@@ -383,8 +390,8 @@ bool RoadmapPlanner::astar(const std::vector<std::pair<int, double>>& sources,
       g_[u] = ng;
       parent_[u] = v;
       parent_edge_[u] = edge;
-      heap_.emplace_back(ng + heuristic(u), u);
-      std::push_heap(heap_.begin(), heap_.end(), greater);
+      heap_.emplace_back(ng + heuristic(u, goal), u);
+      std::push_heap(heap_.begin(), heap_.end(), HeapOrder());
     };
     if (sink_of_[v] == search_id_) relax(n, g_[v] + sink_cost_[v], -1);
     for (int h = roadmap_.offsets[v]; h < roadmap_.offsets[v + 1]; ++h) {

@@ -142,6 +142,26 @@ class RoadmapPlanner {
   bool astar(const std::vector<std::pair<int, double>>& sources, const std::vector<std::pair<int, double>>& sinks,
              const JointVector& goal, const SceneObjects& objects, MotionMode mode, const Deadline& deadline,
              std::vector<int>& nodes, std::vector<int>& edges);
+  // A*'s heap seeded with the sources and the flood's queue with the sinks, for search search_id_;
+  // returns whether the flood is to run (no source is a sink).
+  bool seedSearch(const std::vector<std::pair<int, double>>& sources, const std::vector<std::pair<int, double>>& sinks,
+                  const JointVector& goal);
+  // One node of the flood from the sinks (queue position `next`); false when the flood has run
+  // out, and so no path exists. Clears `flooding` when it meets a node A* has seen.
+  bool floodStep(std::size_t& next, const SceneObjects& objects, MotionMode mode, bool& flooding);
+  // The nodes and edges of the path A* found, from the parents of the goal (index nodeCount()).
+  void tracePath(std::vector<int>& nodes, std::vector<int>& edges) const;
+  // A*'s heuristic: the straight joint-space distance to the goal (0 at the goal itself).
+  double heuristic(int v, const JointVector& goal) const {
+    if (v == roadmap_.nodeCount()) return 0.0;
+    return (roadmap_.node(v) - Eigen::Map<const Eigen::VectorXd>(goal.data(), goal.size())).norm();
+  }
+  // The heap's order: the smallest f on top.
+  struct HeapOrder {
+    bool operator()(const std::pair<double, int>& a, const std::pair<double, int>& b) const {
+      return a.first > b.first;
+    }
+  };
   // Whether A* may take half-edge h (an index into targets and edge_of).
   bool edgeUsable(int half_edge, const SceneObjects& objects, MotionMode mode);
   bool anyEdgeUsable(int node, const SceneObjects& objects, MotionMode mode);
