@@ -115,7 +115,8 @@ bool ManipulationPlanner::sampledPath(const JointVector& from, const JointVector
 }
 
 ManipulationPlanner::MoveScene::MoveScene(const Scene& scene, const Instance& instance, const Arrangement& before,
-                                          int object, int16_t target) {
+                                          int object, int16_t target)
+    : object(object), from(before.where[object]), to(target) {
   // Objects on cells are seen by the labels through their cells; objects still at their
   // (off-grid) starts through the roadmap planner's exact per-object verdicts.
   std::array<Eigen::Vector2d, kMaxObjects> others;
@@ -156,6 +157,68 @@ void ManipulationPlanner::smooth(Solution& s, const Arrangement& start, const De
   }
 }
 
+std::vector<int> ManipulationPlanner::clearPlaceGrasps(const PositionGrasps& places, const MoveScene& ms) {
+  std::vector<int> place_ok;
+  for (int h = 0; h < static_cast<int>(places.grasps.size()); ++h) {
+    const Grasp& g = places.grasps[h];
+    if (intersects(g.allCells() | g.holding_cells, ms.occupied)) continue;
+    if (!exact(g.q_pregrasp, g.q_grasp, ms.without_self, true) || !exact(g.q_grasp, g.q_pregrasp, ms.after, false))
+      continue;
+    place_ok.push_back(h);
+  }
+  return place_ok;
+}
+
+bool ManipulationPlanner::wayOut(const Grasp& p, const MoveScene& ms, const Deadline& deadline,
+                                 std::vector<JointVector>& retreat) {
+  retreat = {p.q_grasp, p.q_pregrasp};
+  if (roadmap_planner_.query(p.q_pregrasp, home(), ms.after, MotionMode::Transit, deadline, escape_path_)) return true;
+  for (int i = static_cast<int>(transfer_path_.size()) - 2; i >= 0 && !deadline.expired(); --i) {
+    if (!exact(retreat.back(), transfer_path_[i], ms.after, false)) return false;
+    retreat.push_back(transfer_path_[i]);
+    if (roadmap_planner_.query(retreat.back(), home(), ms.after, MotionMode::Transit, deadline, escape_path_))
+      return true;
+  }
+  return false;
+}
+
+ManipulationPlanner::PlaceOutcome ManipulationPlanner::placeFrom(const Grasp& g, const PositionGrasps& places,
+                                                                 std::vector<int> place_order, const MoveScene& ms,
+                                                                 const Deadline& deadline, Motion& out,
+                                                                 const char*& stage) {
+  std::sort(place_order.begin(), place_order.end(), [&](int a, int b) {
+    return (places.grasps[a].q_pregrasp - g.q_pregrasp).norm() < (places.grasps[b].q_pregrasp - g.q_pregrasp).norm();
+  });
+  for (int h : place_order) {
+    if (deadline.expired()) return PlaceOutcome::TimeLimit;
+    const Grasp& p = places.grasps[h];
+    if (!roadmap_planner_.query(g.q_pregrasp, p.q_pregrasp, ms.without_self, MotionMode::Transfer, deadline,
+                                transfer_path_) &&
+        !sampledPath(g.q_pregrasp, p.q_pregrasp, ms.without_self, true, deadline, transfer_path_)) {
+      stage = "no transfer path to the target";
+      continue;
+    }
+    std::vector<JointVector> transfer{g.q_grasp};
+    transfer.insert(transfer.end(), transfer_path_.begin(), transfer_path_.end());
+    out = Motion();
+    out.object = ms.object;
+    out.from = ms.from;
+    out.to = ms.to;
+    out.segments.push_back(segment(TrajectorySegment::Kind::Transit, false, transit_path_));
+    out.segments.push_back(segment(TrajectorySegment::Kind::Approach, false, {g.q_pregrasp, g.q_grasp}));
+    out.segments.push_back(segment(TrajectorySegment::Kind::Transfer, true, transfer));
+    out.segments.push_back(segment(TrajectorySegment::Kind::Place, true, {p.q_pregrasp, p.q_grasp}));
+    std::vector<JointVector> retreat;
+    if (!wayOut(p, ms, deadline, retreat)) {
+      stage = "no way out after placing";
+      continue;
+    }
+    out.segments.push_back(segment(TrajectorySegment::Kind::Retreat, false, retreat));
+    return PlaceOutcome::Placed;
+  }
+  return PlaceOutcome::NotPlaced;
+}
+
 bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t target, const JointVector& q_start,
                                const Deadline& deadline, Motion& out, std::string* why) {
   const Scene& scene = world_.scene();
@@ -167,24 +230,13 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
   };
   sampling_left_ = motion_.sampling_queries_per_move;
   const MoveScene ms(scene, instance_, before, object, target);
-  const SceneObjects &with_self = ms.with_self, &without_self = ms.without_self, &after = ms.after;
-  const CellMask& occupied = ms.occupied;
-  const int16_t where = before.where[object];
-
-  const PositionGrasps& picks = graspsAt(object, where);
+  const PositionGrasps& picks = graspsAt(object, ms.from);
   const PositionGrasps& places = roadmap_.cell_grasps[target];
   if (picks.grasps.empty()) return fail("no grasp where the object stands");
   if (places.grasps.empty()) return fail("no grasp at the target");
-
   // Place grasps whose labels are clear of the objects on cells and whose straight motions pass
   // the exact check (which sees the off-grid objects too).
-  std::vector<int> place_ok;
-  for (int h = 0; h < static_cast<int>(places.grasps.size()); ++h) {
-    const Grasp& g = places.grasps[h];
-    if (intersects(g.allCells() | g.holding_cells, occupied)) continue;
-    if (!exact(g.q_pregrasp, g.q_grasp, without_self, true) || !exact(g.q_grasp, g.q_pregrasp, after, false)) continue;
-    place_ok.push_back(h);
-  }
+  const std::vector<int> place_ok = clearPlaceGrasps(places, ms);
   if (place_ok.empty()) return fail("every grasp at the target is blocked");
 
   // Pick grasps, nearest pre-grasp first.
@@ -197,56 +249,18 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
   for (int k : order) {
     if (deadline.expired()) return fail("time limit");
     const Grasp& g = picks.grasps[k];
-    if (intersects(g.allCells() | g.holding_cells, occupied)) continue;
-    if (!exact(g.q_pregrasp, g.q_grasp, with_self, false) || !exact(g.q_grasp, g.q_pregrasp, without_self, true))
+    if (intersects(g.allCells() | g.holding_cells, ms.occupied)) continue;
+    if (!exact(g.q_pregrasp, g.q_grasp, ms.with_self, false) || !exact(g.q_grasp, g.q_pregrasp, ms.without_self, true))
       continue;
-    if (!transit(before, q_start, g.q_pregrasp, with_self, deadline, transit_path_) &&
-        !sampledPath(q_start, g.q_pregrasp, with_self, false, deadline, transit_path_)) {
+    if (!transit(before, q_start, g.q_pregrasp, ms.with_self, deadline, transit_path_) &&
+        !sampledPath(q_start, g.q_pregrasp, ms.with_self, false, deadline, transit_path_)) {
       stage = "no transit path to a pre-grasp";
       continue;
     }
-    std::vector<int> place_order = place_ok;
-    std::sort(place_order.begin(), place_order.end(), [&](int a, int b) {
-      return (places.grasps[a].q_pregrasp - g.q_pregrasp).norm() < (places.grasps[b].q_pregrasp - g.q_pregrasp).norm();
-    });
-    for (int h : place_order) {
-      if (deadline.expired()) return fail("time limit");
-      const Grasp& p = places.grasps[h];
-      if (!roadmap_planner_.query(g.q_pregrasp, p.q_pregrasp, without_self, MotionMode::Transfer, deadline,
-                                  transfer_path_) &&
-          !sampledPath(g.q_pregrasp, p.q_pregrasp, without_self, true, deadline, transfer_path_)) {
-        stage = "no transfer path to the target";
-        continue;
-      }
-      std::vector<JointVector> transfer{g.q_grasp};
-      transfer.insert(transfer.end(), transfer_path_.begin(), transfer_path_.end());
-      out = Motion();
-      out.object = object;
-      out.from = where;
-      out.to = target;
-      out.segments.push_back(segment(TrajectorySegment::Kind::Transit, false, transit_path_));
-      out.segments.push_back(segment(TrajectorySegment::Kind::Approach, false, {g.q_pregrasp, g.q_grasp}));
-      out.segments.push_back(segment(TrajectorySegment::Kind::Transfer, true, transfer));
-      out.segments.push_back(segment(TrajectorySegment::Kind::Place, true, {p.q_pregrasp, p.q_grasp}));
-      // The robot must not be left where it cannot get home from -- right in front of the object
-      // just placed, the roadmap's edges may all be blocked -- or later moves would depend on the
-      // order of the ones before them. If it would be, it backs out along the transfer path
-      // (now empty-handed) until it can.
-      std::vector<JointVector> retreat{p.q_grasp, p.q_pregrasp};
-      if (!roadmap_planner_.query(p.q_pregrasp, home(), after, MotionMode::Transit, deadline, escape_path_)) {
-        bool free = false;
-        for (int i = static_cast<int>(transfer_path_.size()) - 2; i >= 0 && !free && !deadline.expired(); --i) {
-          if (!exact(retreat.back(), transfer_path_[i], after, false)) break;
-          retreat.push_back(transfer_path_[i]);
-          free = roadmap_planner_.query(retreat.back(), home(), after, MotionMode::Transit, deadline, escape_path_);
-        }
-        if (!free) {
-          stage = "no way out after placing";
-          continue;
-        }
-      }
-      out.segments.push_back(segment(TrajectorySegment::Kind::Retreat, false, retreat));
-      return true;
+    switch (placeFrom(g, places, place_ok, ms, deadline, out, stage)) {
+      case PlaceOutcome::Placed: return true;
+      case PlaceOutcome::TimeLimit: return fail("time limit");
+      case PlaceOutcome::NotPlaced: break;
     }
   }
   return fail(stage);

@@ -51,6 +51,8 @@ class ManipulationPlanner : public MoveOracle {
     MoveScene(const Scene& scene, const Instance& instance, const Arrangement& before, int object, int16_t target);
     MoveScene(const MoveScene&) = delete;
     MoveScene& operator=(const MoveScene&) = delete;
+    int object;
+    int16_t from, to;                                           // where the object stands, its target
     std::array<Eigen::Vector2d, kMaxObjects + 1> xy, xy_after;  // the others, then the object / the target
     CellMask occupied;                                          // cells of the others standing on cells
     SceneObjects with_self, without_self, after;                // before the pick, in hand, after the place
@@ -60,6 +62,20 @@ class ManipulationPlanner : public MoveOracle {
   // for the next call from the same q and arrangement: the solvers try several moves from a node).
   bool transit(const Arrangement& before, const JointVector& q, const JointVector& to, const SceneObjects& objects,
                const Deadline& deadline, std::vector<JointVector>& path);
+  // The place grasps at the target clear of the objects, by their labels and the exact check of
+  // their straight motions (which sees the off-grid objects too).
+  std::vector<int> clearPlaceGrasps(const PositionGrasps& places, const MoveScene& ms);
+  // The second half of a move whose pick grasp g is reached (by transit_path_): the place grasps
+  // of place_order, nearest pre-grasp first, until one has a transfer path and a way out after.
+  enum class PlaceOutcome { Placed, NotPlaced, TimeLimit };
+  PlaceOutcome placeFrom(const Grasp& g, const PositionGrasps& places, std::vector<int> place_order,
+                         const MoveScene& ms, const Deadline& deadline, Motion& out, const char*& stage);
+  // The retreat from place grasp p, empty-handed: straight back to its pre-grasp, and further
+  // back along transfer_path_ until the roadmap leads home from there. The robot must not be
+  // left where it cannot get home from -- right in front of the object just placed, the
+  // roadmap's edges may all be blocked -- or later moves would depend on the order of the ones
+  // before them. False when no such point is found.
+  bool wayOut(const Grasp& p, const MoveScene& ms, const Deadline& deadline, std::vector<JointVector>& retreat);
   // In a thorough move, while its allowance lasts: the sampling planner's path from -> to.
   bool sampledPath(const JointVector& from, const JointVector& to, const SceneObjects& objects, bool holding,
                    const Deadline& deadline, std::vector<JointVector>& path);
