@@ -92,95 +92,86 @@ class PlanService : public ::testing::Test {
     ASSERT_TRUE(ros::service::waitForService("/planner_node/execute", ros::Duration(5)));
     ASSERT_TRUE(shelf_test::waitForPlannerReady(300)) << "planner_node never said it is ready to plan";
   }
-  ros::NodeHandle nh;
-  Listener listener;
-  ros::Subscriber traj_sub, joint_sub, scene_sub;
-  static shelf::Config* config;
-  static std::shared_ptr<const shelf::RobotModel> robot;
-};
-shelf::Config* PlanService::config = nullptr;
-std::shared_ptr<const shelf::RobotModel> PlanService::robot;
 
-TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
-  auto srv = callPlan(drawnRequest(8, 1, 40));
-  ASSERT_TRUE(srv.response.success) << srv.response.message;
-  EXPECT_EQ(srv.response.objects, 8);
-  EXPECT_GE(srv.response.actions, 8);
-  EXPECT_EQ(srv.response.buffers, srv.response.actions - 8);
-  EXPECT_EQ(int(srv.response.order.size()), srv.response.actions);
+  // Each helper's fatal failures end the test (ASSERT_NO_FATAL_FAILURE at the call).
 
-  const auto& t = srv.response.trajectory;
-  EXPECT_EQ(t.joint_names, config->robot.planning_joints);
-  EXPECT_EQ(t.joint_names, robot->jointNames());
-  ASSERT_GE(t.points.size(), 2u);
-  for (std::size_t i = 0; i < t.points.size(); ++i) {
-    const auto& p = t.points[i];
-    ASSERT_EQ(p.positions.size(), t.joint_names.size());
-    ASSERT_EQ(p.velocities.size(), t.joint_names.size());
-    ASSERT_EQ(p.accelerations.size(), t.joint_names.size());
-    for (std::size_t j = 0; j < p.positions.size(); ++j) {
-      EXPECT_GE(p.positions[j], robot->lower()[j] - 1e-9) << "point " << i << " joint " << t.joint_names[j];
-      EXPECT_LE(p.positions[j], robot->upper()[j] + 1e-9) << "point " << i << " joint " << t.joint_names[j];
+  // Within the joint limits, strictly increasing in time, from rest to rest; the response gives
+  // the duration.
+  void checkTrajectory(const trajectory_msgs::JointTrajectory& t, double execution_seconds) {
+    EXPECT_EQ(t.joint_names, config->robot.planning_joints);
+    EXPECT_EQ(t.joint_names, robot->jointNames());
+    ASSERT_GE(t.points.size(), 2u);
+    for (std::size_t i = 0; i < t.points.size(); ++i) {
+      const auto& p = t.points[i];
+      ASSERT_EQ(p.positions.size(), t.joint_names.size());
+      ASSERT_EQ(p.velocities.size(), t.joint_names.size());
+      ASSERT_EQ(p.accelerations.size(), t.joint_names.size());
+      for (std::size_t j = 0; j < p.positions.size(); ++j) {
+        EXPECT_GE(p.positions[j], robot->lower()[j] - 1e-9) << "point " << i << " joint " << t.joint_names[j];
+        EXPECT_LE(p.positions[j], robot->upper()[j] + 1e-9) << "point " << i << " joint " << t.joint_names[j];
+      }
+      if (i > 0) {
+        EXPECT_GT(p.time_from_start, t.points[i - 1].time_from_start) << "point " << i;
+      }
     }
-    if (i > 0) {
-      EXPECT_GT(p.time_from_start, t.points[i - 1].time_from_start) << "point " << i;
+    EXPECT_GE(t.points.front().time_from_start.toSec(), 0.0);
+    for (std::size_t j = 0; j < t.joint_names.size(); ++j) {
+      EXPECT_EQ(t.points.front().velocities[j], 0.0) << t.joint_names[j];
+      EXPECT_EQ(t.points.back().velocities[j], 0.0) << t.joint_names[j];
     }
+    EXPECT_NEAR(execution_seconds, t.points.back().time_from_start.toSec(), 1e-6);
   }
-  EXPECT_GE(t.points.front().time_from_start.toSec(), 0.0);
-  // Timed from rest to rest; the response gives the duration.
-  for (std::size_t j = 0; j < t.joint_names.size(); ++j) {
-    EXPECT_EQ(t.points.front().velocities[j], 0.0) << t.joint_names[j];
-    EXPECT_EQ(t.points.back().velocities[j], 0.0) << t.joint_names[j];
-  }
-  EXPECT_NEAR(srv.response.execution_seconds, t.points.back().time_from_start.toSec(), 1e-6);
 
   // The same trajectory is latched on ~trajectory.
-  waitFor(listener, 30, [&] { return listener.traj_count > 0 && listener.traj.points.size() == t.points.size(); });
-  {
+  void checkLatched(const trajectory_msgs::JointTrajectory& t) {
+    waitFor(listener, 30, [&] { return listener.traj_count > 0 && listener.traj.points.size() == t.points.size(); });
     std::lock_guard<std::mutex> l(listener.m);
     EXPECT_EQ(listener.traj.points.size(), t.points.size());
     EXPECT_EQ(listener.traj.joint_names, t.joint_names);
   }
 
-  // ~execute plays it back (faster, at the launch file's playback_rate) and stops at the last point.
-  double playback_rate = 1.0;
-  ros::param::get("/planner_node/playback_rate", playback_rate);
-  tf2_ros::Buffer tf_buffer;
-  tf2_ros::TransformListener tf_listener(tf_buffer);
-  {
-    std::lock_guard<std::mutex> l(listener.m);
-    listener.record_objects = true;
-  }
-  std_srvs::Trigger exec;
-  ASSERT_TRUE(ros::service::call("/planner_node/execute", exec));
-  ASSERT_TRUE(exec.response.success) << exec.response.message;
-  // Playback ends at the last point and stays there. It runs on the wall clock, so it is over
-  // duration / playback_rate seconds after ~execute; joint_states then show the last point (the
-  // deadline allows a loaded machine a minute to deliver them). The plan may end where it began,
-  // so the wait starts only then.
-  const auto at_end = [&] {
+  // Whether joint_states show t's last point (called under the listener's lock).
+  bool atLastPoint(const trajectory_msgs::JointTrajectory& t) const {
     if (listener.joints.name != t.joint_names || listener.joints.position.size() != t.joint_names.size()) return false;
     for (std::size_t j = 0; j < t.joint_names.size(); ++j)
       if (std::abs(listener.joints.position[j] - t.points.back().positions[j]) > 1e-6) return false;
     return true;
-  };
-  ros::WallDuration(t.points.back().time_from_start.toSec() / playback_rate).sleep();
-  ASSERT_TRUE(waitFor(listener, 60, at_end)) << "joint_states never reached the trajectory's last point";
-  // ... and keep coming while the node is idle (robot_state_publisher needs them for RViz).
-  int seen = 0;
-  {
-    std::lock_guard<std::mutex> l(listener.m);
-    seen = listener.joints_count;
   }
-  EXPECT_TRUE(waitFor(listener, 10, [&] { return listener.joints_count > seen + 3; })) << "joint_states stopped";
-  {
+
+  // ~execute plays t back (faster, at the launch file's playback_rate), recording the object
+  // markers, and stops at the last point.
+  void playBackToTheEnd(const trajectory_msgs::JointTrajectory& t) {
+    double playback_rate = 1.0;
+    ros::param::get("/planner_node/playback_rate", playback_rate);
+    {
+      std::lock_guard<std::mutex> l(listener.m);
+      listener.record_objects = true;
+    }
+    std_srvs::Trigger exec;
+    ASSERT_TRUE(ros::service::call("/planner_node/execute", exec));
+    ASSERT_TRUE(exec.response.success) << exec.response.message;
+    // Playback ends at the last point and stays there. It runs on the wall clock, so it is over
+    // duration / playback_rate seconds after ~execute; joint_states then show the last point (the
+    // deadline allows a loaded machine a minute to deliver them). The plan may end where it began,
+    // so the wait starts only then.
+    ros::WallDuration(t.points.back().time_from_start.toSec() / playback_rate).sleep();
+    ASSERT_TRUE(waitFor(listener, 60, [&] { return atLastPoint(t); }))
+        << "joint_states never reached the trajectory's last point";
+    // ... and keep coming while the node is idle (robot_state_publisher needs them for RViz).
+    int seen = 0;
+    {
+      std::lock_guard<std::mutex> l(listener.m);
+      seen = listener.joints_count;
+    }
+    EXPECT_TRUE(waitFor(listener, 10, [&] { return listener.joints_count > seen + 3; })) << "joint_states stopped";
     std::lock_guard<std::mutex> l(listener.m);
-    EXPECT_TRUE(at_end()) << "the robot left the last point after playback";
+    EXPECT_TRUE(atLastPoint(t)) << "the robot left the last point after playback";
   }
+
   // robot_state_publisher's tool frame (from the URDF) agrees with the library's kinematics at
   // the last point, so the carried markers drawn from the library line up with the robot in RViz.
   // Its newest transform may still be one from just before the end: read until it settles.
-  {
+  void checkToolFrame(const trajectory_msgs::JointTrajectory& t, tf2_ros::Buffer& tf_buffer) {
     shelf::Kinematics kin(robot, config->ik);
     shelf::JointVector q(robot->dof());
     for (int j = 0; j < robot->dof(); ++j) q[j] = t.points.back().positions[j];
@@ -201,21 +192,50 @@ TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
     EXPECT_NEAR(from_tf.y(), ee.y(), 1e-3);
     EXPECT_NEAR(from_tf.z(), ee.z(), 1e-3);
   }
-  std::lock_guard<std::mutex> l(listener.m);
+
   // Every moved object's marker travels with the gripper rather than jumping from start to
   // target: besides where it stood and where it ends, at least one pose in between per move.
   // (How many frames a move gets depends on the machine's load during fast playback, so the
   // count asked for is the least that shows travel, not a frame rate.)
-  std::map<int, int> moves;
-  for (int id : srv.response.order) ++moves[id];
-  for (const auto& [id, n] : moves) {
-    const auto& track = listener.object_track[id];
-    EXPECT_GE(int(track.size()), 2 + n) << "object " << id << " moved " << n << " times";
-    ASSERT_FALSE(track.empty());
-    // The latest pose, not the track's last distinct one: a placed pose within 0.1 mm of the
-    // held pose just before it is not a new track point.
-    EXPECT_NEAR(listener.object_last[id].z, config->scene.objectCenterZ(), 1e-6) << "object " << id << " ends standing";
+  void checkObjectsTravel(const std::vector<int>& order) {
+    std::lock_guard<std::mutex> l(listener.m);
+    std::map<int, int> moves;
+    for (int id : order) ++moves[id];
+    for (const auto& [id, n] : moves) {
+      const auto& track = listener.object_track[id];
+      EXPECT_GE(int(track.size()), 2 + n) << "object " << id << " moved " << n << " times";
+      ASSERT_FALSE(track.empty());
+      // The latest pose, not the track's last distinct one: a placed pose within 0.1 mm of the
+      // held pose just before it is not a new track point.
+      EXPECT_NEAR(listener.object_last[id].z, config->scene.objectCenterZ(), 1e-6)
+          << "object " << id << " ends standing";
+    }
   }
+
+  ros::NodeHandle nh;
+  Listener listener;
+  ros::Subscriber traj_sub, joint_sub, scene_sub;
+  static shelf::Config* config;
+  static std::shared_ptr<const shelf::RobotModel> robot;
+};
+shelf::Config* PlanService::config = nullptr;
+std::shared_ptr<const shelf::RobotModel> PlanService::robot;
+
+TEST_F(PlanService, PlansEightObjectsAndPlaysBack) {
+  auto srv = callPlan(drawnRequest(8, 1, 40));
+  ASSERT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_EQ(srv.response.objects, 8);
+  EXPECT_GE(srv.response.actions, 8);
+  EXPECT_EQ(srv.response.buffers, srv.response.actions - 8);
+  EXPECT_EQ(int(srv.response.order.size()), srv.response.actions);
+  const auto& t = srv.response.trajectory;
+  ASSERT_NO_FATAL_FAILURE(checkTrajectory(t, srv.response.execution_seconds));
+  checkLatched(t);
+  tf2_ros::Buffer tf_buffer;  // listening from before the playback on
+  tf2_ros::TransformListener tf_listener(tf_buffer);
+  ASSERT_NO_FATAL_FAILURE(playBackToTheEnd(t));
+  checkToolFrame(t, tf_buffer);
+  checkObjectsTravel(srv.response.order);
 }
 
 TEST_F(PlanService, BadRequestsFailAndNodeStaysUp) {

@@ -52,6 +52,22 @@ OneBuffer::OneBuffer() {
   oracle.setGrasps(0, 0, {SyntheticGrasp{cells({1}), 0}});
 }
 
+bool monotone(const Scene& scene, const Instance& inst, unsigned seed, const SyntheticParams& params) {
+  SyntheticOracle o(goalCells(inst), scene.grid.size(), seed, true, params);
+  DfsDpSolver dfs(o);
+  return runSolver(dfs, o, Arrangement::start(inst), Arrangement::goal(inst)).r.solved;
+}
+
+PertsResult pertsSearchingOn(const Scene& scene, const Instance& inst, SyntheticOracle& oracle, unsigned seed,
+                             bool drop_buffers) {
+  CirsSolver cirs(oracle);
+  PlannerSettings opt = firstPlanSettings();
+  opt.perts_drop_buffers = drop_buffers;
+  opt.perts_improve_effort = 20.0;
+  Perts perts(scene, inst, oracle, cirs, opt, seed);
+  return perts.solve(Arrangement::start(inst), Arrangement::goal(inst), oracle.home(), Deadline::in(2.0));
+}
+
 ::testing::AssertionResult feasiblePlan(SyntheticOracle& oracle, Arrangement a, const Arrangement& goal,
                                         const std::vector<GraspModelSearch::Action>& plan) {
   for (std::size_t i = 0; i < plan.size(); ++i) {

@@ -10,6 +10,7 @@
 #include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/grasp_model_search.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
+#include "shelf_rearrangement/task/perts.h"
 #include "shelf_rearrangement/task/planner_settings.h"
 #include "synthetic_oracle.h"
 
@@ -36,6 +37,15 @@ struct SolverRun {
 // Runs `solver` from a fresh tree rooted at `start`, counting the oracle's moves.
 SolverRun runSolver(MonotoneSolver& solver, SyntheticOracle& oracle, const Arrangement& start, const Arrangement& goal,
                     const Deadline& deadline = Deadline::never());
+
+// Whether DFS_DP, complete over monotone plans, solves the instance with a fresh oracle of this
+// seed and params: the tests of buffers skip the instances that need none.
+bool monotone(const Scene& scene, const Instance& inst, unsigned seed, const SyntheticParams& params = {});
+
+// PERTS(CIRS) searching on after its first plan (perts_improve_effort 20, 2 s), as the tests
+// that compare its buffers with the first plan's or the grasp model's run it.
+PertsResult pertsSearchingOn(const Scene& scene, const Instance& inst, SyntheticOracle& oracle, unsigned seed,
+                             bool drop_buffers);
 
 // The hand-made non-monotone instance: object 0 cannot be picked while 1 is at its start and
 // cannot be placed while 1 is at its goal; 1 must visit a buffer. Object 2 is free.

@@ -21,6 +21,7 @@ using test::forModelCases;
 using test::HiddenBlockOnFirstPlan;
 using test::ModelCase;
 using test::OneBuffer;
+using test::pertsSearchingOn;
 using test::SyntheticOracle;
 
 TEST(GraspModelSearch, OneBufferInstanceNeedsExactlyOne) {
@@ -60,11 +61,7 @@ TEST(GraspModelSearch, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
     ++tried;
     EXPECT_TRUE(feasiblePlan(o, start, goal, plan)) << "seed " << seed;
     EXPECT_EQ(bufferVisits(plan, goal), buffers) << "seed " << seed;
-    CirsSolver cirs(o);
-    PlannerSettings opt = firstPlanSettings();
-    opt.perts_improve_effort = 20.0;
-    Perts perts(scene, inst, o, cirs, opt, seed);
-    const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
+    const PertsResult r = pertsSearchingOn(scene, inst, o, seed, /*drop_buffers=*/true);
     if (!r.solved()) continue;
     EXPECT_LE(buffers, r.stats.buffers) << "seed " << seed;
     fewer += buffers < r.stats.buffers;

@@ -22,9 +22,10 @@ using test::firstPlanSettings;
 using test::forModelCases;
 using test::HiddenBlockOnFirstPlan;
 using test::ModelCase;
+using test::monotone;
 using test::OneBuffer;
+using test::pertsSearchingOn;
 using test::replays;
-using test::runSolver;
 using test::SyntheticOracle;
 
 TEST(Perts, OneBufferInstanceSolvedWithOneBuffer) {
@@ -118,19 +119,10 @@ TEST(Perts, SearchingOnAfterTheFirstPlanNeverAddsBuffers) {
     const int n = 5 + static_cast<int>(seed % 4);
     Instance inst = test::syntheticInstance(scene, n);
     const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-    {
-      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
-      DfsDpSolver dfs(o);
-      if (runSolver(dfs, o, start, goal).r.solved) continue;
-    }
+    if (monotone(scene, inst, seed, params)) continue;
     ++tried;
     SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed, true, params);
-    CirsSolver cirs(o);
-    PlannerSettings opt = firstPlanSettings();
-    opt.perts_drop_buffers = false;  // the search alone
-    opt.perts_improve_effort = 20.0;
-    Perts perts(scene, inst, o, cirs, opt, seed);
-    const PertsResult r = perts.solve(start, goal, o.home(), Deadline::in(2.0));
+    const PertsResult r = pertsSearchingOn(scene, inst, o, seed, /*drop_buffers=*/false);  // the search alone
     if (!r.solved()) continue;
     EXPECT_TRUE(replays(o, start, goal, o.home(), r.solution)) << "seed " << seed;
     EXPECT_LE(r.stats.buffers, r.stats.first_plan_buffers) << "seed " << seed;
@@ -222,11 +214,7 @@ TEST(Perts, SameSeedSamePlan) {
     const int n = 6;
     Instance inst = test::syntheticInstance(scene, n);
     const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-    {  // only non-monotone instances
-      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
-      DfsDpSolver dfs(o);
-      if (runSolver(dfs, o, start, goal).r.solved) continue;
-    }
+    if (monotone(scene, inst, seed)) continue;  // only non-monotone instances
     std::vector<std::pair<int, int>> plans[2];
     bool solved[2] = {false, false};
     for (int rep = 0; rep < 2; ++rep) {
@@ -258,11 +246,7 @@ TEST(Perts, RandomNonMonotoneInstances) {
     const int n = 5 + static_cast<int>(seed % 4);  // 5..8
     Instance inst = test::syntheticInstance(scene, n);
     const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-    {
-      SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
-      DfsDpSolver dfs(o);
-      if (runSolver(dfs, o, start, goal).r.solved) continue;  // monotone: not of interest here
-    }
+    if (monotone(scene, inst, seed)) continue;  // not of interest here
     ++tried;
     for (int method = 0; method < 2; ++method) {
       SyntheticOracle o(test::goalCells(inst), scene.grid.size(), seed);
