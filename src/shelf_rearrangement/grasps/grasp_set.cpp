@@ -3,8 +3,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "shelf_rearrangement/util/interpolation.h"
-
 namespace shelf {
 
 Eigen::Isometry3d GraspGenerator::toolTarget(const Eigen::Vector2d& xy, double yaw, double back) const {
@@ -31,17 +29,17 @@ bool GraspGenerator::solveIk(const Eigen::Isometry3d& target, const JointVector&
   return ok;
 }
 
-bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm,
-                           CellMask& holding) {
-  const CollisionSettings& s = collision_;
-  const int n = interpolationSegments(from, to, s.check_step);
+bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, bool holding, CellMask& arm,
+                           CellMask& held_cells) {
+  const double margin = checker_.settings().safety_margin;
+  const int n = checker_.segments(from, to);
   for (int i = 0; i <= n; ++i) {
-    const JointVector q = from + (to - from) * (static_cast<double>(i) / n);
-    world_.setConfiguration(q, held);
-    if (!world_.robotValid(s.safety_margin)) return false;
-    if (held && !world_.heldValid(s.safety_margin)) return false;
-    arm |= world_.armCells(s.safety_margin);
-    if (held) holding |= world_.heldCells(s.safety_margin);
+    // Against the shelf and the arm alone: the objects are what the cells are found for.
+    if (!checker_.configurationValid(from + (to - from) * (static_cast<double>(i) / n), StandingObjects(), holding,
+                                     MotionChecker::Statics::All))
+      return false;
+    arm |= world_.armCells(margin);
+    if (holding) held_cells |= world_.heldCells(margin);
   }
   return true;
 }
@@ -74,7 +72,6 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
   out.cell = s.grid.cellAt(xy, 1e-6);
   out.footprint = s.grid.overlapping(xy, s.object_radius);
   std::mt19937_64 rng(seed);
-  const HeldObject held = standardHeldObject(s, grasp_);
   int unreachable = 0, blocked = 0;
   JointVector hint = world_.kinematics().robot().home();
   std::vector<JointVector> seeds;
@@ -103,13 +100,14 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
       if (!solveIk(toolTarget(xy, yaw, grasp_.pregrasp_distance), g.q_grasp, rng, 0, g.q_pregrasp)) continue;
       reached = true;
       CellMask unused;
-      if (!sweep(g.q_pregrasp, g.q_grasp, nullptr, g.approach_cells, unused) ||
-          !sweep(g.q_pregrasp, g.q_grasp, &held, unused, g.holding_cells))
+      if (!sweep(g.q_pregrasp, g.q_grasp, false, g.approach_cells, unused) ||
+          !sweep(g.q_pregrasp, g.q_grasp, true, unused, g.holding_cells))
         continue;
       world_.setConfiguration(g.q_grasp);
-      g.grasp_cells = world_.armCells(collision_.safety_margin) & ~out.footprint;
+      const double margin = checker_.settings().safety_margin;
+      g.grasp_cells = world_.armCells(margin) & ~out.footprint;
       world_.setConfiguration(g.q_pregrasp);
-      g.pregrasp_cells = world_.armCells(collision_.safety_margin) & ~out.footprint;
+      g.pregrasp_cells = world_.armCells(margin) & ~out.footprint;
       g.approach_cells &= ~out.footprint;
       g.holding_cells &= ~out.footprint;
       hint = g.q_grasp;

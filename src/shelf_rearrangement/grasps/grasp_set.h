@@ -2,8 +2,7 @@
 #include <random>
 #include <vector>
 
-#include "shelf_rearrangement/collision/collision_settings.h"
-#include "shelf_rearrangement/collision/collision_world.h"
+#include "shelf_rearrangement/collision/motion_checker.h"
 #include "shelf_rearrangement/grasps/grasp_settings.h"
 #include "shelf_rearrangement/util/deadline.h"
 
@@ -39,7 +38,7 @@ struct PositionGrasps {
 class GraspGenerator {
  public:
   GraspGenerator(CollisionWorld& world, const GraspSettings& grasp, const CollisionSettings& collision)
-      : world_(world), grasp_(grasp), collision_(collision) {}
+      : world_(world), grasp_(grasp), checker_(world, collision, standardHeldObject(world.scene(), grasp)) {}
 
   // Deterministic for a given (position, seed).
   PositionGrasps generate(const Eigen::Vector2d& xy, unsigned seed);
@@ -65,13 +64,13 @@ class GraspGenerator {
                                 const std::vector<const PositionGrasps*>* around, const Deadline& deadline);
   bool solveIk(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng, int restarts,
                JointVector& out);
-  // Cells the arm (and optionally a held object) touches along q_from -> q_to at the label
+  // Cells the arm (and the held object when holding) touches along from -> to at the check
   // step; false when the robot or held object hits the shelf on the way.
-  bool sweep(const JointVector& from, const JointVector& to, const HeldObject* held, CellMask& arm, CellMask& holding);
+  bool sweep(const JointVector& from, const JointVector& to, bool holding, CellMask& arm, CellMask& held_cells);
 
   CollisionWorld& world_;
   GraspSettings grasp_;
-  CollisionSettings collision_;
+  MotionChecker checker_;  // over world_, holding the object as this grasp rule does
   long ik_calls_ = 0;
   std::vector<double> ik_millis_;
 };

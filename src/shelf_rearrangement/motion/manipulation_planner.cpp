@@ -26,7 +26,7 @@ ManipulationPlanner::ManipulationPlanner(const LabeledRoadmap& roadmap, Collisio
       seed_(seed),
       roadmap_planner_(roadmap, world, settings.roadmap_query, settings.collision,
                        standardHeldObject(world.scene(), settings.grasp), std::move(statics)),
-      sampling_planner_(roadmap_planner_, seed),
+      sampling_planner_(roadmap_planner_.checker(), seed),
       grasp_generator_(world, settings.grasp, settings.collision),
       start_grasps_(instance.size()),
       start_grasps_ready_(instance.size(), 0),
@@ -89,7 +89,7 @@ std::vector<uint32_t> ManipulationPlanner::graspStartBlockers(int object, int16_
 bool ManipulationPlanner::exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding) {
   // Grasp approaches were checked against shelf and arm, with and without the object in hand,
   // when the grasps were made: only the objects remain.
-  return roadmap_planner_.segmentValid(a, b, objects, holding, RoadmapPlanner::Statics::None);
+  return roadmap_planner_.checker().segmentValid(a, b, objects, holding, MotionChecker::Statics::None);
 }
 
 bool ManipulationPlanner::transit(const Arrangement& before, const JointVector& q, const JointVector& to,

@@ -28,7 +28,7 @@ JointVector toJoints(const ob::State* s, int dof) {
 
 // What the checks of the query in progress see.
 struct QueryScene {
-  const SceneObjects* objects = nullptr;
+  const StandingObjects* objects = nullptr;
   bool holding = false;
   long samples = 0;
 };
@@ -50,26 +50,25 @@ class SeededSampler : public ob::RealVectorStateSampler {
 
 class ExactStateCheck : public ob::StateValidityChecker {
  public:
-  ExactStateCheck(const ob::SpaceInformationPtr& si, RoadmapPlanner& checker, const QueryScene& query, int dof)
+  ExactStateCheck(const ob::SpaceInformationPtr& si, MotionChecker& checker, const QueryScene& query, int dof)
       : StateValidityChecker(si), checker_(checker), query_(query), dof_(dof) {}
   bool isValid(const ob::State* s) const override {
-    return checker_.configurationValid(toJoints(s, dof_), *query_.objects, query_.holding,
-                                       RoadmapPlanner::Statics::All);
+    return checker_.configurationValid(toJoints(s, dof_), *query_.objects, query_.holding, MotionChecker::Statics::All);
   }
 
  private:
-  RoadmapPlanner& checker_;
+  MotionChecker& checker_;
   const QueryScene& query_;
   int dof_;
 };
 
 class ExactMotionCheck : public ob::MotionValidator {
  public:
-  ExactMotionCheck(const ob::SpaceInformationPtr& si, RoadmapPlanner& checker, const QueryScene& query, int dof)
+  ExactMotionCheck(const ob::SpaceInformationPtr& si, MotionChecker& checker, const QueryScene& query, int dof)
       : MotionValidator(si), checker_(checker), query_(query), dof_(dof) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
     return checker_.segmentValid(toJoints(a, dof_), toJoints(b, dof_), *query_.objects, query_.holding,
-                                 RoadmapPlanner::Statics::All);
+                                 MotionChecker::Statics::All);
   }
   // RRT-Connect does not ask where a motion first fails; answered conservatively.
   bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last_valid) const override {
@@ -80,7 +79,7 @@ class ExactMotionCheck : public ob::MotionValidator {
   }
 
  private:
-  RoadmapPlanner& checker_;
+  MotionChecker& checker_;
   const QueryScene& query_;
   int dof_;
 };
@@ -95,7 +94,7 @@ struct SamplingPathPlanner::Ompl {
   std::uint_fast32_t next_seed = 0;
 };
 
-SamplingPathPlanner::SamplingPathPlanner(RoadmapPlanner& checker, unsigned seed)
+SamplingPathPlanner::SamplingPathPlanner(MotionChecker& checker, unsigned seed)
     : ompl_(std::make_unique<Ompl>()), seed_(seed) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // a query that fails is expected, not news
   const RobotModel& robot = checker.world().kinematics().robot();
@@ -120,7 +119,7 @@ SamplingPathPlanner::SamplingPathPlanner(RoadmapPlanner& checker, unsigned seed)
 
 SamplingPathPlanner::~SamplingPathPlanner() = default;
 
-bool SamplingPathPlanner::plan(const JointVector& from, const JointVector& to, const SceneObjects& objects,
+bool SamplingPathPlanner::plan(const JointVector& from, const JointVector& to, const StandingObjects& objects,
                                bool holding, long max_samples, const Deadline& deadline,
                                std::vector<JointVector>& path) {
   Ompl& o = *ompl_;

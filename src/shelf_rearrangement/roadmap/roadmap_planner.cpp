@@ -5,30 +5,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "shelf_rearrangement/util/interpolation.h"
-
 namespace shelf {
 namespace {
 constexpr int kMaxConnections = 4;          // roadmap nodes kept per joined configuration
 constexpr double kDirectTryDistance = 0.6;  // rad: try the straight motion first when this close
 constexpr int kDeadlinePollMask = 255;
 constexpr double kSamePlace = 1e-9;  // m: an object this close to a cell centre stands on the cell
-
-// Calls visit(i) for the waypoints i = 1..n of a straight motion cut into n segments (and i = 0
-// too when `with_start`), coarse to fine: n, then the odd multiples of each power of 2 from the
-// largest below n down (every i in 1..n is the odd multiple of exactly one). Stops, returning
-// false, at the first visit that does. A motion that fails usually fails over a stretch, which
-// the coarse passes hit early, and most motions tried (shortcuts, joins, edges) fail.
-template <class Visit>
-bool coarseToFine(int n, bool with_start, Visit&& visit) {
-  if (!visit(n)) return false;
-  int stride = 1;
-  while (stride * 2 <= n) stride *= 2;
-  for (; stride >= 1; stride /= 2)
-    for (int i = stride; i < n; i += 2 * stride)
-      if (!visit(i)) return false;
-  return !with_start || visit(0);
-}
 }  // namespace
 
 SceneObjects objectsOf(const Scene& scene, const Instance& instance, const Arrangement& a, int except,
@@ -50,8 +32,7 @@ RoadmapPlanner::RoadmapPlanner(const LabeledRoadmap& roadmap, CollisionWorld& wo
     : roadmap_(roadmap),
       world_(world),
       query_(query),
-      collision_(collision),
-      held_(held),
+      checker_(world, collision, held),
       statics_(statics ? std::move(statics) : std::make_shared<StaticEdgeVerdicts>(roadmap.edgeCount())) {
   if (roadmap_.half_transit.size() != roadmap_.targets.size() ||
       roadmap_.half_transfer.size() != roadmap_.targets.size())
@@ -105,11 +86,9 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
     const int objects = static_cast<int>(off_grid_xy_.size());
     uint32_t touched = 0;
     const uint32_t all = objects >= 32 ? ~0u : (1u << objects) - 1;
-    const int n = interpolationSegments(qa, qb, collision_.check_step);
+    const int n = checker_.segments(qa, qb);
     for (int i = 0; i <= n && touched != all; ++i) {
-      world_.setConfiguration(qa + (qb - qa) * (static_cast<double>(i) / n),
-                              mode == MotionMode::Transfer ? &held_ : nullptr);
-      ++counters_.collision_checks;
+      checker_.poseAt(qa, qb, i, n, mode == MotionMode::Transfer);
       addTouchedOffGrid(touched);
     }
     st.swept |= 1 << m;
@@ -120,26 +99,8 @@ bool RoadmapPlanner::offGridClear(int e, MotionMode mode, int k) {
 
 void RoadmapPlanner::addTouchedOffGrid(uint32_t& touched) const {
   for (std::size_t j = 0; j < off_grid_xy_.size(); ++j)
-    if (!(touched >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, collision_.safety_margin))
+    if (!(touched >> j & 1u) && !world_.clearOfObjects(&off_grid_xy_[j], 1, checker_.settings().safety_margin))
       touched |= 1u << j;
-}
-
-bool RoadmapPlanner::segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding,
-                                  Statics statics, bool a_checked) {
-  const int n = interpolationSegments(a, b, collision_.check_step);
-  return coarseToFine(n, !a_checked, [&](int i) {
-    return configurationValid(a + (b - a) * (static_cast<double>(i) / n), objects, holding, statics);
-  });
-}
-
-bool RoadmapPlanner::configurationValid(const JointVector& q, const SceneObjects& objects, bool holding,
-                                        Statics statics) {
-  const CollisionSettings& s = collision_;
-  world_.setConfiguration(q, holding ? &held_ : nullptr);
-  ++counters_.collision_checks;
-  if (statics == Statics::All && !world_.robotValid(s.safety_margin)) return false;
-  if (holding && statics != Statics::None && !world_.heldValid(s.safety_margin)) return false;
-  return world_.clearOfObjects(objects.xy, objects.count, s.safety_margin);
 }
 
 RoadmapPlanner::JoinSet& RoadmapPlanner::joinSet(const JointVector& q) {
@@ -171,13 +132,12 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
     // One pass along the straight motion: on the first, shelf and arm and every off-grid
     // object; on each, the cells asked about for the first time -- what the exact check
     // against these objects would find. (q itself is checked by every query that joins it.)
-    const CollisionSettings& s = collision_;
+    const CollisionSettings& s = checker_.settings();
     const bool first = v.state == 0;
     CellMask open = ask;  // asked cells not found touched yet
-    const int n = interpolationSegments(js.q, qu, s.check_step);
+    const int n = checker_.segments(js.q, qu);
     const bool clear = coarseToFine(n, false, [&](int k) {
-      world_.setConfiguration(js.q + (qu - js.q) * (static_cast<double>(k) / n), holding ? &held_ : nullptr);
-      ++counters_.collision_checks;
+      checker_.poseAt(js.q, qu, k, n, holding);
       if (first && (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin))))
         return false;
       if (first) addTouchedOffGrid(v.off_grid);
@@ -198,7 +158,7 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
     v.known |= ask;
   }
   if (intersects(v.touched, on_cells_) || (v.off_grid & present_off_grid_)) return false;
-  return unvouched_.empty() || segmentValid(js.q, qu, unvouchedObjects(), holding, Statics::None, true);
+  return unvouched_.empty() || checker_.segmentValid(js.q, qu, unvouchedObjects(), holding, Statics::None, true);
 }
 
 bool RoadmapPlanner::connect(const JointVector& q, bool holding, bool widen, std::vector<std::pair<int, double>>& out) {
@@ -228,8 +188,8 @@ bool RoadmapPlanner::fineValid(int e, bool holding) {
     const auto [a, b] = roadmap_.edges[e];
     const SceneObjects none;
     bool ok = holding ? roadmap_.holdable[e] && fineValid(e, false) : true;
-    ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), none, holding,
-                            holding ? Statics::HeldOnly : Statics::All);
+    ok = ok && checker_.segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), none, holding,
+                                     holding ? Statics::HeldOnly : Statics::All);
     verdict[e] = ok ? 1 : 2;
     noteStaticVerdicts(e);
   }
@@ -282,10 +242,10 @@ bool RoadmapPlanner::edgeExactlyValid(int e, const SceneObjects& objects, Motion
     ok = ok && !intersects(label, objects.occupied);
     for (uint32_t bits = objects.off_grid; bits && ok; bits &= bits - 1)
       ok = offGridClear(e, mode, __builtin_ctz(bits));
-    ok = ok && (unvouched_.empty() || segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), unvouchedObjects(),
-                                                   holding, Statics::None));
+    ok = ok && (unvouched_.empty() || checker_.segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b),
+                                                            unvouchedObjects(), holding, Statics::None));
   } else {
-    ok = ok && segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
+    ok = ok && checker_.segmentValid(roadmap_.nodeConfig(a), roadmap_.nodeConfig(b), objects, holding, Statics::None);
   }
   st.checked = query_id_;
   st.ok = ok;
@@ -412,12 +372,12 @@ bool RoadmapPlanner::query(const JointVector& from, const JointVector& to, const
   path.clear();
   // An end in collision has no path: say so before trying to join it to the roadmap. Both ends
   // are checked from here on, so the straight motions from them skip their first configuration.
-  if (!configurationValid(from, objects, holding, Statics::All) ||
-      !configurationValid(to, objects, holding, Statics::All))
+  if (!checker_.configurationValid(from, objects, holding, Statics::All) ||
+      !checker_.configurationValid(to, objects, holding, Statics::All))
     return false;
   sortObjects(objects);
   if ((to - from).cwiseAbs().maxCoeff() < kDirectTryDistance &&
-      segmentValid(from, to, objects, holding, Statics::All, true)) {
+      checker_.segmentValid(from, to, objects, holding, Statics::All, true)) {
     path = {from, to};
     return true;
   }
@@ -474,7 +434,7 @@ void RoadmapPlanner::shortcut(std::vector<JointVector>& path, const SceneObjects
     int i = static_cast<int>(rng() % n), j = static_cast<int>(rng() % n);
     if (i > j) std::swap(i, j);
     if (j - i < 2) continue;
-    if (segmentValid(path[i], path[j], objects, holding, Statics::All))
+    if (checker_.segmentValid(path[i], path[j], objects, holding, Statics::All))
       path.erase(path.begin() + i + 1, path.begin() + j);
   }
 }

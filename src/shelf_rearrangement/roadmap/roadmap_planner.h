@@ -5,6 +5,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "shelf_rearrangement/collision/motion_checker.h"
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 #include "shelf_rearrangement/roadmap/nearest_neighbors.h"
 #include "shelf_rearrangement/scene/arrangement.h"
@@ -16,9 +17,8 @@ namespace shelf {
 // the exact checks, and for the labels the occupied cells plus, as bits into the planner's
 // setOffGridObjects list, the off-grid objects present. An off-grid object left out of
 // `off_grid` must have its cells in `occupied` (the conservative way: every cell it overlaps).
-struct SceneObjects {
-  const Eigen::Vector2d* xy = nullptr;
-  int count = 0;
+// The exact checks see the positions alone (the StandingObjects part).
+struct SceneObjects : StandingObjects {
   CellMask occupied;
   uint32_t off_grid = 0;
 };
@@ -35,6 +35,8 @@ enum class MotionMode { Transit, Transfer };
 // itself, and the held object vs shelf and arm (0 unknown, 1 valid, 2 invalid). Edges are built
 // checked at the coarser edge step; the fine check is made at first use. The verdicts hold for
 // every instance, so one set serves all the plans made on a roadmap, one planner at a time.
+// They stay with the roadmap's planners, not with the MotionChecker that finds them: they are
+// indexed by the roadmap's edges, and the checker knows no roadmap.
 struct StaticEdgeVerdicts {
   explicit StaticEdgeVerdicts(int edges)
       : robot(static_cast<std::size_t>(edges), 0), held(static_cast<std::size_t>(edges), 0) {}
@@ -44,7 +46,7 @@ struct StaticEdgeVerdicts {
 struct QueryCounters {
   long queries = 0;           // query() calls
   long searches = 0;          // A* runs: up to 2 x (motion.max_lazy_repairs + 1) per query
-  long collision_checks = 0;  // configurations checked exactly
+  long collision_checks = 0;  // configurations checked exactly (by the planner's MotionChecker)
   long lazy_repairs = 0;      // edges found invalid by the exact check after a labeled search
   long search_steps = 0;      // nodes the searches expanded: A*'s, and the flood's from the goal side
   double search_seconds = 0;  // spent in the graph searches themselves (exact checks of paths excluded)
@@ -60,7 +62,10 @@ struct QueryCounters {
 // so an object on a cell the label leaves out cannot be touched at any step.) The non-labeled
 // mode is the paper's baseline on the same roadmap: labels ignored, each edge A* expands is
 // checked exactly online against every object (memoized for the query). In both, the start and
-// goal join the roadmap through straight motions checked exactly against everything.
+// goal join the roadmap through straight motions checked exactly against everything. Every
+// exact check goes through the planner's MotionChecker; the planner keeps the search and what it
+// remembers of the checks' verdicts (per edge, per join, per off-grid object), which are about
+// the roadmap's edges and the plan's objects.
 class RoadmapPlanner {
  public:
   // `held`: the object in hand in transfer mode. `statics`: verdicts shared with earlier planners
@@ -88,23 +93,31 @@ class RoadmapPlanner {
   bool query(const JointVector& from, const JointVector& to, const SceneObjects& objects, MotionMode mode,
              const Deadline& deadline, std::vector<JointVector>& path);
 
-  // Exact check of the straight joint motion a -> b at the check step against the objects and,
-  // per `statics`, against what does not move: nothing (a motion already verified), robot vs
-  // shelf and itself plus the held object vs shelf and arm, or the held object alone.
-  // `a_checked`: a itself has passed this check already and is not checked again.
-  enum class Statics { None, All, HeldOnly };
-  bool segmentValid(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding,
-                    Statics statics, bool a_checked = false);
-  // The same check of one configuration.
-  bool configurationValid(const JointVector& q, const SceneObjects& objects, bool holding, Statics statics);
+  // The checker's exact checks (see MotionChecker), for callers that hold the planner.
+  using Statics = MotionChecker::Statics;
+  bool segmentValid(const JointVector& a, const JointVector& b, const StandingObjects& objects, bool holding,
+                    Statics statics, bool a_checked = false) {
+    return checker_.segmentValid(a, b, objects, holding, statics, a_checked);
+  }
+  bool configurationValid(const JointVector& q, const StandingObjects& objects, bool holding, Statics statics) {
+    return checker_.configurationValid(q, objects, holding, statics);
+  }
 
   // Shortcut smoothing: replaces sub-paths by straight motions that pass the exact check.
   void shortcut(std::vector<JointVector>& path, const SceneObjects& objects, bool holding, int iterations,
                 std::mt19937_64& rng);
 
-  const QueryCounters& counters() const { return counters_; }
+  QueryCounters counters() const {
+    QueryCounters c = counters_;
+    c.collision_checks = checker_.checks();
+    return c;
+  }
   const LabeledRoadmap& roadmap() const { return roadmap_; }
   CollisionWorld& world() { return world_; }
+  // The planner's checker, shared with whoever checks motions beside it (the sampling planner),
+  // so that one count covers them all; a planner may be passed where a checker is asked for.
+  MotionChecker& checker() { return checker_; }
+  operator MotionChecker&() { return checker_; }
 
  private:
   // Nodes the configuration joins the roadmap through: straight motions to its nearest nodes,
@@ -187,8 +200,7 @@ class RoadmapPlanner {
   const LabeledRoadmap& roadmap_;
   CollisionWorld& world_;
   RoadmapQuerySettings query_;
-  CollisionSettings collision_;
-  HeldObject held_;
+  MotionChecker checker_;
   bool labeled_ = true;
   QueryCounters counters_;
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn_;
