@@ -5,7 +5,7 @@
 #include "cli.h"
 #include "shelf_rearrangement/task/planning.h"
 #include "shelf_rearrangement/task/solution_io.h"
-#include "shelf_rearrangement/task/solution_validator.h"
+#include "shelf_rearrangement/validation/solution_validator.h"
 
 namespace shelf::cli {
 namespace {

@@ -15,7 +15,7 @@
 #include "shelf_rearrangement/grasps/grasp_set.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/task/config.h"
-#include "shelf_rearrangement/task/solution_validator.h"
+#include "shelf_rearrangement/validation/solution_validator.h"
 
 using namespace shelf;
 

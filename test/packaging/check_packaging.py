@@ -193,6 +193,7 @@ class Checks:
                     os.path.join(self.prefix, "include", PKG, "task", "planning.h"),
                     os.path.join(self.prefix, "include", PKG, "util", "yaml_reader.h"),
                     os.path.join(self.prefix, "include", PKG, "collision", "motion_checker.h"),
+                    os.path.join(self.prefix, "include", PKG, "validation", "solution_validator.h"),
                     os.path.join(self.prefix, "include", PKG, "Plan.h"),
                     os.path.join(share, "config", "shelf_scene.yaml"), os.path.join(share, "config", "rviz", "shelf.rviz"),
                     os.path.join(share, "launch_files", "planner.launch"), os.path.join(share, "urdf", "robot.urdf"),

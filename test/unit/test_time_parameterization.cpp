@@ -14,7 +14,7 @@
 #include "shelf_rearrangement/motion/time_parameterization.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/task/planning.h"
-#include "shelf_rearrangement/task/solution_validator.h"
+#include "shelf_rearrangement/validation/solution_validator.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 

@@ -17,8 +17,8 @@
 #include "shelf_rearrangement/grasps/grasp_set.h"
 #include "shelf_rearrangement/motion/manipulation_planner.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
-#include "shelf_rearrangement/task/solution_validator.h"
 #include "shelf_rearrangement/util/interpolation.h"
+#include "shelf_rearrangement/validation/solution_validator.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 

@@ -8,7 +8,7 @@
 #include "shelf_rearrangement/robot/robot_settings.h"
 #include "shelf_rearrangement/scene/scene.h"
 #include "shelf_rearrangement/task/planner_settings.h"
-#include "shelf_rearrangement/task/validator_settings.h"
+#include "shelf_rearrangement/validation/validator_settings.h"
 
 namespace shelf {
 

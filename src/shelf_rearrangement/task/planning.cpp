@@ -5,8 +5,8 @@
 #include "shelf_rearrangement/motion/manipulation_planner.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
 #include "shelf_rearrangement/task/perts.h"
-#include "shelf_rearrangement/task/solution_validator.h"
 #include "shelf_rearrangement/util/input_error.h"
+#include "shelf_rearrangement/validation/solution_validator.h"
 
 namespace shelf {
 

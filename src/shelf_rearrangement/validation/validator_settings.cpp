@@ -1,4 +1,4 @@
-#include "shelf_rearrangement/task/validator_settings.h"
+#include "shelf_rearrangement/validation/validator_settings.h"
 
 #include "shelf_rearrangement/util/yaml_reader.h"
 

@@ -7,8 +7,8 @@
 #include "shelf_rearrangement/robot/robot_model.h"
 #include "shelf_rearrangement/scene/instance.h"
 #include "shelf_rearrangement/scene/scene.h"
-#include "shelf_rearrangement/task/validator_settings.h"
 #include "shelf_rearrangement/util/deadline.h"
+#include "shelf_rearrangement/validation/validator_settings.h"
 
 namespace shelf {
 

@@ -1,0 +1,227 @@
+#include "shelf_rearrangement/validation/replay_world.h"
+
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "shelf_rearrangement/validation/planar_geometry.h"
+
+namespace shelf {
+namespace {
+
+btTransform toBt(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& m = t.linear();
+  return btTransform(btMatrix3x3(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)),
+                     btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+}  // namespace
+
+std::string formatFixed(double v, int precision) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << std::fixed << v;
+  return s.str();
+}
+
+ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::shared_ptr<const RobotModel> robot,
+                         int objects)
+    : scene_(scene),
+      robot_(std::move(robot)),
+      dispatcher_(&config_),
+      world_(&dispatcher_, &broadphase_, &config_),
+      kin_(robot_, IkSettings()),  // forward kinematics only: the IK settings play no part
+      held_(standardHeldObject(scene, grasp)) {
+  const auto& links = robot_->links();
+  for (std::size_t l = 0; l < links.size(); ++l)
+    for (std::size_t p = 0; p < links[l].collision.size(); ++p) {
+      const Primitive& prim = links[l].collision[p];
+      std::unique_ptr<btConvexShape> shape;
+      switch (prim.type) {
+        case Primitive::Type::Box:
+          shape = std::make_unique<btBoxShape>(btVector3(prim.dims.x() / 2, prim.dims.y() / 2, prim.dims.z() / 2));
+          break;
+        case Primitive::Type::Cylinder:
+          shape = std::make_unique<btCylinderShapeZ>(btVector3(prim.dims.x(), prim.dims.x(), prim.dims.y() / 2));
+          break;
+        case Primitive::Type::Sphere: shape = std::make_unique<btSphereShape>(prim.dims.x()); break;
+      }
+      Entry& e = add(Kind::Link, std::move(shape),
+                     links[l].name + (links[l].collision.size() > 1 ? "[" + std::to_string(p) + "]" : ""));
+      e.link = static_cast<int>(l);
+      e.local = prim.origin;
+      e.box = prim.type == Primitive::Type::Box;
+      e.half = prim.dims / 2;
+    }
+  for (const Box& b : scene.obstacles) {
+    Entry& e =
+        add(Kind::Static, std::make_unique<btBoxShape>(btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2)),
+            "shelf " + b.name);
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = b.center;
+    e.object->setWorldTransform(toBt(t));
+  }
+  for (int k = 0; k < objects; ++k) {
+    Entry& e = add(Kind::Object,
+                   std::make_unique<btCylinderShapeZ>(
+                       btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2)),
+                   "object " + std::to_string(k));
+    e.index = k;
+    e.active = false;
+    object_entry_.push_back(static_cast<int>(entries_.size()) - 1);
+  }
+  // The held cylinder, its bottom kHeldClearance above the true bottom (as CollisionWorld).
+  Entry& h = add(Kind::Held,
+                 std::make_unique<btCylinderShapeZ>(
+                     btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2)),
+                 "held object");
+  h.active = false;
+  held_entry_ = static_cast<int>(entries_.size()) - 1;
+
+  // Link pairs: skipped on the same rigid body, one moving joint apart, or disabled.
+  const int nl = static_cast<int>(links.size());
+  std::vector<int> body(nl, 0);
+  for (int i = 1; i < nl; ++i)
+    body[i] = body[i - 1] + (robot_->chain().getSegment(i - 1).getJoint().getType() != KDL::Joint::None ? 1 : 0);
+  link_pairs_.assign(nl, std::vector<char>(nl, 0));
+  for (int a = 0; a < nl; ++a)
+    for (int b = 0; b < nl; ++b) link_pairs_[a][b] = std::abs(body[a] - body[b]) > 1;
+  for (const auto& p : robot_->disabledCollisionPairs()) {
+    const int a = robot_->linkIndex(p.first), b = robot_->linkIndex(p.second);
+    if (a >= 0 && b >= 0) link_pairs_[a][b] = link_pairs_[b][a] = 0;
+  }
+}
+
+ReplayWorld::~ReplayWorld() {
+  for (Entry& e : entries_) world_.removeCollisionObject(e.object.get());
+}
+
+void ReplayWorld::setObject(int k, const Eigen::Vector2d& xy, bool present) {
+  Entry& e = entries_[object_entry_.at(k)];
+  e.active = present;
+  e.pose = Eigen::Isometry3d::Identity();
+  e.pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene_.objectCenterZ());
+  e.object->setWorldTransform(toBt(e.pose));
+}
+
+void ReplayWorld::placeObjects(const Instance& inst, const Arrangement& a) {
+  for (int k = 0; k < objects(); ++k) setObject(k, positionOf(scene_, inst, a, k), true);
+}
+
+std::string ReplayWorld::collision(const JointVector& q) {
+  kin_.linkPosesReference(q, poses_);  // KDL's, not the planner's own product
+  for (Entry& e : entries_) {
+    if (e.kind == Kind::Link) e.pose = poses_[e.link] * e.local;
+    if (e.kind == Kind::Held) e.pose = poses_.back() * held_.tool_T_object;
+    if (e.kind == Kind::Link || e.kind == Kind::Held) e.object->setWorldTransform(toBt(e.pose));
+  }
+  world_.updateAabbs();
+  for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
+    const Entry& e = entries_[i];
+    if (!e.active || (e.kind != Kind::Link && e.kind != Kind::Held)) continue;
+    // Bullet's world query first (broadphase, then the dispatcher's closest-point GJK).
+    Callback cb(*this, i);
+    world_.contactTest(e.object.get(), cb);
+    if (cb.hit) {
+      // Margin-free GJK can flip the sign of a tiny separation (seen: boxes 0.07 mm apart
+      // reported 0.07 mm deep); GJK/EPA's penetration query decides.
+      double depth = -cb.depth;
+      if (decide(e, entries_[cb.other], depth))
+        return e.name + " penetrates " + entries_[cb.other].name + " by " + formatFixed(depth * 1000.0, 2) + " mm";
+    }
+    // Then the penetration query on every checked pair whose bounding boxes overlap:
+    // contactTest misses some shallow penetrations (seen: 0.67 mm of a box into a cylinder).
+    const btBroadphaseProxy* pa = e.object->getBroadphaseHandle();
+    for (int j = 0; j < static_cast<int>(entries_.size()); ++j) {
+      if (!checked(i, j)) continue;
+      const Entry& f = entries_[j];
+      const btBroadphaseProxy* pb = f.object->getBroadphaseHandle();
+      if (!TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax)) continue;
+      double depth = 0.0;
+      if (decide(e, f, depth))
+        return e.name + " penetrates " + f.name + " by " + formatFixed(depth * 1000.0, 2) + " mm";
+    }
+  }
+  return {};
+}
+
+bool ReplayWorld::decide(const Entry& a, const Entry& b, double& depth) const {
+  if (b.kind == Kind::Object) {
+    const Eigen::Vector2d axis = b.pose.translation().head<2>();
+    const double r = scene_.object_radius;
+    const double z0 = b.pose.translation().z() - scene_.object_height / 2;
+    const double z1 = b.pose.translation().z() + scene_.object_height / 2;
+    if (a.kind == Kind::Link && a.box) {
+      const double d = boxIntoUprightCylinder(a.pose, a.half, axis, r, z0, z1);
+      if (d <= kTouch) return false;
+      depth = d;
+      return true;
+    }
+    const Eigen::Vector3d up = a.pose.linear().col(2);
+    if (a.kind == Kind::Held && std::abs(up.x()) <= 1e-9 && std::abs(up.y()) <= 1e-9) {
+      const double hz = scene_.object_height / 2 - kHeldClearance / 2;  // as the held shape
+      const double cz = a.pose.translation().z();
+      if (std::min(cz + hz, z1) - std::max(cz - hz, z0) <= kTouch) return false;
+      const double d = 2 * r - (a.pose.translation().head<2>() - axis).norm();
+      if (d <= kTouch) return false;
+      depth = d;
+      return true;
+    }
+  }
+  return penetration(a, b, depth) != Verdict::Separated;
+}
+
+ReplayWorld::Verdict ReplayWorld::penetration(const Entry& a, const Entry& b, double& depth) const {
+  const btTransform& ta = a.object->getWorldTransform();
+  const btTransform& tb = b.object->getWorldTransform();
+  const btVector3 centres = tb.getOrigin() - ta.getOrigin();
+  const btVector3 guesses[] = {centres, -centres, btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)};
+  Verdict verdict = Verdict::Separated;
+  for (const btVector3& g : guesses) {
+    if (g.length2() < 1e-12) continue;
+    btGjkEpaSolver2::sResults res;
+    const bool ok = btGjkEpaSolver2::Penetration(static_cast<const btConvexShape*>(a.shape.get()), ta,
+                                                 static_cast<const btConvexShape*>(b.shape.get()), tb, g, res);
+    if (ok && res.distance < 0) {
+      depth = -res.distance;
+      return Verdict::Penetrating;
+    }
+    if (!ok && res.status == btGjkEpaSolver2::sResults::EPA_Failed) verdict = Verdict::Inside;
+  }
+  return verdict;
+}
+
+bool ReplayWorld::checked(int self, int other) const {
+  if (other < 0 || other >= static_cast<int>(entries_.size()) || other == self) return false;
+  const Entry& a = entries_[self];
+  const Entry& b = entries_[other];
+  if (!b.active) return false;
+  if (a.kind == Kind::Link) {
+    if (b.kind == Kind::Static || b.kind == Kind::Object) return true;
+    if (b.kind == Kind::Link) return other > self && link_pairs_[a.link][b.link];
+    return false;  // the held object is checked from its own side
+  }
+  if (a.kind == Kind::Held) {
+    if (b.kind == Kind::Static || b.kind == Kind::Object) return true;
+    if (b.kind == Kind::Link) return !robot_->links()[b.link].rigid_with_tool;
+  }
+  return false;
+}
+
+ReplayWorld::Entry& ReplayWorld::add(Kind kind, std::unique_ptr<btConvexShape> shape, const std::string& name) {
+  shape->setMargin(0.0);  // spheres keep their radius as margin (Bullet's definition)
+  Entry e;
+  e.kind = kind;
+  e.name = name;
+  e.object = std::make_unique<btCollisionObject>();
+  e.object->setCollisionShape(shape.get());
+  e.object->setUserIndex(static_cast<int>(entries_.size()));
+  e.shape = std::move(shape);
+  entries_.push_back(std::move(e));
+  world_.addCollisionObject(entries_.back().object.get());
+  return entries_.back();
+}
+
+}  // namespace shelf

@@ -1,0 +1,117 @@
+#pragma once
+#include <btBulletCollisionCommon.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shelf_rearrangement/collision/held_object.h"  // the held object's pose and clearance only
+#include "shelf_rearrangement/grasps/grasp_settings.h"
+#include "shelf_rearrangement/robot/kinematics.h"
+#include "shelf_rearrangement/scene/arrangement.h"
+#include "shelf_rearrangement/scene/instance.h"
+
+namespace shelf {
+
+// The validator's replay world: a Bullet collision world of its own with the robot's link
+// primitives, the shelf boxes, one cylinder per object and the held cylinder. Shapes have no
+// margin; only penetration counts. It shares no collision code with the planner's
+// CollisionWorld on purpose (only the held object's pose and clearance, which define the
+// grasp rather than a check), so that the two check each other.
+class ReplayWorld {
+ public:
+  enum class Kind { Link, Static, Object, Held };
+
+  ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::shared_ptr<const RobotModel> robot, int objects);
+  ~ReplayWorld();
+  ReplayWorld(const ReplayWorld&) = delete;
+  ReplayWorld& operator=(const ReplayWorld&) = delete;
+
+  int objects() const { return static_cast<int>(object_entry_.size()); }
+  void setObject(int k, const Eigen::Vector2d& xy, bool present);
+  void placeObjects(const Instance& inst, const Arrangement& a);
+  void setHolding(bool holding) { entries_[held_entry_].active = holding; }
+  Kinematics& kinematics() { return kin_; }
+
+  // Empty when q is free of penetration, otherwise what penetrates what and by how much.
+  std::string collision(const JointVector& q);
+
+ private:
+  enum class Verdict { Separated, Penetrating, Inside };
+  struct Entry {
+    Kind kind;
+    int link = -1, index = -1;
+    bool active = true;
+    std::string name;
+    std::unique_ptr<btCollisionShape> shape;
+    std::unique_ptr<btCollisionObject> object;
+    Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the world, as set in Bullet
+    bool box = false;                                        // a link's box primitive
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();          // its half extents
+  };
+
+  // Whether a (a link or the held object) penetrates b; on penetration, depth is how deep.
+  // Against an object (an upright cylinder) it is decided exactly, without Bullet: a link box by
+  // boxIntoUprightCylinder, the held cylinder, when its axis is vertical within 1e-9 (as grasped
+  // upright), as two circles whose height ranges overlap. Bullet's GJK/EPA (penetration()) keeps
+  // the other pairs: boxes against the shelf and each other (it matches an exact separating-axis
+  // oracle there, tests), the held cylinder against shelf and links, and the rare tilted held
+  // cylinder against an object (grasps allow up to kGraspTiltTolerance of tilt): no exact
+  // tilted-cylinder test is written, and a conservative bound would reject real plans.
+  bool decide(const Entry& a, const Entry& b, double& depth) const;
+  // btGjkEpaSolver2::Penetration on the two margin-free shapes. Its GJK depends on the initial
+  // search direction: for a box 0.47 mm into the 5 mm ceiling plate, some directions report
+  // "separated" (Bullet's tolerances are not sub-millimetre on metre-long shapes). So several
+  // directions are tried; penetrating when any finds the shapes overlapping (EPA's depth > 0,
+  // written to depth) or GJK finds them overlapping and EPA fails (Inside, depth kept).
+  Verdict penetration(const Entry& a, const Entry& b, double& depth) const;
+  // Which pairs are checked, asked from the side of a moving query entry (a link or the held
+  // object); each link pair once.
+  bool checked(int self, int other) const;
+
+  struct Callback : btCollisionWorld::ContactResultCallback {
+    Callback(const ReplayWorld& w, int self) : world(w), self(self) {}
+    bool needsCollision(btBroadphaseProxy* proxy) const override {
+      const auto* o = static_cast<const btCollisionObject*>(proxy->m_clientObject);
+      return world.checked(self, o->getUserIndex());
+    }
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      const double d = cp.getDistance();
+      if (d < 0.0 && (!hit || d < depth)) {
+        hit = true;
+        depth = d;
+        const int ia = a->getCollisionObject()->getUserIndex(), ib = b->getCollisionObject()->getUserIndex();
+        other = ia == self ? ib : ia;
+      }
+      return 0;
+    }
+    const ReplayWorld& world;
+    int self;
+    bool hit = false;
+    int other = -1;
+    double depth = 0.0;
+  };
+
+  Entry& add(Kind kind, std::unique_ptr<btConvexShape> shape, const std::string& name);
+
+  const Scene& scene_;
+  std::shared_ptr<const RobotModel> robot_;
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_;
+  btDbvtBroadphase broadphase_;
+  btCollisionWorld world_;
+  Kinematics kin_;
+  HeldObject held_;
+  std::vector<Entry> entries_;  // reserved up front: btCollisionObject pointers stay put anyway
+  std::vector<int> object_entry_;
+  int held_entry_ = -1;
+  std::vector<std::vector<char>> link_pairs_;
+  std::vector<Eigen::Isometry3d> poses_;
+};
+
+// Fixed-point text of v with `precision` decimals, for the validator's messages.
+std::string formatFixed(double v, int precision = 4);
+
+}  // namespace shelf

@@ -1,0 +1,257 @@
+#include "shelf_rearrangement/validation/solution_validator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shelf_rearrangement/robot/kinematics.h"
+#include "shelf_rearrangement/scene/arrangement.h"
+#include "shelf_rearrangement/util/interpolation.h"
+#include "shelf_rearrangement/validation/replay_world.h"
+
+namespace shelf {
+namespace {
+
+constexpr double kContinuityTolerance = 1e-6;     // rad, max-norm between consecutive pieces
+constexpr double kGraspPositionTolerance = 2e-3;  // m, tool point vs the object's grasp point
+constexpr double kGraspTiltTolerance = 0.02;      // rad, tool up axis vs world +z at grasp/release
+
+std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" : "cell " + std::to_string(w); }
+
+// One plan's replay, motion by motion: each check returns false after writing the first
+// failure to the report.
+class PlanReplay {
+ public:
+  PlanReplay(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
+             std::shared_ptr<const RobotModel> robot, const Instance& instance, const Deadline& stop,
+             ValidationReport& report)
+      : scene_(scene),
+        grasp_(grasp),
+        validator_(validator),
+        robot_(std::move(robot)),
+        instance_(instance),
+        stop_(stop),
+        report_(report),
+        world_(scene, grasp, robot_, instance.size()),
+        cur_(Arrangement::start(instance)),
+        prev_(robot_->home()) {}
+
+  // The motions in order, then the final arrangement.
+  bool all(const Solution& solution);
+
+ private:
+  bool fail(int m, int s, int w, const std::string& msg) {
+    report_.valid = false;
+    report_.motion = m;
+    report_.segment = s;
+    report_.waypoint = w;
+    report_.message = msg;
+    return false;
+  }
+  // Whether the tool, at q, grasps an object standing at xy (the grasp rule).
+  bool graspsAt(const JointVector& q, const Eigen::Vector2d& xy, std::string& why);
+  bool motion(int m, const Motion& mo);
+  // What the motion says before its trajectory: the object, where it stands, a free target cell.
+  bool motionHeader(int m, const Motion& mo, const std::string& mname);
+  bool segment(int m, int s, const Motion& mo, bool& grasped, bool& released);
+  bool waypointsInLimits(int m, int s, const TrajectorySegment& seg, const std::string& sname);
+  bool continuous(int m, int s, const TrajectorySegment& seg, const std::string& sname);
+  // The replay itself: the first waypoint, then every piece at the validator step.
+  bool collisionFree(int m, int s, const TrajectorySegment& seg, const std::string& sname);
+
+  const Scene& scene_;
+  const GraspSettings& grasp_;
+  const ValidatorSettings& validator_;
+  std::shared_ptr<const RobotModel> robot_;
+  const Instance& instance_;
+  const Deadline& stop_;
+  ValidationReport& report_;
+  ReplayWorld world_;
+  Arrangement cur_;
+  JointVector prev_;
+  Eigen::Vector2d from_xy_, to_xy_;  // of the motion in progress
+  long checks_ = 0, waypoints_ = 0;
+};
+
+bool PlanReplay::graspsAt(const JointVector& q, const Eigen::Vector2d& xy, std::string& why) {
+  const Eigen::Vector3d up_tool = grasp_.tool_up_axis.normalized();
+  const Eigen::Isometry3d t = world_.kinematics().toolPose(q);
+  const double dp = (t.translation() - Eigen::Vector3d(xy.x(), xy.y(), graspZ(scene_, grasp_))).norm();
+  const double tilt = std::acos(std::min(1.0, std::max(-1.0, (t.linear() * up_tool).dot(Eigen::Vector3d::UnitZ()))));
+  why =
+      "tool point " + formatFixed(dp * 1000.0, 1) + " mm from the grasp point, tilted " + formatFixed(tilt, 3) + " rad";
+  return dp <= kGraspPositionTolerance && tilt <= kGraspTiltTolerance;
+}
+
+bool PlanReplay::all(const Solution& solution) {
+  for (int m = 0; m < static_cast<int>(solution.motions.size()); ++m)
+    if (!motion(m, solution.motions[m])) return false;
+  const Arrangement goal = Arrangement::goal(instance_);
+  if (cur_ != goal) {
+    std::string diff;
+    for (int k = 0; k < instance_.size(); ++k)
+      if (cur_.where[k] != goal.where[k])
+        diff += " object " + std::to_string(k) + " at " + where(cur_.where[k]) + " (goal cell " +
+                std::to_string(goal.where[k]) + ");";
+    return fail(-1, -1, -1, "final arrangement is not the goal:" + diff);
+  }
+  report_.message = "valid: " + std::to_string(solution.motions.size()) + " motions, " + std::to_string(waypoints_) +
+                    " waypoints, " + std::to_string(checks_) + " configurations checked";
+  return true;
+}
+
+bool PlanReplay::motionHeader(int m, const Motion& mo, const std::string& mname) {
+  const int n = instance_.size();
+  if (mo.object < 0 || mo.object >= n) return fail(m, -1, -1, mname + ": no object " + std::to_string(mo.object));
+  const int k = mo.object;
+  if (mo.from != cur_.where[k])
+    return fail(m, -1, -1,
+                mname + ": says object " + std::to_string(k) + " moves from " + where(mo.from) + ", but it stands at " +
+                    where(cur_.where[k]));
+  if (mo.to < 0 || mo.to >= scene_.grid.size()) return fail(m, -1, -1, mname + ": target is not a grid cell");
+  if (mo.segments.empty()) return fail(m, -1, -1, mname + ": no trajectory");
+  from_xy_ = positionOf(scene_, instance_, cur_, k);
+  to_xy_ = scene_.grid.center(mo.to);
+  for (int j = 0; j < n; ++j)
+    if (j != k && (positionOf(scene_, instance_, cur_, j) - to_xy_).norm() < 2.0 * scene_.object_radius - 1e-9)
+      return fail(m, -1, -1,
+                  mname + ": target cell " + std::to_string(mo.to) + " is occupied by object " + std::to_string(j));
+  return true;
+}
+
+bool PlanReplay::motion(int m, const Motion& mo) {
+  const std::string mname = "motion " + std::to_string(m);
+  if (!motionHeader(m, mo, mname)) return false;
+  const int k = mo.object;
+  world_.placeObjects(instance_, cur_);
+  bool grasped = false, released = false;
+  for (int s = 0; s < static_cast<int>(mo.segments.size()); ++s) {
+    if (stop_.expired()) return fail(m, s, -1, "stopped before the end");
+    if (!segment(m, s, mo, grasped, released)) return false;
+  }
+  if (!grasped)
+    return fail(m, -1, -1, mname + ": no holding segment, object " + std::to_string(k) + " is never grasped");
+  if (!released) {
+    std::string why;
+    if (!graspsAt(prev_, to_xy_, why))
+      return fail(m, static_cast<int>(mo.segments.size()) - 1, -1,
+                  mname + ": ends holding the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
+  }
+  cur_.where[k] = mo.to;
+  return true;
+}
+
+bool PlanReplay::segment(int m, int s, const Motion& mo, bool& grasped, bool& released) {
+  const TrajectorySegment& seg = mo.segments[s];
+  const std::string sname = "motion " + std::to_string(m) + " (object " + std::to_string(mo.object) + ") segment " +
+                            std::to_string(s) + " (" + kindName(seg.kind) + (seg.holding ? ", holding" : "") + ")";
+  if (seg.waypoints.empty()) return fail(m, s, -1, sname + ": no waypoints");
+  if (!waypointsInLimits(m, s, seg, sname) || !continuous(m, s, seg, sname)) return false;
+  // Grasp where the object stands; release at the target cell.
+  std::string why;
+  if (seg.holding) {
+    if (released) return fail(m, s, 0, sname + ": object grasped again after its release");
+    if (!grasped && !graspsAt(seg.waypoints.front(), from_xy_, why))
+      return fail(m, s, 0, sname + ": holds the object but does not grasp it where it stands (" + why + ")");
+    grasped = true;
+  } else if (grasped && !released) {
+    if (!graspsAt(seg.waypoints.front(), to_xy_, why))
+      return fail(m, s, 0, sname + ": releases the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
+    released = true;
+  }
+  // The moved object is in the hand while held; otherwise it stands where it stood up to the
+  // grasp and where it was put from the release on, checked like any other object. No link
+  // pair is exempt, not even at the grasp and release configurations: the open gripper
+  // clears the object there (the knuckles end 5 mm short of it, the pads 13 mm to each side).
+  world_.setHolding(seg.holding);
+  world_.setObject(mo.object, released ? to_xy_ : from_xy_, !seg.holding);
+  if (!collisionFree(m, s, seg, sname)) return false;
+  waypoints_ += static_cast<long>(seg.waypoints.size());
+  prev_ = seg.waypoints.back();
+  return true;
+}
+
+bool PlanReplay::waypointsInLimits(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+  const RobotModel& robot = *robot_;
+  const int dof = robot.dof();
+  for (int w = 0; w < static_cast<int>(seg.waypoints.size()); ++w) {
+    const JointVector& q = seg.waypoints[w];
+    if (q.size() != dof) return fail(m, s, w, sname + " waypoint " + std::to_string(w) + ": wrong joint count");
+    if (!q.allFinite()) return fail(m, s, w, sname + " waypoint " + std::to_string(w) + ": not finite");
+    for (int j = 0; j < dof; ++j)
+      if (q[j] < robot.lower()[j] - 1e-9 || q[j] > robot.upper()[j] + 1e-9)
+        return fail(m, s, w,
+                    sname + " waypoint " + std::to_string(w) + ": joint " + robot.jointNames()[j] + " = " +
+                        formatFixed(q[j]) + " outside [" + formatFixed(robot.lower()[j]) + ", " +
+                        formatFixed(robot.upper()[j]) + "]");
+  }
+  return true;
+}
+
+bool PlanReplay::continuous(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+  const double jump = (seg.waypoints.front() - prev_).cwiseAbs().maxCoeff();
+  if (jump <= kContinuityTolerance) return true;
+  const std::string after = (m == 0 && s == 0) ? "the robot's home"
+                            : s == 0           ? "where motion " + std::to_string(m - 1) + " ended"
+                                               : "where segment " + std::to_string(s - 1) + " ended";
+  return fail(m, s, 0, sname + ": does not start at " + after + " (jump of " + formatFixed(jump) + " rad)");
+}
+
+bool PlanReplay::collisionFree(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+  std::string hit = world_.collision(seg.waypoints.front());
+  ++checks_;
+  if (!hit.empty()) return fail(m, s, 0, sname + " waypoint 0: " + hit);
+  for (int w = 0; w + 1 < static_cast<int>(seg.waypoints.size()); ++w) {
+    const JointVector& a = seg.waypoints[w];
+    const JointVector& b = seg.waypoints[w + 1];
+    const int pieces = interpolationSegments(a, b, validator_.step);
+    for (int i = 1; i <= pieces; ++i) {
+      const JointVector q = a + (b - a) * (static_cast<double>(i) / pieces);
+      hit = world_.collision(q);
+      ++checks_;
+      if (hit.empty()) continue;
+      if (i == pieces) return fail(m, s, w + 1, sname + " waypoint " + std::to_string(w + 1) + ": " + hit);
+      return fail(m, s, w,
+                  sname + " between waypoints " + std::to_string(w) + " and " + std::to_string(w + 1) + " (step " +
+                      std::to_string(i) + " of " + std::to_string(pieces) + "): " + hit);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+IndependentCollisionCheck::IndependentCollisionCheck(const Scene& scene, const GraspSettings& grasp,
+                                                     std::shared_ptr<const RobotModel> robot, int objects)
+    : world_(std::make_unique<ReplayWorld>(scene, grasp, std::move(robot), objects)) {}
+IndependentCollisionCheck::~IndependentCollisionCheck() = default;
+void IndependentCollisionCheck::setObject(int k, const Eigen::Vector2d& xy, bool present) {
+  world_->setObject(k, xy, present);
+}
+void IndependentCollisionCheck::setHolding(bool holding) { world_->setHolding(holding); }
+std::string IndependentCollisionCheck::collision(const JointVector& q) { return world_->collision(q); }
+
+ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
+                                  std::shared_ptr<const RobotModel> robot, const Instance& instance,
+                                  const Solution& solution, const Deadline& stop) {
+  ValidationReport rep;
+  auto fail = [&rep](const std::string& msg) {
+    rep.valid = false;
+    rep.message = msg;
+    return rep;
+  };
+  const int n = instance.size();
+  if (n > kMaxObjects) return fail("more than " + std::to_string(kMaxObjects) + " objects");
+  for (int k = 0; k < n; ++k)
+    if (instance.objects[k].goal_cell < 0 || instance.objects[k].goal_cell >= scene.grid.size())
+      return fail("object " + std::to_string(k) + " has no goal cell");
+  if (solution.motions.empty()) {
+    if (Arrangement::start(instance) != Arrangement::goal(instance))
+      return fail("empty solution, but the objects do not start at their goals");
+    rep.message = "valid: nothing to move";
+    return rep;
+  }
+  PlanReplay(scene, grasp, validator, std::move(robot), instance, stop, rep).all(solution);
+  return rep;
+}
+
+}  // namespace shelf
