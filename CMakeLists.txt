@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp visualization_msgs trajectory_msgs sensor_msgs geometry_msgs std_msgs std_srvs
-  actionlib actionlib_msgs tf2_ros tf2_geometry_msgs message_generation)
+  actionlib actionlib_msgs tf2_ros tf2_geometry_msgs interactive_markers message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(ompl REQUIRED)
@@ -101,12 +101,12 @@ target_link_libraries(rearrange shelf_rearrangement_core)
 # types only: a library of their own, which the unit tests link without a master. Static, so the
 # node carries it and nothing more is installed.
 add_library(planner_node_messages STATIC src/ros/plan_messages.cpp src/ros/scene_markers.cpp
-  src/ros/instance_messages.cpp)
+  src/ros/instance_messages.cpp src/ros/plan_markers.cpp src/ros/instance_edits.cpp src/ros/editor_markers.cpp)
 target_include_directories(planner_node_messages PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(planner_node_messages PUBLIC shelf_rearrangement_core ${catkin_LIBRARIES})
 add_dependencies(planner_node_messages ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_node_action.cpp
-  src/ros/planner_node_objects.cpp src/ros/planner_node_main.cpp)
+  src/ros/planner_node_objects.cpp src/ros/instance_editor.cpp src/ros/planner_node_main.cpp)
 target_link_libraries(planner_node planner_node_messages)
 
 # ---- Install space ----
@@ -144,7 +144,7 @@ if(CATKIN_ENABLE_TESTING)
   set(UNIT_TESTS bad_input buffer_bound collision config experiment grasp_model_search grasps invalidity_detector
     monotone_solver motion_checker outcome perts plan_hooks planner playback roadmap robot sampling_planner scene
     time_parameterization validator)
-  set(MESSAGE_TESTS instance_messages plan_messages scene_markers)
+  set(MESSAGE_TESTS editor instance_messages plan_messages scene_markers)
   # The fixtures the unit tests share: default scene and robot, the small roadmap, synthetic cases.
   add_library(unit_test_support STATIC EXCLUDE_FROM_ALL test/unit/test_support.cpp test/unit/small_roadmap.cpp
     test/unit/synthetic_cases.cpp)

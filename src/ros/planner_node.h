@@ -21,6 +21,8 @@
 #include <thread>
 #include <vector>
 
+#include "instance_editor.h"
+#include "plan_markers.h"
 #include "plan_messages.h"
 #include "shelf_rearrangement/GenerateInstance.h"
 #include "shelf_rearrangement/LoadInstance.h"
@@ -52,6 +54,10 @@ struct NodeParameters {
   int seed = 1;
   double objects_rate = 2.0;       // ~objects messages processed per second at most
   double transform_timeout = 0.2;  // seconds to wait for a message's transform
+  // The frame of the scene's coordinates (the planner puts the robot's base at its origin):
+  // markers, editor handles, object frames and the instances made from messages are in it.
+  // Empty: the robot's base link, as the scene file names it.
+  std::string shelf_frame;
 };
 
 inline double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -93,6 +99,16 @@ class PlannerNode {
   void showStartupInstance();
   void buildPlanner(Clock::time_point t0);
   void planOnStart();
+  // Plans the instance shown with ~method and ~time_limit; false (logged) when there is no
+  // plan. `message` is ~plan's.
+  bool planShownInstance(const char* when, std::string& message);
+
+  // ---- the RViz editor's requests ----
+  void startEditor();
+  bool applyEdit(const shelf::Instance& edited, std::string& why);
+  void planInBackground();
+  void newRandomInstance();
+  void showStatus(const std::string& status);
 
   // ---- instances ----
   bool load(const std::string& path, std::string& message);
@@ -142,7 +158,7 @@ class PlannerNode {
 
   // ---- instances from messages: ~set_instance, ~objects (planner_node_objects.cpp) ----
   void advertiseObjectInterfaces();
-  // msg's objects as a checked instance in the planning frame, through TF; false with why (a
+  // msg's objects as a checked instance in the planning frame (~shelf_frame), through TF; false with why (a
   // missing or too old transform, or what an instance file would be rejected for).
   bool messageInstance(const shelf_rearrangement::ShelfObjects& msg, const std::string& source,
                        shelf::Instance& instance, std::string& why);
@@ -171,6 +187,7 @@ class PlannerNode {
   bool has_instance_ = false;
   shelf::PlaybackState state_;  // the robot and objects as shown now
   std::vector<int> buffers_;
+  std::vector<PlannedMove> plan_moves_;  // the last plan's actions, drawn numbered
   std::string status_;
   std::shared_ptr<const shelf::Playback> plan_;  // the last plan, for ~execute
   bool playing_ = false;
@@ -183,6 +200,11 @@ class PlannerNode {
   std::string planner_error_;
   std::thread planner_thread_;
   std::atomic<bool> planning_{false};
+  std::thread editor_plan_thread_;  // the editor's Plan runs here, not on the marker server's lock
+  std::atomic<bool> editor_planning_{false};
+  int editor_seed_ = 1;  // the next New random instance's seed: ~seed + 1, + 2, ...
+
+  std::unique_ptr<InstanceEditor> editor_;
 
   ros::Publisher scene_pub_, joint_pub_, trajectory_pub_, ready_pub_;
   ros::ServiceServer load_srv_, generate_srv_, plan_srv_, execute_srv_;
