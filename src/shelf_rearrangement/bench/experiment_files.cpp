@@ -200,8 +200,8 @@ MergedExperiment mergeShards(const std::vector<std::string>& folders) {
   }
   for (int k = 0; k < n; ++k)
     if (slice_of[static_cast<std::size_t>(k)] < 0)
-      throw InputError(names.front(), "shards", "slice " + std::to_string(k + 1) + " of " + std::to_string(n) +
-                                                    " is missing");
+      throw InputError(names.front(), "shards",
+                       "slice " + std::to_string(k + 1) + " of " + std::to_string(n) + " is missing");
   MergedExperiment merged;
   merged.record = first;
   merged.record.config.shard = merged.record.config.shards = 1;
