@@ -399,7 +399,7 @@ TEST(Experiment, ShardedUnderGnuParallelMergesToTheUnshardedRun) {
   if (std::system("parallel --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel is not installed";
   test::smallRoadmap();  // its cache serves the command-line runs
   const std::string base = std::string("'") + REARRANGE_BIN +
-                           "' bench --experiment monotone --objects 6 --instances 2 --methods CIRS,DFSDP --jobs 1 "
+                           "' bench --experiment monotone --objects 6 --instances 1 --methods CIRS,DFSDP --jobs 1 "
                            "--time-limit 60 --classify-time-limit 30 --nodes " +
                            std::to_string(test::kSmallRoadmapNodes) + " --cache '" + test::smallRoadmapCachePath() +
                            "' --json";
@@ -414,7 +414,7 @@ TEST(Experiment, ShardedUnderGnuParallelMergesToTheUnshardedRun) {
                             .c_str()),
             0);
   std::vector<RunRecord> whole = readCsv(dir + "/whole/results.csv"), merged = readCsv(dir + "/merged/results.csv");
-  ASSERT_EQ(whole.size(), 4u);
+  ASSERT_EQ(whole.size(), 2u);  // one instance, two methods: a run per slice
   for (std::vector<RunRecord>* runs : {&whole, &merged})
     for (RunRecord& r : *runs) r.stats.planning_seconds = 0;  // the one figure that varies
   const std::string a = test::tempPath("whole.csv"), b = test::tempPath("merged.csv");

@@ -356,17 +356,34 @@ TEST(Perts, GraspModelCandidatesComeBeforePerturbations) {
   EXPECT_TRUE(replays(hb.oracle, start, goal, hb.oracle.home(), r.solution));
 }
 
+// Two objects, each blocking the other's goal move from their starts, which no grasp shows
+// (with thorough_clears, only for the quick moves).
+struct MutualBlockage {
+  explicit MutualBlockage(bool thorough_clears)
+      : scene(test::syntheticScene()),
+        inst(test::syntheticInstance(scene, 2)),
+        oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false),
+        start(Arrangement::start(inst)),
+        goal(Arrangement::goal(inst)) {
+    oracle.addHiddenBlock(0, goal.where[0], 1, Arrangement::kAtStart, thorough_clears);
+    oracle.addHiddenBlock(1, goal.where[1], 0, Arrangement::kAtStart, thorough_clears);
+  }
+  Scene scene;
+  Instance inst;
+  SyntheticOracle oracle;
+  Arrangement start, goal;
+};
+
 // Both objects block each other's goal move from their starts, which no grasp shows: the grasp
 // bound says 0, the complete monotone search that fails proves 1. The model's plan has one
 // buffer, and as a perturbation adds one, nothing is left to search for, even with an unlimited
 // budget after it.
 TEST(Perts, AFailedMonotoneSearchProvesOneBuffer) {
-  Scene scene = test::syntheticScene();
-  Instance inst = test::syntheticInstance(scene, 2);
-  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
-  const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-  oracle.addHiddenBlock(0, goal.where[0], 1, Arrangement::kAtStart);
-  oracle.addHiddenBlock(1, goal.where[1], 0, Arrangement::kAtStart);
+  MutualBlockage mb(/*thorough_clears=*/false);
+  Scene& scene = mb.scene;
+  Instance& inst = mb.inst;
+  SyntheticOracle& oracle = mb.oracle;
+  const Arrangement &start = mb.start, &goal = mb.goal;
   CirsSolver cirs(oracle);
   PlannerSettings opt = firstPlanSettings();
   opt.perts_model_move_budget = 1000;
@@ -386,12 +403,11 @@ TEST(Perts, AFailedMonotoneSearchProvesOneBuffer) {
 // failed monotone search raises the roadmap's bound to 1, and the grasp model, asked from the
 // relaxation's own count, finds the plan without buffers.
 TEST(Perts, TheGraspModelAsksForThePlanWithoutBuffers) {
-  Scene scene = test::syntheticScene();
-  Instance inst = test::syntheticInstance(scene, 2);
-  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
-  const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
-  oracle.addHiddenBlock(0, goal.where[0], 1, Arrangement::kAtStart, /*thorough_clears=*/true);
-  oracle.addHiddenBlock(1, goal.where[1], 0, Arrangement::kAtStart, /*thorough_clears=*/true);
+  MutualBlockage mb(/*thorough_clears=*/true);
+  Scene& scene = mb.scene;
+  Instance& inst = mb.inst;
+  SyntheticOracle& oracle = mb.oracle;
+  const Arrangement &start = mb.start, &goal = mb.goal;
   CirsSolver cirs(oracle);
   PlannerSettings opt = firstPlanSettings();
   opt.perts_model_move_budget = 1000;
