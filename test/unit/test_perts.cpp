@@ -368,6 +368,13 @@ struct MutualBlockage {
     oracle.addHiddenBlock(0, goal.where[0], 1, Arrangement::kAtStart, thorough_clears);
     oracle.addHiddenBlock(1, goal.where[1], 0, Arrangement::kAtStart, thorough_clears);
   }
+  PertsResult solve(const PlannerSettings& settings) {
+    CirsSolver cirs(oracle);
+    Perts perts(scene, inst, oracle, cirs, settings, 1);
+    return perts.solve(start, goal, oracle.home(), Deadline::in(10.0));
+  }
+  bool replaysClean(const Solution& plan) { return replays(oracle, start, goal, oracle.home(), plan); }
+
   Scene scene;
   Instance inst;
   SyntheticOracle oracle;
@@ -380,23 +387,17 @@ struct MutualBlockage {
 // budget after it.
 TEST(Perts, AFailedMonotoneSearchProvesOneBuffer) {
   MutualBlockage mb(/*thorough_clears=*/false);
-  Scene& scene = mb.scene;
-  Instance& inst = mb.inst;
-  SyntheticOracle& oracle = mb.oracle;
-  const Arrangement &start = mb.start, &goal = mb.goal;
-  CirsSolver cirs(oracle);
   PlannerSettings opt = firstPlanSettings();
   opt.perts_model_move_budget = 1000;
   opt.perts_improve_effort = 1e9;  // never the budget
   opt.perts_drop_buffers = false;
-  Perts perts(scene, inst, oracle, cirs, opt, 1);
-  const PertsResult r = perts.solve(start, goal, oracle.home(), Deadline::in(10.0));
+  const PertsResult r = mb.solve(opt);
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.stats.buffer_lower_bound, 1);
   EXPECT_EQ(r.stats.model_plan_buffers, 1);
   EXPECT_EQ(r.stats.buffers, 1);
   EXPECT_EQ(r.perturbation_attempts, 0);
-  EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), r.solution));
+  EXPECT_TRUE(mb.replaysClean(r.solution));
 }
 
 // The same mutual blockage, but the thorough moves get through it (a way the roadmap lacks): the
@@ -404,15 +405,9 @@ TEST(Perts, AFailedMonotoneSearchProvesOneBuffer) {
 // relaxation's own count, finds the plan without buffers.
 TEST(Perts, TheGraspModelAsksForThePlanWithoutBuffers) {
   MutualBlockage mb(/*thorough_clears=*/true);
-  Scene& scene = mb.scene;
-  Instance& inst = mb.inst;
-  SyntheticOracle& oracle = mb.oracle;
-  const Arrangement &start = mb.start, &goal = mb.goal;
-  CirsSolver cirs(oracle);
   PlannerSettings opt = firstPlanSettings();
   opt.perts_model_move_budget = 1000;
-  Perts perts(scene, inst, oracle, cirs, opt, 1);
-  const PertsResult r = perts.solve(start, goal, oracle.home(), Deadline::in(10.0));
+  const PertsResult r = mb.solve(opt);
   ASSERT_TRUE(r.solved());
   EXPECT_EQ(r.stats.relaxation_buffer_bound, 0);
   EXPECT_EQ(r.stats.buffer_lower_bound, 1);
@@ -420,8 +415,8 @@ TEST(Perts, TheGraspModelAsksForThePlanWithoutBuffers) {
   EXPECT_EQ(r.stats.model_buffer_bound, 0);
   EXPECT_EQ(r.stats.buffers, 0);
   EXPECT_EQ(r.solution.motions.size(), 2u);
-  oracle.setThorough(true);  // the replay checks the moves as they were planned
-  EXPECT_TRUE(replays(oracle, start, goal, oracle.home(), r.solution));
+  mb.oracle.setThorough(true);  // the replay checks the moves as they were planned
+  EXPECT_TRUE(mb.replaysClean(r.solution));
 }
 
 }  // namespace
