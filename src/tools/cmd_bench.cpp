@@ -142,9 +142,9 @@ std::string experimentJson(const ExperimentConfig& cfg, const std::vector<RunRec
   return j.str();
 }
 
-// summary.md, the plots and the line on stdout of a protocol experiment's records in `out`
-// (results.csv written already). False when the plots failed.
-bool writeSummary(const ExperimentConfig& cfg, const std::vector<RunRecord>& records,
+// summary.md, the plots and the line on stdout of an experiment's records in `out` (results.csv
+// written already).
+void writeSummary(const ExperimentConfig& cfg, const std::vector<RunRecord>& records,
                   const std::map<int, SelectionCounts>& counts, const std::string& out, bool json, int instances) {
   const std::string summary = summaryMarkdown(records, cfg, counts);
   std::ofstream(out + "/summary.md") << summary;
@@ -161,7 +161,6 @@ bool writeSummary(const ExperimentConfig& cfg, const std::vector<RunRecord>& rec
                             : " (plots failed)")
               << "\n";
   }
-  return plotted;
 }
 
 // `rearrange bench merge DIR... [--out DIR] [--json]`: the slices of a sharded experiment joined.

@@ -83,7 +83,7 @@ TEST(SamplingPlanner, AnswersShelfQueriesTheSmallRoadmapCannot) {
   const LabeledRoadmap& rm = test::smallRoadmap();
   CollisionWorld world(s, test::robot(), c.ik), replay_world(s, test::robot(), c.ik);
   RoadmapPlanner roadmap(rm, world, c.roadmap_query, c.collision, test::heldObject());
-  SamplingPathPlanner sampling(roadmap, 5), same_seed(roadmap, 5);
+  SamplingPathPlanner sampling(roadmap.checker(), 5), same_seed(roadmap.checker(), 5);
   constexpr int kQueries = 16;
   constexpr long kSamples = 20000;
   int roadmap_solved = 0, sampling_solved = 0, sampling_only = 0;
@@ -116,7 +116,7 @@ TEST(SamplingPlanner, EndInCollisionFailsAtOnce) {
   const LabeledRoadmap& rm = test::smallRoadmap();
   CollisionWorld world(s, test::robot(), c.ik);
   RoadmapPlanner roadmap(rm, world, c.roadmap_query, c.collision, test::heldObject());
-  SamplingPathPlanner sampling(roadmap, 1);
+  SamplingPathPlanner sampling(roadmap.checker(), 1);
   ShelfQuery q = shelfQueries(s, rm, 1, 3).front();
   // An object inside the gripper's palm at the pre-grasp (8 cm behind the tool point, along the
   // approach): the goal collides.

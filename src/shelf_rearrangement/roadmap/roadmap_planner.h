@@ -115,9 +115,8 @@ class RoadmapPlanner {
   const LabeledRoadmap& roadmap() const { return roadmap_; }
   CollisionWorld& world() { return world_; }
   // The planner's checker, shared with whoever checks motions beside it (the sampling planner),
-  // so that one count covers them all; a planner may be passed where a checker is asked for.
+  // so that one count covers them all.
   MotionChecker& checker() { return checker_; }
-  operator MotionChecker&() { return checker_; }
 
  private:
   // Nodes the configuration joins the roadmap through: straight motions to its nearest nodes,
