@@ -77,7 +77,12 @@ grasp:
   approach_yaws_deg: [0, 15, -15, 30, -30, 45, -45]   # K = 7 side grasps per position
   below_top: 0.03        # grasp point on the axis, this far below the object's top
   pregrasp_distance: 0.05
-  lift: 0.05
+  # The object is lifted straight up this far after the grasp, before it is carried (and set
+  # down straight at its place), so that it never drags on the surface: 10 mm is the safety
+  # margin (2 mm) plus the sag of joint-space motions (an upright object's lowest point dips up
+  # to 1.7 mm below its waypoints' height) with room to spare; a tilted object's rim is kept
+  # off the surface by the collision check itself.
+  lift_height: 0.01
   # Axis of the tool frame that points straight up while grasping (the fingers close along the
   # horizontal axis perpendicular to the approach, the tool's z).
   tool_up_axis: [1.0, 0.0, 0.0]
@@ -100,6 +105,11 @@ roadmap:
 
 motion:
   check_step_deg: 0.5          # every exact check of a motion (and the validator) steps this finely
+  # A held object stays upright within this tilt (planner and validator): roadmap edges that
+  # tilt it further are not used with an object in hand. 30 keeps the planner's success and
+  # buffers (15 does not: README, Known limits); without a bound, transfers carried objects
+  # turned by up to 88 degrees. Set 5 for open containers, at the cost the README gives.
+  max_held_tilt_deg: 30.0
   connect_neighbours: 20       # nearest nodes tried when joining a configuration to the roadmap
   max_lazy_repairs: 30         # A* reruns after an edge fails the exact check
   shortcut_iterations: 40

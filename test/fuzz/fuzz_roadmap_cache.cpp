@@ -46,7 +46,9 @@ void walk(const LabeledRoadmap& rm) {
     require(rm.pregrasp_node[c].size() == grasps.size(), "pre-grasp nodes for other grasps");
     for (std::size_t g = 0; g < grasps.size(); ++g) {
       require(validNode(rm, rm.pregrasp_node[c][g]), "a missing pre-grasp node");
-      require(grasps[g].q_grasp.size() == kDof && grasps[g].q_pregrasp.size() == kDof, "a grasp of another dof");
+      require(
+          grasps[g].q_grasp.size() == kDof && grasps[g].q_lifted.size() == kDof && grasps[g].q_pregrasp.size() == kDof,
+          "a grasp of another dof");
       sum += rm.node(rm.pregrasp_node[c][g])[0] + grasps[g].q_grasp.sum();
     }
   }

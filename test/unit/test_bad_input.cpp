@@ -434,7 +434,7 @@ LabeledRoadmap tinyRoadmap() {
   rm.transit.resize(1);
   rm.transfer.resize(1);
   Grasp g;
-  g.q_grasp = g.q_pregrasp = JointVector::Constant(dof, 0.5);
+  g.q_grasp = g.q_lifted = g.q_pregrasp = JointVector::Constant(dof, 0.5);
   rm.cell_grasps.resize(2);
   rm.cell_grasps[0].grasps = {g};
   rm.pregrasp_node = {{1}, {}};
@@ -503,6 +503,7 @@ TEST(BadInput, RoadmapCacheWithIndicesOutOfRangeIsRefused) {
       {"pre-grasp of a missing node", [](LabeledRoadmap& rm) { rm.pregrasp_node[0].clear(); }},
       {"grasp of another dof",
        [](LabeledRoadmap& rm) { rm.cell_grasps[0].grasps[0].q_pregrasp = JointVector::Zero(3); }},
+      {"grasp of another dof", [](LabeledRoadmap& rm) { rm.cell_grasps[0].grasps[0].q_lifted = JointVector::Zero(3); }},
   };
   for (const auto& [reason, damage] : damages) {
     LabeledRoadmap rm = tinyRoadmap();

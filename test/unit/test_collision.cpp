@@ -53,7 +53,8 @@ TEST_F(Collision, HomeIsValidAgainstTheShelf) {
   std::vector<Eigen::Vector2d> goals;
   for (int c : s.goal_cells) goals.push_back(s.grid.center(c));
   EXPECT_TRUE(world.clearOfObjects(goals.data(), static_cast<int>(goals.size()), c.collision.safety_margin));
-  EXPECT_TRUE(world.valid(goals.data(), static_cast<int>(goals.size()), c.collision.safety_margin));
+  EXPECT_TRUE(
+      world.valid(goals.data(), static_cast<int>(goals.size()), c.collision.safety_margin, c.collision.max_held_tilt));
 }
 
 TEST_F(Collision, GripperInTheCeilingIsDetected) {
@@ -89,16 +90,62 @@ TEST_F(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
     const Eigen::Vector2d in_palm = at - 0.04 * approach;
     EXPECT_FALSE(world.clearOfObjects(&in_palm, 1, 0.0)) << "yaw " << g.yaw;
     EXPECT_FALSE(world.armCells(0.0).none());
-    // The held object at the grasp is clear of the shelf and of the arm.
+    // The held object, whole, stands on the surface at the grasp: within the margin of the
+    // support, so only a lift may start there (on_support), and it is upright.
+    const double tilt = c.collision.max_held_tilt;
     world.setConfiguration(g.q_grasp, &held);
-    EXPECT_TRUE(world.heldValid(0.0));
-    EXPECT_TRUE(world.heldValid(c.collision.safety_margin));
-    // It stands exactly where the object stood (its shape starts kHeldClearance up).
-    EXPECT_TRUE(world.heldCells(0.0).test(cell));
+    EXPECT_LT(world.heldTilt(), c.ik.orientation_tolerance + 1e-9);
+    EXPECT_FALSE(world.heldValid(c.collision.safety_margin, tilt));
+    EXPECT_TRUE(world.heldValid(c.collision.safety_margin, tilt, true));
+    EXPECT_TRUE(world.heldCells(0.0).test(cell));  // exactly where the object stood
+    // Lifted, it is clear of the shelf and of the arm by the margin.
+    world.setConfiguration(g.q_lifted, &held);
+    EXPECT_TRUE(world.heldValid(c.collision.safety_margin, tilt));
     // And with an object in its place elsewhere: the held cylinder touches a neighbour that
     // overlaps it.
     const Eigen::Vector2d overlapping = at + Eigen::Vector2d(0.0, 0.05);
     EXPECT_FALSE(world.clearOfObjects(&overlapping, 1, 0.0));
+  }
+}
+
+// A lift may rest the held object on the surface, not push it in: 2 mm below the grasp (more
+// than the 0.5 mm the IK's tolerance allows, on top of IK's own error) the support is hit even
+// on_support.
+TEST_F(Collision, TheHeldObjectMayRestOnTheSupportButNotSinkIntoIt) {
+  GraspGenerator gen(world, c.grasp, c.collision);
+  const int cell = s.grid.index(1, 10);
+  const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
+  ASSERT_FALSE(pg.grasps.empty());
+  const Grasp& g = pg.grasps.front();
+  const HeldObject held = test::heldObject();
+  std::mt19937_64 rng(5);
+  JointVector sunk;
+  ASSERT_TRUE(world.kinematics().solve(gen.toolTarget(s.grid.center(cell), g.yaw, 0.0, -0.002), g.q_grasp, rng, sunk));
+  world.setConfiguration(sunk, &held);
+  ASSERT_LT(world.toolPose().translation().z(), graspZ(s, c.grasp) - 0.0015);
+  EXPECT_FALSE(world.heldValid(c.collision.safety_margin, c.collision.max_held_tilt, true));
+  EXPECT_FALSE(world.heldValid(0.0, c.collision.max_held_tilt, true));
+}
+
+// Rolling the wrist tilts the held object: past max_held_tilt it is not valid, whatever it
+// clears; within the bound it is.
+TEST_F(Collision, TheHeldObjectIsKeptUprightWithinTheBound) {
+  GraspGenerator gen(world, c.grasp, c.collision);
+  const int cell = s.grid.index(1, 10);
+  const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
+  ASSERT_FALSE(pg.grasps.empty());
+  const HeldObject held = test::heldObject();
+  const double bound = c.collision.max_held_tilt;
+  for (const Grasp& g : pg.grasps) {
+    const int last = static_cast<int>(g.q_pregrasp.size()) - 1;
+    for (const double roll : {0.5 * bound, 2.0 * bound}) {
+      JointVector q = g.q_pregrasp;
+      q[last] += q[last] + roll <= test::robot()->upper()[last] ? roll : -roll;
+      world.setConfiguration(q, &held);
+      EXPECT_NEAR(world.heldTilt(), roll, 0.01) << "yaw " << g.yaw;
+      EXPECT_EQ(world.heldValid(c.collision.safety_margin, bound), roll < bound) << "yaw " << g.yaw;
+      EXPECT_TRUE(world.heldValid(c.collision.safety_margin, M_PI / 2)) << "yaw " << g.yaw;
+    }
   }
 }
 

@@ -138,6 +138,8 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   const std::string path = testing::TempDir() + "experiment_results.csv";
   RunRecord r = run(kNonMonotone, 9, 4, "PERTS(CIRS)", true, true, 2.5, 1, 2, 1, 1);
   r.stats.execution_seconds = 61.25;
+  r.stats.max_held_tilt_deg = 3.5;
+  r.stats.min_held_clearance_mm = 8.25;
   writeCsv({r}, path);
   std::ifstream in(path);
   std::string header, row, extra;
@@ -145,11 +147,11 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   ASSERT_TRUE(std::getline(in, row));
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header,
-            "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,actions,buffers,"
-            "buffers_dropped,"
+            "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,max_held_tilt_deg,"
+            "min_held_clearance_mm,actions,buffers,buffers_dropped,"
             "relaxation_buffer_bound,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,"
             "sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,10,1,2,1,1,1,0,0,0,0");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,3.5,8.25,10,1,2,1,1,1,0,0,0,0");
   std::remove(path.c_str());
 }
 

@@ -70,20 +70,30 @@ TEST_F(GraspsOfAllCells, GraspAndPregraspPosesMatchTheirTargets) {
       const auto [dp, dr] = Kinematics::poseError(kin.toolPose(g.q_grasp), gen_->toolTarget(pg.xy, g.yaw, 0.0));
       EXPECT_LE(dp, c.ik.position_tolerance + 1e-9);
       EXPECT_LE(dr, c.ik.orientation_tolerance + 1e-9);
-      const Eigen::Isometry3d pre_target = gen_->toolTarget(pg.xy, g.yaw, 0.05);
+      const double lift = c.grasp.lift_height;
+      ASSERT_NEAR(lift, 0.01, 1e-12);
+      const Eigen::Isometry3d lifted_target = gen_->toolTarget(pg.xy, g.yaw, 0.0, lift);
+      const auto [lp, lr] = Kinematics::poseError(kin.toolPose(g.q_lifted), lifted_target);
+      EXPECT_LE(lp, c.ik.position_tolerance + 1e-9);
+      EXPECT_LE(lr, c.ik.orientation_tolerance + 1e-9);
+      const Eigen::Isometry3d pre_target = gen_->toolTarget(pg.xy, g.yaw, 0.05, lift);
       const auto [pp, pr] = Kinematics::poseError(kin.toolPose(g.q_pregrasp), pre_target);
       EXPECT_LE(pp, c.ik.position_tolerance + 1e-9);
       EXPECT_LE(pr, c.ik.orientation_tolerance + 1e-9);
-      // The pre-grasp is 0.05 back along the horizontal approach.
-      const Eigen::Vector3d back = gen_->toolTarget(pg.xy, g.yaw, 0.0).translation() - pre_target.translation();
+      // The lifted pose is straight above the grasp; the pre-grasp 0.05 back from it along the
+      // horizontal approach.
+      const Eigen::Vector3d up = lifted_target.translation() - gen_->toolTarget(pg.xy, g.yaw, 0.0).translation();
+      EXPECT_NEAR((up - Eigen::Vector3d(0, 0, lift)).norm(), 0.0, 1e-12);
+      const Eigen::Vector3d back = lifted_target.translation() - pre_target.translation();
       EXPECT_NEAR(back.norm(), 0.05, 1e-12);
       EXPECT_NEAR(back.z(), 0.0, 1e-12);
       EXPECT_NEAR(std::atan2(back.y(), back.x()), g.yaw, 1e-9);
-      EXPECT_NEAR((kin.toolPose(g.q_grasp).translation() - kin.toolPose(g.q_pregrasp).translation()).norm(), 0.05,
+      EXPECT_NEAR((kin.toolPose(g.q_lifted).translation() - kin.toolPose(g.q_pregrasp).translation()).norm(), 0.05,
                   2 * c.ik.position_tolerance);
       // Grasp point: on the axis, below_top under the top.
       EXPECT_NEAR(kin.toolPose(g.q_grasp).translation().z(), graspZ(s, c.grasp), c.ik.position_tolerance);
       EXPECT_TRUE(kin.robot().withinLimits(g.q_grasp));
+      EXPECT_TRUE(kin.robot().withinLimits(g.q_lifted));
       EXPECT_TRUE(kin.robot().withinLimits(g.q_pregrasp));
     }
   }

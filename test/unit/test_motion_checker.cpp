@@ -36,7 +36,8 @@ bool replayValid(CollisionWorld& world, const JointVector& a, const JointVector&
   for (int i = 0; i <= n; ++i) {
     world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), holding ? &held : nullptr);
     if (statics == MotionChecker::Statics::All && !world.robotValid(c.safety_margin)) return false;
-    if (holding && statics != MotionChecker::Statics::None && !world.heldValid(c.safety_margin)) return false;
+    if (holding && statics != MotionChecker::Statics::None && !world.heldValid(c.safety_margin, c.max_held_tilt))
+      return false;
     if (!world.clearOfObjects(objects.data(), static_cast<int>(objects.size()), c.safety_margin)) return false;
   }
   return true;
@@ -102,7 +103,7 @@ TEST(MotionChecker, CountsEveryConfigurationPosed) {
   ASSERT_TRUE(checker.segmentValid(home, b, StandingObjects(), false, MotionChecker::Statics::All));
   EXPECT_EQ(checker.checks(), n + 1);
   // A start already checked is not checked again.
-  ASSERT_TRUE(checker.segmentValid(home, b, StandingObjects(), true, MotionChecker::Statics::All, true));
+  ASSERT_TRUE(checker.segmentValid(home, b, StandingObjects(), false, MotionChecker::Statics::All, true));
   EXPECT_EQ(checker.checks(), 2 * n + 1);
   // A pose for a caller's own queries is counted too, and is waypoint i of n.
   checker.poseAt(home, b, 3, n, false);

@@ -39,6 +39,8 @@ PlanResult distinctFigures() {
   s.pruned_moves = 82;
   s.planning_seconds = 1.5;
   s.execution_seconds = 60.25;
+  s.max_held_tilt_deg = 2.5;
+  s.min_held_clearance_mm = 7.75;
   s.motion.motion_queries = 44;
   s.motion.collision_checks = 83;
   s.motion.sampling_queries = 84;
@@ -79,6 +81,8 @@ TEST(Outcome, JsonLineHasItsKeysInOrder) {
                                           "objects",
                                           "planning_seconds",
                                           "execution_seconds",
+                                          "max_held_tilt_deg",
+                                          "min_held_clearance_mm",
                                           "actions",
                                           "buffers",
                                           "buffers_dropped",
@@ -112,6 +116,8 @@ TEST(Outcome, JsonLineKeysShowTheirOwnFigures) {
                                                     {"objects", "9"},
                                                     {"planning_seconds", "1.5"},
                                                     {"execution_seconds", "60.25"},
+                                                    {"max_held_tilt_deg", "2.5"},
+                                                    {"min_held_clearance_mm", "7.75"},
                                                     {"actions", "11"},
                                                     {"buffers", "2"},
                                                     {"buffers_dropped", "3"},
@@ -148,11 +154,12 @@ TEST(Outcome, CsvHeaderAndRowComeFromTheSameFigures) {
   ASSERT_TRUE(std::getline(in, header));
   ASSERT_TRUE(std::getline(in, row));
   EXPECT_EQ(header,
-            "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,actions,buffers,"
-            "buffers_dropped,relaxation_buffer_bound,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,"
+            "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,max_held_tilt_deg,"
+            "min_held_clearance_mm,actions,buffers,buffers_dropped,relaxation_buffer_bound,buffer_lower_bound,model_"
+            "buffer_bound,motion_queries,moves_tried,"
             "sampling_queries,"
             "sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,11,2,3,0,1,7,44,81,84,85");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,2.5,7.75,11,2,3,0,1,7,44,81,84,85");
   std::remove(path.c_str());
 }
 

@@ -501,6 +501,10 @@ TEST_F(Planner, ThoroughMovesReachWhatTheRoadmapMisses) {
           const JointVector &a = seg.waypoints[i], &b = seg.waypoints[i + 1];
           const int n = interpolationSegments(a, b, c.validator.step);
           for (int j = 0; j <= n; ++j) {
+            // The grasp and the release: the held object stands on the support (as the validator).
+            using Kind = TrajectorySegment::Kind;
+            check.setHeldOnSupport((seg.kind == Kind::Lift && i == 0 && j == 0) ||
+                                   (seg.kind == Kind::Lower && i + 2 == seg.waypoints.size() && j == n));
             const std::string hit = check.collision(a + (b - a) * (static_cast<double>(j) / n));
             EXPECT_TRUE(hit.empty()) << inst.source << ", object " << object << ", " << kindName(seg.kind) << ": "
                                      << hit;

@@ -69,7 +69,7 @@ bool replayValid(CollisionWorld& world, const std::vector<JointVector>& path, co
       const JointVector c = path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n);
       if ((c - robot.lower()).minCoeff() < 0 || (robot.upper() - c).minCoeff() < 0) return false;
       world.setConfiguration(c, q.holding ? &held : nullptr);
-      if (!world.valid(q.xy.data(), static_cast<int>(q.xy.size()), s.safety_margin)) return false;
+      if (!world.valid(q.xy.data(), static_cast<int>(q.xy.size()), s.safety_margin, s.max_held_tilt)) return false;
     }
   }
   return true;

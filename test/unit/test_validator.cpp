@@ -35,7 +35,7 @@ bool straightLineClear(CollisionWorld& world, const JointVector& a, const JointV
   const double margin = c.collision.safety_margin;
   for (int i = 0; i <= n; ++i) {
     world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), held);
-    if (!world.robotValid(margin) || (held && !world.heldValid(margin))) return false;
+    if (!world.robotValid(margin) || (held && !world.heldValid(margin, c.collision.max_held_tilt))) return false;
   }
   return true;
 }
@@ -48,8 +48,9 @@ TrajectorySegment segment(TrajectorySegment::Kind kind, bool holding, std::vecto
   return s;
 }
 
-// Picks the object standing at `cell` and puts it back: transit home -> pre-grasp, approach,
-// transfer back to the pre-grasp and place again holding it, retreat.
+// Picks the object standing at `cell` and puts it back: transit home -> pre-grasp, approach
+// (over the object, down to it), lift, transfer back to the pre-grasp, place (in over the
+// cell), lower, retreat (up and out). Segment indices as kLift and the others below.
 Motion pickAndPutBack(int object, int cell, const Grasp& g, const JointVector& home) {
   Motion m;
   m.object = object;
@@ -57,12 +58,15 @@ Motion pickAndPutBack(int object, int cell, const Grasp& g, const JointVector& h
   m.to = static_cast<int16_t>(cell);
   using K = TrajectorySegment::Kind;
   m.segments.push_back(segment(K::Transit, false, {home, g.q_pregrasp}));
-  m.segments.push_back(segment(K::Approach, false, {g.q_pregrasp, g.q_grasp}));
-  m.segments.push_back(segment(K::Transfer, true, {g.q_grasp, g.q_pregrasp}));
-  m.segments.push_back(segment(K::Place, true, {g.q_pregrasp, g.q_grasp}));
-  m.segments.push_back(segment(K::Retreat, false, {g.q_grasp, g.q_pregrasp}));
+  m.segments.push_back(segment(K::Approach, false, {g.q_pregrasp, g.q_lifted, g.q_grasp}));
+  m.segments.push_back(segment(K::Lift, true, {g.q_grasp, g.q_lifted}));
+  m.segments.push_back(segment(K::Transfer, true, {g.q_lifted, g.q_pregrasp}));
+  m.segments.push_back(segment(K::Place, true, {g.q_pregrasp, g.q_lifted}));
+  m.segments.push_back(segment(K::Lower, true, {g.q_lifted, g.q_grasp}));
+  m.segments.push_back(segment(K::Retreat, false, {g.q_grasp, g.q_lifted, g.q_pregrasp}));
   return m;
 }
+constexpr int kLift = 2, kTransfer = 3, kPlace = 4, kLower = 5, kRetreat = 6;
 
 // Where a rejection is expected; kAnywhere for a place the test leaves open.
 constexpr int kAnywhere = -2;
@@ -131,6 +135,21 @@ class Validator : public ::testing::Test {
     const Config& c = test::config();
     return validateSolution(c.scene, c.grasp, c.validator, test::robot(), inst, sol);
   }
+  // The hand-made grasp's tool pose `up` above the grasp height and `aside` in the plane, by IK
+  // from the grasp configuration.
+  static JointVector toolAt(double up, const Eigen::Vector2d& aside = Eigen::Vector2d::Zero()) {
+    const Config& c = test::config();
+    GraspGenerator gen(*world_, c.grasp, c.collision);
+    const Eigen::Isometry3d target =
+        gen.toolTarget(c.scene.grid.center(plan_->cell) + aside, plan_->grasp.yaw, 0.0, up);
+    std::mt19937_64 rng(11);
+    JointVector out;
+    if (!world_->kinematics().solve(target, plan_->grasp.q_grasp, rng, out)) {
+      ADD_FAILURE() << "no IK solution " << up << " m above the grasp";
+      return plan_->grasp.q_grasp;
+    }
+    return out;
+  }
 
   static CollisionWorld* world_;
   static std::optional<HandMade> plan_;
@@ -145,6 +164,10 @@ TEST_F(Validator, HandMadePickAndPlacePasses) {
   EXPECT_TRUE(r.valid) << r.message << " at motion " << r.motion << " segment " << r.segment << " waypoint "
                        << r.waypoint;
   EXPECT_NE(r.message.find("valid"), std::string::npos);
+  // Upright throughout (the IK's orientation tolerance), carried at the lift height (the IK's
+  // position tolerance and the sag of the straight joint motion to the pre-grasp).
+  EXPECT_LT(r.max_held_tilt, 0.01);
+  EXPECT_NEAR(r.min_held_clearance, test::config().grasp.lift_height, 0.002);
   // The same plan twice (picked and put back again) is valid too.
   Solution twice = validPlan();
   Motion again = twice.motions[0];
@@ -271,14 +294,22 @@ TEST_F(Validator, WrongFinalArrangementIsRejected) {
 TEST_F(Validator, InconsistentMotionsAreRejected) {
   const Config& c = test::config();
   const Scene& s = c.scene;
-  {  // Claims to place at another cell while the tool releases at the plan's cell.
+  {  // Claims to place at another cell while the tool lowers the object at the plan's cell.
     Solution bad = validPlan();
     bad.motions[0].to = static_cast<int16_t>(s.grid.index(6, 0));
-    EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kAnywhere, kAnywhere, "away from cell"));
+    EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kLower, 0, "off the vertical over its target cell"));
   }
-  {  // Never holds the object.
+  {  // Lifts and lowers without holding the object.
     Solution bad = validPlan();
     for (auto& seg : bad.motions[0].segments) seg.holding = false;
+    EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kLift, 0, "a lift or lowering without the object"));
+  }
+  {  // Never holds the object (the same motions, none of them a lift or lowering).
+    Solution bad = validPlan();
+    for (auto& seg : bad.motions[0].segments) {
+      seg.holding = false;
+      seg.kind = TrajectorySegment::Kind::Transit;
+    }
     EXPECT_TRUE(rejected(validate(oneObject(), bad), kAnywhere, kAnywhere, kAnywhere, "never grasped"));
   }
   {  // Wrong `from`.
@@ -308,10 +339,78 @@ TEST_F(Validator, HeldObjectIsCheckedAgainstTheShelf) {
   world_->setConfiguration(q_low);
   ASSERT_TRUE(world_->robotValid(0.0));
   Solution bad = validPlan();
-  bad.motions[0].segments[2].waypoints = {plan_->grasp.q_grasp, q_low, plan_->grasp.q_pregrasp};
+  bad.motions[0].segments[kTransfer].waypoints = {plan_->grasp.q_lifted, q_low, plan_->grasp.q_pregrasp};
   const ValidationReport r = validate(oneObject(), bad);
-  EXPECT_TRUE(rejected(r, 0, 2, kAnywhere, "held object"));
+  EXPECT_TRUE(rejected(r, 0, kTransfer, kAnywhere, "held object"));
   EXPECT_NE(r.message.find("support"), std::string::npos) << r.message;
+}
+
+// The whole held cylinder is checked against the shelf: a transfer that dips it 1 mm into the
+// surface, at the grasp's own position, is rejected where it goes in.
+TEST_F(Validator, HeldObjectDippingIntoTheSurfaceIsRejected) {
+  const JointVector dip = toolAt(-0.001);
+  Solution bad = validPlan();
+  bad.motions[0].segments[kTransfer].waypoints = {plan_->grasp.q_lifted, dip, plan_->grasp.q_lifted,
+                                                  plan_->grasp.q_pregrasp};
+  EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kTransfer, kAnywhere, "held object penetrates shelf support"));
+}
+
+// Carrying the object off without the lift: the transfer starts at the grasp, the object on the
+// surface (the lift segment left out).
+TEST_F(Validator, CarryingWithoutTheLiftIsRejected) {
+  Solution bad = validPlan();
+  std::vector<TrajectorySegment>& segs = bad.motions[0].segments;
+  segs.erase(segs.begin() + kLift);
+  segs[kLift].waypoints.front() = plan_->grasp.q_grasp;  // the transfer, now in the lift's place
+  EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kLift, 0, "without lifting it first"));
+}
+
+// A lift of 3 mm instead of lift_height, the transfer going on from there.
+TEST_F(Validator, ShallowLiftIsRejected) {
+  const JointVector low = toolAt(0.003);
+  Solution bad = validPlan();
+  std::vector<TrajectorySegment>& segs = bad.motions[0].segments;
+  segs[kLift].waypoints.back() = low;
+  segs[kTransfer].waypoints.insert(segs[kTransfer].waypoints.begin(), low);
+  EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kLift, 1, "lifts the object only 3.0 mm"));
+}
+
+// Letting go of the object lift_height above its cell: the lowering left out, the retreat
+// starting where the place ended.
+TEST_F(Validator, ReleasingWithoutTheLoweringIsRejected) {
+  Solution bad = validPlan();
+  std::vector<TrajectorySegment>& segs = bad.motions[0].segments;
+  segs.erase(segs.begin() + kLower);
+  segs[kLower].waypoints.erase(segs[kLower].waypoints.begin());  // the retreat, from q_lifted
+  EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kLower, 0, "without lowering it"));
+}
+
+// A lift that swings the tool 2 cm sideways on its way up.
+TEST_F(Validator, LiftOffTheVerticalIsRejected) {
+  const Eigen::Vector2d aside(-std::sin(plan_->grasp.yaw), std::cos(plan_->grasp.yaw));
+  const JointVector swung = toolAt(0.005, 0.02 * aside);
+  Solution bad = validPlan();
+  std::vector<TrajectorySegment>& segs = bad.motions[0].segments;
+  segs[kLift].waypoints.insert(segs[kLift].waypoints.begin() + 1, swung);
+  EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kLift, 0, "off the vertical over where it stood"));
+}
+
+// The transfer rolls the wrist at the pre-grasp, 5 degrees past the tilt bound, and back. With
+// the bound 10 degrees higher the same plan is valid, so the tilt alone rejects it.
+TEST_F(Validator, HeldObjectTiltedPastTheBoundIsRejected) {
+  const Config& c = test::config();
+  const double roll = c.validator.max_held_tilt + 5.0 * kDegToRad;
+  JointVector rolled = plan_->grasp.q_pregrasp;
+  const int last = static_cast<int>(rolled.size()) - 1;
+  rolled[last] += rolled[last] + roll <= test::robot()->upper()[last] ? roll : -roll;
+  Solution bad = validPlan();
+  bad.motions[0].segments[kTransfer].waypoints = {plan_->grasp.q_lifted, plan_->grasp.q_pregrasp, rolled,
+                                                  plan_->grasp.q_pregrasp};
+  EXPECT_TRUE(rejected(validate(oneObject(), bad), 0, kTransfer, 1, "tilted"));
+  ValidatorSettings loose = c.validator;
+  loose.max_held_tilt = roll + 5.0 * kDegToRad;
+  const ValidationReport r = validateSolution(c.scene, c.grasp, loose, test::robot(), oneObject(), bad);
+  EXPECT_TRUE(r.valid) << r.message;
 }
 
 namespace {
@@ -494,14 +593,14 @@ TEST_F(ValidatorMovedObject, RetreatThroughThePlacedObjectIsRejected) {
   expectRejectedWhereTheArmEntersTheMovedObject(
       [](const RealPlan& p, int m, TrajectorySegment& seg, Eigen::Vector2d& xy) {
         const Motion& mo = p.solution.motions[m];
-        EXPECT_EQ(mo.segments[3].kind, Kind::Place);
-        EXPECT_EQ(mo.segments[4].kind, Kind::Retreat);
-        const std::optional<JointVector> in = deeper(mo.segments[3], 0.03);
+        EXPECT_EQ(mo.segments[kPlace].kind, Kind::Place);
+        EXPECT_EQ(mo.segments[kRetreat].kind, Kind::Retreat);
+        const std::optional<JointVector> in = deeper(mo.segments[kPlace], 0.03);
         if (!in) return -1;
-        seg = mo.segments[4];
+        seg = mo.segments[kRetreat];
         seg.waypoints.insert(seg.waypoints.begin() + 1, {*in, seg.waypoints.front()});
         xy = test::smallConfig().scene.grid.center(mo.to);
-        return 4;
+        return kRetreat;
       });
 }
 
@@ -569,16 +668,17 @@ const Agreement& agreement() {
       std::ostringstream where;
       where.precision(17);
       where << " at q = [" << q.transpose() << "]";
-      if (!world.valid(objects.data(), 12, 0.0)) {
+      if (!world.valid(objects.data(), 12, 0.0, c.collision.max_held_tilt)) {
         ++r.cw_contact;
         if (hit.empty()) r.contact_missed.push_back("validator finds no penetration" + where.str());
       }
-      if (world.valid(objects.data(), 12, c.collision.safety_margin)) {
+      if (world.valid(objects.data(), 12, c.collision.safety_margin, c.collision.max_held_tilt)) {
         ++r.cw_clear;
         if (!hit.empty()) r.margin_violated.push_back(hit + where.str());
       }
-      if (world.valid(objects.data(), 12, 0.001) && !hit.empty()) ++r.clear_1mm_but_penetrating;
-      if (world.valid(objects.data(), 12, 0.0) && !hit.empty()) ++r.clear_0_but_penetrating;
+      if (world.valid(objects.data(), 12, 0.001, c.collision.max_held_tilt) && !hit.empty())
+        ++r.clear_1mm_but_penetrating;
+      if (world.valid(objects.data(), 12, 0.0, c.collision.max_held_tilt) && !hit.empty()) ++r.clear_0_but_penetrating;
     }
     return r;
   }();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <random>
@@ -451,6 +452,26 @@ void writeExecutionSeconds(std::ostream& md, const SummaryInput& in) {
   md << "\n";
 }
 
+// The held object over every solved plan: how far it tilted, how close to the surface it came
+// while carried (the validator's figures).
+void writeHeldObject(std::ostream& md, const SummaryInput& in) {
+  md << "\nHeld object over the solved plans, largest tilt from upright / smallest height above the surface "
+        "while carried:";
+  for (const auto& m : in.methods) {
+    double tilt = -1.0, clearance = std::numeric_limits<double>::infinity();
+    for (const RunRecord& r : in.records)
+      if (r.method == m && r.solved()) {
+        tilt = std::max(tilt, r.stats.max_held_tilt_deg);
+        if (r.stats.min_held_clearance_mm >= 0.0) clearance = std::min(clearance, r.stats.min_held_clearance_mm);
+      }
+    if (tilt < 0.0) continue;
+    std::ostringstream figures;
+    figures << std::fixed << std::setprecision(2) << tilt << " deg / " << clearance << " mm";
+    md << ' ' << m << ' ' << figures.str() << ';';
+  }
+  md << "\n";
+}
+
 void writeSamplingQueries(std::ostream& md, const SummaryInput& in) {
   md << "\nSampling-planner queries of the thorough moves, all runs (paths found):";
   for (const auto& m : in.methods) {
@@ -479,6 +500,7 @@ std::string summaryMarkdown(const std::vector<RunRecord>& records, const Experim
   if (in.reports_buffers) writeBufferFigures(md, in);
   writeMotionQueriesPerObject(md, in);
   writeExecutionSeconds(md, in);
+  writeHeldObject(md, in);
   if (in.reports_buffers) writeSamplingQueries(md, in);
   return md.str();
 }

@@ -70,7 +70,7 @@ void timeCheckAndIk(const CollisionSettings& collision, const RobotModel& robot,
   const JointVector q = roadmap.nodeConfig(static_cast<int>(rng() % roadmap.nodeCount()));
   auto t0 = Clock::now();
   world.setConfiguration(q);
-  volatile bool ok = world.valid(xy, n, collision.safety_margin);
+  volatile bool ok = world.valid(xy, n, collision.safety_margin, collision.max_held_tilt);
   (void)ok;
   out.checks.push_back(micros(t0, Clock::now()));
 

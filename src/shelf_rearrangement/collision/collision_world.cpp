@@ -109,15 +109,13 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
     s.half_extents = btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2);
     s.world = btTransform(btMatrix3x3::getIdentity(), btVector3(b.center.x(), b.center.y(), b.center.z()));
     s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
+    s.support = std::abs(b.center.z() + b.size.z() / 2 - scene.surface_z) < 1e-9;
     static_shapes_.push_back(std::move(s));
   }
-  // The held cylinder is carried just clear of the surface it stands on: its collision shape
-  // starts kHeldClearance above its true bottom (see standardHeldObject).
-  held_.shape = std::make_unique<btCylinderShapeZ>(
-      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2));
+  const btVector3 held_half(scene.object_radius, scene.object_radius, scene.object_height / 2);
+  held_.shape = std::make_unique<btCylinderShapeZ>(held_half);
   held_.shape->setMargin(kShapeMargin);
-  held_.half_extents =
-      btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2);
+  held_.half_extents = held_half;
   // Against the shelf and the arm the held cylinder counts as its bounding box (the box test is
   // exact and conservative; Bullet's GJK misjudged some box-cylinder contacts).
   held_.is_box = true;
@@ -242,10 +240,26 @@ bool CollisionWorld::robotValid(double margin) const {
   return true;
 }
 
-bool CollisionWorld::heldValid(double margin) const {
+double CollisionWorld::heldTilt() const {
+  return has_held_ ? std::acos(std::min(btScalar(1), std::max(btScalar(-1), held_.world.getBasis().getColumn(2).z())))
+                   : 0.0;
+}
+
+bool CollisionWorld::heldValid(double margin, double max_tilt, bool on_support) const {
   if (!has_held_) return true;
-  for (const Shape& s : static_shapes_)
-    if (touches(held_, s, margin)) return false;
+  if (heldTilt() > max_tilt) return false;
+  for (const Shape& s : static_shapes_) {
+    if (on_support && s.support) {
+      // The held box raised by the depth allowed, then touching counts: a negative margin
+      // would not do, as the separating-axis test's degenerate edge axes (parallel box axes)
+      // would then separate boxes that overlap.
+      btTransform raised = held_.world;
+      raised.getOrigin().setZ(raised.getOrigin().z() + kin_.settings().position_tolerance);
+      if (!boxesSeparated(raised, held_.half_extents, s.world, s.half_extents, 0.0)) return false;
+    } else if (touches(held_, s, margin)) {
+      return false;
+    }
+  }
   for (int i : held_check_shapes_)
     if (touches(held_, robot_shapes_[i], margin)) return false;
   return true;

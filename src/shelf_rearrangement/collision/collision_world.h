@@ -40,13 +40,19 @@ class CollisionWorld {
 
   // Robot against the shelf and itself (non-adjacent, non-disabled link pairs).
   bool robotValid(double margin) const;
-  // Held object against the shelf and the robot links not rigid with the tool.
-  bool heldValid(double margin) const;
+  // Held object upright within max_tilt and clear of the shelf and the robot links not rigid
+  // with the tool. `on_support`: the lift right after a grasp or the lowering right before a
+  // release, where the object stands on (or just above) the surface under it: against the shelf
+  // boxes whose top is that surface it must not go deeper than the IK's position tolerance, the
+  // error a grasp configuration may have; everything else keeps the margin.
+  bool heldValid(double margin, double max_tilt, bool on_support = false) const;
+  // The held object's axis from the vertical, radians, at the last configuration set.
+  double heldTilt() const;
   // Robot (and held object) against cylinders standing at `objects` (x, y of the axes).
   bool clearOfObjects(const Eigen::Vector2d* objects, int count, double margin) const;
-  // Everything at once: the scene with these objects.
-  bool valid(const Eigen::Vector2d* objects, int count, double margin) const {
-    return robotValid(margin) && (!has_held_ || heldValid(margin)) && clearOfObjects(objects, count, margin);
+  // Everything at once: the scene with these objects, a held object upright within max_tilt.
+  bool valid(const Eigen::Vector2d* objects, int count, double margin, double max_tilt) const {
+    return robotValid(margin) && (!has_held_ || heldValid(margin, max_tilt)) && clearOfObjects(objects, count, margin);
   }
   // Grid cells where a standing object would touch the robot / the held object.
   CellMask armCells(double margin) const;
@@ -71,6 +77,7 @@ class CollisionWorld {
     btTransform world = btTransform::getIdentity();
     btVector3 aabb_min{0, 0, 0}, aabb_max{0, 0, 0};
     bool is_box = false;
+    bool support = false;    // a shelf box whose top is the surface the objects stand on
     btVector3 half_extents;  // the box, or the bounding box of a cylinder or sphere
     // Planar shadow of the shape within the objects' height slab (see objectTouches), cached
     // per configuration and margin.

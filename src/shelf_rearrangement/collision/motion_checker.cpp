@@ -26,8 +26,10 @@ bool MotionChecker::configurationValid(const JointVector& q, const StandingObjec
   const double margin = collision_.safety_margin;
   world_.setConfiguration(q, holding ? &held_ : nullptr);
   ++checks_;
-  if (statics == Statics::All && !world_.robotValid(margin)) return false;
-  if (holding && statics != Statics::None && !world_.heldValid(margin)) return false;
+  const bool on_support = statics == Statics::AllOnSupport;
+  if ((statics == Statics::All || on_support) && !world_.robotValid(margin)) return false;
+  if (holding && statics != Statics::None && !world_.heldValid(margin, collision_.max_held_tilt, on_support))
+    return false;
   return world_.clearOfObjects(objects.xy, objects.count, margin);
 }
 

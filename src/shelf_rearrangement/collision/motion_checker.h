@@ -44,9 +44,10 @@ class MotionChecker {
   MotionChecker& operator=(const MotionChecker&) = delete;
 
   // What a check covers beside the objects: nothing (a motion already verified against what
-  // does not move), robot vs shelf and itself plus the held object vs shelf and arm, or the held
-  // object alone.
-  enum class Statics { None, All, HeldOnly };
+  // does not move), robot vs shelf and itself plus the held object vs shelf and arm (and its
+  // tilt), the held object alone, or All for a lift or lowering at a grasp, where the held object
+  // may rest on the surface under it (CollisionWorld::heldValid's on_support).
+  enum class Statics { None, All, HeldOnly, AllOnSupport };
 
   // Exact check of the straight joint motion a -> b at the check step (waypoints coarse to
   // fine). `a_checked`: a itself has passed this check already and is not checked again.

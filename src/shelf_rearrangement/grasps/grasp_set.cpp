@@ -5,18 +5,8 @@
 
 namespace shelf {
 
-Eigen::Isometry3d GraspGenerator::toolTarget(const Eigen::Vector2d& xy, double yaw, double back) const {
-  const Eigen::Vector3d approach(std::cos(yaw), std::sin(yaw), 0.0);
-  const Eigen::Vector3d up_tool = grasp_.tool_up_axis;
-  const Eigen::Vector3d z_tool = Eigen::Vector3d::UnitZ();
-  // Tool basis (up, z x up, z) maps to world (+z, approach x +z, approach).
-  Eigen::Matrix3d tool, world;
-  tool << up_tool, z_tool.cross(up_tool), z_tool;
-  world << Eigen::Vector3d::UnitZ(), approach.cross(Eigen::Vector3d::UnitZ()), approach;
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = world * tool.transpose();
-  t.translation() = Eigen::Vector3d(xy.x(), xy.y(), graspZ(world_.scene(), grasp_)) - back * approach;
-  return t;
+Eigen::Isometry3d GraspGenerator::toolTarget(const Eigen::Vector2d& xy, double yaw, double back, double up) const {
+  return graspToolPose(world_.scene(), grasp_, xy, yaw, back, up);
 }
 
 bool GraspGenerator::solveIk(const Eigen::Isometry3d& target, const JointVector& seed, std::mt19937_64& rng,
@@ -29,14 +19,14 @@ bool GraspGenerator::solveIk(const Eigen::Isometry3d& target, const JointVector&
   return ok;
 }
 
-bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, bool holding, CellMask& arm,
-                           CellMask& held_cells) {
+bool GraspGenerator::sweep(const JointVector& from, const JointVector& to, bool holding, MotionChecker::Statics statics,
+                           CellMask& arm, CellMask& held_cells) {
   const double margin = checker_.settings().safety_margin;
   const int n = checker_.segments(from, to);
   for (int i = 0; i <= n; ++i) {
     // Against the shelf and the arm alone: the objects are what the cells are found for.
     if (!checker_.configurationValid(from + (to - from) * (static_cast<double>(i) / n), StandingObjects(), holding,
-                                     MotionChecker::Statics::All))
+                                     statics))
       return false;
     arm |= world_.armCells(margin);
     if (holding) held_cells |= world_.heldCells(margin);
@@ -95,21 +85,9 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
       const JointVector seed_q = attempt < static_cast<int>(seeds.size())
                                      ? seeds[static_cast<std::size_t>(attempt)]
                                      : uniformConfiguration(world_.kinematics().robot(), rng);
-      if (!solveIk(toolTarget(xy, yaw, 0.0), seed_q, rng, 0, g.q_grasp)) continue;
-      // The pre-grasp from the grasp itself: the approach stays a short motion.
-      if (!solveIk(toolTarget(xy, yaw, grasp_.pregrasp_distance), g.q_grasp, rng, 0, g.q_pregrasp)) continue;
+      if (!solveGrasp(xy, seed_q, rng, g)) continue;
       reached = true;
-      CellMask unused;
-      if (!sweep(g.q_pregrasp, g.q_grasp, false, g.approach_cells, unused) ||
-          !sweep(g.q_pregrasp, g.q_grasp, true, unused, g.holding_cells))
-        continue;
-      world_.setConfiguration(g.q_grasp);
-      const double margin = checker_.settings().safety_margin;
-      g.grasp_cells = world_.armCells(margin) & ~out.footprint;
-      world_.setConfiguration(g.q_pregrasp);
-      g.pregrasp_cells = world_.armCells(margin) & ~out.footprint;
-      g.approach_cells &= ~out.footprint;
-      g.holding_cells &= ~out.footprint;
+      if (!labelGrasp(out, g)) continue;
       hint = g.q_grasp;
       out.grasps.push_back(g);
       found = true;
@@ -118,6 +96,31 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
   }
   if (out.grasps.empty()) out.failure = blocked > 0 ? "shelf (wall or ceiling) in the way" : "out of reach";
   return out;
+}
+
+bool GraspGenerator::solveGrasp(const Eigen::Vector2d& xy, const JointVector& seed_q, std::mt19937_64& rng, Grasp& g) {
+  // Each pose from the one before: the motions between them stay short.
+  return solveIk(toolTarget(xy, g.yaw, 0.0), seed_q, rng, 0, g.q_grasp) &&
+         solveIk(toolTarget(xy, g.yaw, 0.0, grasp_.lift_height), g.q_grasp, rng, 0, g.q_lifted) &&
+         solveIk(toolTarget(xy, g.yaw, grasp_.pregrasp_distance, grasp_.lift_height), g.q_lifted, rng, 0, g.q_pregrasp);
+}
+
+bool GraspGenerator::labelGrasp(const PositionGrasps& at, Grasp& g) {
+  using Statics = MotionChecker::Statics;
+  CellMask unused;
+  if (!sweep(g.q_pregrasp, g.q_lifted, false, Statics::All, g.approach_cells, unused) ||
+      !sweep(g.q_lifted, g.q_grasp, false, Statics::All, g.approach_cells, unused) ||
+      !sweep(g.q_pregrasp, g.q_lifted, true, Statics::All, unused, g.holding_cells) ||
+      !sweep(g.q_lifted, g.q_grasp, true, Statics::AllOnSupport, unused, g.holding_cells))
+    return false;
+  const double margin = checker_.settings().safety_margin;
+  world_.setConfiguration(g.q_grasp);
+  g.grasp_cells = world_.armCells(margin) & ~at.footprint;
+  world_.setConfiguration(g.q_pregrasp);
+  g.pregrasp_cells = world_.armCells(margin) & ~at.footprint;
+  g.approach_cells &= ~at.footprint;
+  g.holding_cells &= ~at.footprint;
+  return true;
 }
 
 std::vector<PositionGrasps> GraspGenerator::forAllCells(unsigned seed) {

@@ -61,8 +61,8 @@ std::vector<CellMask> ManipulationPlanner::graspCells(int object, int16_t where)
 }
 
 std::vector<uint32_t> ManipulationPlanner::graspStartBlockers(int object, int16_t where) {
-  // The two straight motions move() checks for every grasp (approach empty-handed, retreat with
-  // the object; placing is the same pair reversed), each against one other object at its start.
+  // The ways move() checks for every grasp (in empty-handed, out with the object; placing is the
+  // same pair reversed), each against one other object at its start.
   auto blockersOf = [&](int except) {
     std::vector<uint32_t> out;
     for (const Grasp& g : graspsAt(object, where).grasps) {
@@ -70,8 +70,7 @@ std::vector<uint32_t> ManipulationPlanner::graspStartBlockers(int object, int16_
       for (int j = 0; j < instance_.size(); ++j) {
         if (j == except) continue;
         const SceneObjects alone{&instance_.objects[j].start, 1, CellMask(), 0};
-        if (!exact(g.q_pregrasp, g.q_grasp, alone, false) || !exact(g.q_grasp, g.q_pregrasp, alone, true))
-          blockers |= 1u << j;
+        if (!graspWayClear(g, alone, false) || !graspWayClear(g, alone, true)) blockers |= 1u << j;
       }
       out.push_back(blockers);
     }
@@ -90,6 +89,10 @@ bool ManipulationPlanner::exact(const JointVector& a, const JointVector& b, cons
   // Grasp approaches were checked against shelf and arm, with and without the object in hand,
   // when the grasps were made: only the objects remain.
   return roadmap_planner_.checker().segmentValid(a, b, objects, holding, MotionChecker::Statics::None);
+}
+
+bool ManipulationPlanner::graspWayClear(const Grasp& g, const SceneObjects& objects, bool holding) {
+  return exact(g.q_pregrasp, g.q_lifted, objects, holding) && exact(g.q_lifted, g.q_grasp, objects, holding);
 }
 
 bool ManipulationPlanner::transit(const Arrangement& before, const JointVector& q, const JointVector& to,
@@ -162,8 +165,7 @@ std::vector<int> ManipulationPlanner::clearPlaceGrasps(const PositionGrasps& pla
   for (int h = 0; h < static_cast<int>(places.grasps.size()); ++h) {
     const Grasp& g = places.grasps[h];
     if (intersects(g.allCells() | g.holding_cells, ms.occupied)) continue;
-    if (!exact(g.q_pregrasp, g.q_grasp, ms.without_self, true) || !exact(g.q_grasp, g.q_pregrasp, ms.after, false))
-      continue;
+    if (!graspWayClear(g, ms.without_self, true) || !graspWayClear(g, ms.after, false)) continue;
     place_ok.push_back(h);
   }
   return place_ok;
@@ -171,7 +173,7 @@ std::vector<int> ManipulationPlanner::clearPlaceGrasps(const PositionGrasps& pla
 
 bool ManipulationPlanner::wayOut(const Grasp& p, const MoveScene& ms, const Deadline& deadline,
                                  std::vector<JointVector>& retreat) {
-  retreat = {p.q_grasp, p.q_pregrasp};
+  retreat = {p.q_grasp, p.q_lifted, p.q_pregrasp};
   if (roadmap_planner_.query(p.q_pregrasp, home(), ms.after, MotionMode::Transit, deadline, escape_path_)) return true;
   for (int i = static_cast<int>(transfer_path_.size()) - 2; i >= 0 && !deadline.expired(); --i) {
     if (!exact(retreat.back(), transfer_path_[i], ms.after, false)) return false;
@@ -198,22 +200,25 @@ ManipulationPlanner::PlaceOutcome ManipulationPlanner::placeFrom(const Grasp& g,
       stage = "no transfer path to the target";
       continue;
     }
-    std::vector<JointVector> transfer{g.q_grasp};
+    std::vector<JointVector> transfer{g.q_lifted};
     transfer.insert(transfer.end(), transfer_path_.begin(), transfer_path_.end());
+    using Kind = TrajectorySegment::Kind;
     out = Motion();
     out.object = ms.object;
     out.from = ms.from;
     out.to = ms.to;
-    out.segments.push_back(segment(TrajectorySegment::Kind::Transit, false, transit_path_));
-    out.segments.push_back(segment(TrajectorySegment::Kind::Approach, false, {g.q_pregrasp, g.q_grasp}));
-    out.segments.push_back(segment(TrajectorySegment::Kind::Transfer, true, transfer));
-    out.segments.push_back(segment(TrajectorySegment::Kind::Place, true, {p.q_pregrasp, p.q_grasp}));
+    out.segments.push_back(segment(Kind::Transit, false, transit_path_));
+    out.segments.push_back(segment(Kind::Approach, false, {g.q_pregrasp, g.q_lifted, g.q_grasp}));
+    out.segments.push_back(segment(Kind::Lift, true, {g.q_grasp, g.q_lifted}));
+    out.segments.push_back(segment(Kind::Transfer, true, transfer));
+    out.segments.push_back(segment(Kind::Place, true, {p.q_pregrasp, p.q_lifted}));
+    out.segments.push_back(segment(Kind::Lower, true, {p.q_lifted, p.q_grasp}));
     std::vector<JointVector> retreat;
     if (!wayOut(p, ms, deadline, retreat)) {
       stage = "no way out after placing";
       continue;
     }
-    out.segments.push_back(segment(TrajectorySegment::Kind::Retreat, false, retreat));
+    out.segments.push_back(segment(Kind::Retreat, false, retreat));
     return PlaceOutcome::Placed;
   }
   return PlaceOutcome::NotPlaced;
@@ -250,8 +255,7 @@ bool ManipulationPlanner::move(const Arrangement& before, int object, int16_t ta
     if (deadline.expired()) return fail("time limit");
     const Grasp& g = picks.grasps[k];
     if (intersects(g.allCells() | g.holding_cells, ms.occupied)) continue;
-    if (!exact(g.q_pregrasp, g.q_grasp, ms.with_self, false) || !exact(g.q_grasp, g.q_pregrasp, ms.without_self, true))
-      continue;
+    if (!graspWayClear(g, ms.with_self, false) || !graspWayClear(g, ms.without_self, true)) continue;
     if (!transit(before, q_start, g.q_pregrasp, ms.with_self, deadline, transit_path_) &&
         !sampledPath(q_start, g.q_pregrasp, ms.with_self, false, deadline, transit_path_)) {
       stage = "no transit path to a pre-grasp";

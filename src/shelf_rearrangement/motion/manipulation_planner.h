@@ -11,9 +11,10 @@
 namespace shelf {
 
 // One pick-and-place on the labeled roadmap (the MoveOracle the rearrangement search uses):
-// for each grasp of the object where it stands, transit to its pre-grasp, the straight
-// approach, the retreat with the object in hand, the transfer to a pre-grasp at the target,
-// the straight placing motion and the retreat without it. Every segment is checked exactly
+// for each grasp of the object where it stands, transit to its pre-grasp, the approach over the
+// object and down to it, the lift with the object in hand and the way back out, the transfer to
+// a pre-grasp at the target, the way in over the cell, the lowering, and the retreat up and out
+// without it (Grasp: the three configurations of a grasp). Every segment is checked exactly
 // against the objects at their true positions; the roadmap paths of a finished plan are
 // shortcut by smooth(). Thorough moves (setThorough) ask the sampling planner for the transit
 // and transfer paths the roadmap has not got, a few per move (MotionSettings::sampling_*). A
@@ -58,6 +59,8 @@ class ManipulationPlanner : public MoveOracle {
     SceneObjects with_self, without_self, after;                // before the pick, in hand, after the place
   };
   bool exact(const JointVector& a, const JointVector& b, const SceneObjects& objects, bool holding);
+  // Both straight motions between g's pre-grasp and its grasp (through q_lifted), either way.
+  bool graspWayClear(const Grasp& g, const SceneObjects& objects, bool holding);
   // A transit path q -> to; when there is none, one through home (the path q -> home is kept
   // for the next call from the same q and arrangement: the solvers try several moves from a node).
   bool transit(const Arrangement& before, const JointVector& q, const JointVector& to, const SceneObjects& objects,
@@ -70,7 +73,7 @@ class ManipulationPlanner : public MoveOracle {
   enum class PlaceOutcome { Placed, NotPlaced, TimeLimit };
   PlaceOutcome placeFrom(const Grasp& g, const PositionGrasps& places, std::vector<int> place_order,
                          const MoveScene& ms, const Deadline& deadline, Motion& out, const char*& stage);
-  // The retreat from place grasp p, empty-handed: straight back to its pre-grasp, and further
+  // The retreat from place grasp p, empty-handed: up and back to its pre-grasp, and further
   // back along transfer_path_ until the roadmap leads home from there. The robot must not be
   // left where it cannot get home from -- right in front of the object just placed, the
   // roadmap's edges may all be blocked -- or later moves would depend on the order of the ones

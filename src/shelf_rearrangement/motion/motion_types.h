@@ -11,7 +11,11 @@ namespace shelf {
 // A piecewise-linear joint path. Consecutive waypoints are joined by straight joint-space
 // motion, checked at the scene's label step with interpolationSegments().
 struct TrajectorySegment {
-  enum class Kind { Transit, Approach, Transfer, Place, Retreat };
+  // A move's segments in order: transit, approach (empty-handed, down to the grasp), lift (the
+  // object straight up), transfer, place (to above the target), lower (straight down), retreat.
+  enum class Kind { Transit, Approach, Lift, Transfer, Place, Lower, Retreat };
+  static constexpr Kind kKinds[] = {Kind::Transit, Kind::Approach, Kind::Lift,   Kind::Transfer,
+                                    Kind::Place,   Kind::Lower,    Kind::Retreat};
   Kind kind = Kind::Transit;
   bool holding = false;  // the moved object is in the gripper (standardHeldObject)
   std::vector<JointVector> waypoints;
@@ -23,7 +27,7 @@ struct Motion {
   int object = -1;
   int16_t from = Arrangement::kAtStart;     // as in Arrangement::where
   int16_t to = -1;                          // target cell
-  std::vector<TrajectorySegment> segments;  // transit, approach, transfer, place, retreat
+  std::vector<TrajectorySegment> segments;  // in the order of TrajectorySegment::Kind
   JointVector start() const { return segments.front().waypoints.front(); }
   JointVector end() const { return segments.back().waypoints.back(); }
 };

@@ -26,7 +26,7 @@ namespace shelf {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'R', 'M', 'A', 'P', '\0', '\1'};
-constexpr uint32_t kFormatVersion = 1;
+constexpr uint32_t kFormatVersion = 2;
 constexpr int kSampleAttempts = 200;
 
 uint64_t fnv1a(const void* data, std::size_t n, uint64_t h = 1469598103934665603ull) {
@@ -81,11 +81,12 @@ struct EdgeLabeler {
         held(standardHeldObject(in.scene, in.grasp)),
         reach(w.reachBound(held)),
         edge_step(in.roadmap.edge_step),
-        margin(in.collision.safety_margin) {}
+        margin(in.collision.safety_margin),
+        max_tilt(in.collision.max_held_tilt) {}
   CollisionWorld& world;
   SweptCellLabeler swept;
   HeldObject held;
-  double reach, edge_step, margin;
+  double reach, edge_step, margin, max_tilt;
   std::vector<BoxCorners> robot_prev, robot_now;
   BoxCorners held_prev, held_now;
 
@@ -100,7 +101,7 @@ struct EdgeLabeler {
     for (int i = 0; i <= n; ++i) {
       world.setConfiguration(a + (b - a) * (static_cast<double>(i) / n), &held);
       if (!world.robotValid(margin)) return out;
-      if (out.holdable && !world.heldValid(margin)) out.holdable = false;
+      if (out.holdable && !world.heldValid(margin, max_tilt)) out.holdable = false;
       world.boxCorners(robot_now, held_now);
       if (i > 0) {
         for (std::size_t k = 0; k < robot_now.size(); ++k)
@@ -276,6 +277,7 @@ void payloadFields(Io& io, Roadmap& rm) {
       auto& g = io.element(p.grasps, i);
       io.pod(g.yaw);
       io.joints(g.q_grasp);
+      io.joints(g.q_lifted);
       io.joints(g.q_pregrasp);
       io.mask(g.grasp_cells);
       io.mask(g.pregrasp_cells);
@@ -324,11 +326,12 @@ std::string roadmapFingerprint(const RoadmapInputs& in, const RobotModel& robot)
   out << robot.links().front().name << robot.links().back().name << ';';
   for (const auto& p : robot.disabledCollisionPairs()) out << p.first << '-' << p.second << ',';
   for (double y : in.grasp.approach_yaws) out << y << ',';
-  out << in.grasp.below_top << in.grasp.pregrasp_distance << in.grasp.tool_up_axis.transpose() << ';';
+  out << in.grasp.below_top << in.grasp.pregrasp_distance << in.grasp.lift_height << in.grasp.tool_up_axis.transpose()
+      << ';';
   out << in.ik.restarts << in.ik.max_iterations << in.ik.position_tolerance << in.ik.orientation_tolerance;
   out << roadmap.nodes << roadmap.biased_fraction << roadmap.biased_region_min.transpose()
       << roadmap.biased_region_max.transpose() << roadmap.include_pregrasps << roadmap.k_scale << roadmap.edge_step
-      << in.collision.check_step << roadmap.seed << in.collision.safety_margin << ';';
+      << in.collision.check_step << roadmap.seed << in.collision.safety_margin << in.collision.max_held_tilt << ';';
   // The URDF's text itself, so an edited robot invalidates every cache built from it.
   std::ifstream urdf(robot.urdfPath());
   out << urdf.rdbuf();
@@ -600,7 +603,8 @@ void checkIndices(const LabeledRoadmap& rm, int dof, bool read_to_end) {
     if (nodes.size() != rm.cell_grasps[c].grasps.size() || std::any_of(nodes.begin(), nodes.end(), missing))
       throw std::runtime_error("pre-grasp of a missing node");
     for (const Grasp& g : rm.cell_grasps[c].grasps)
-      if (g.q_grasp.size() != dof || g.q_pregrasp.size() != dof) throw std::runtime_error("grasp of another dof");
+      if (g.q_grasp.size() != dof || g.q_lifted.size() != dof || g.q_pregrasp.size() != dof)
+        throw std::runtime_error("grasp of another dof");
   }
 }
 

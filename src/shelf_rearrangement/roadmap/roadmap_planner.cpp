@@ -138,7 +138,8 @@ bool RoadmapPlanner::joinClear(JoinSet& js, std::size_t i, bool holding) {
     const int n = checker_.segments(js.q, qu);
     const bool clear = coarseToFine(n, false, [&](int k) {
       checker_.poseAt(js.q, qu, k, n, holding);
-      if (first && (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin))))
+      if (first &&
+          (!world_.robotValid(s.safety_margin) || (holding && !world_.heldValid(s.safety_margin, s.max_held_tilt))))
         return false;
       if (first) addTouchedOffGrid(v.off_grid);
       for (std::size_t c = open._Find_first(); c < open.size(); c = open._Find_next(c)) {

@@ -17,6 +17,7 @@ Config loadConfig(const std::string& path) {
   c.motion = readMotionSettings(root);
   c.planner = readPlannerSettings(root);
   c.validator = readValidatorSettings(root);
+  c.validator.max_held_tilt = c.collision.max_held_tilt;  // one bound, checked by both
   root.rejectUnknownKeys();
   return c;
 }

@@ -24,7 +24,11 @@ struct PlanStatistics {
   long pruned_moves = 0;             // moves CIRS skipped by its invalidity constraints
   double planning_seconds = 0.0;     // from the request to the smoothed plan, validation excluded
   double execution_seconds = 0.0;    // duration of the solved plan's timed trajectory
-  MotionStats motion;                // the motion layer's counters
+  // The held object in the validated plan (ValidationReport; -1: no plan validated): its
+  // largest tilt from upright, its lowest point's smallest height above the surface while carried.
+  double max_held_tilt_deg = -1.0;
+  double min_held_clearance_mm = -1.0;
+  MotionStats motion;  // the motion layer's counters
 
   double motionQueriesPerAction() const { return actions ? static_cast<double>(motion.motion_queries) / actions : 0.0; }
 
@@ -46,6 +50,8 @@ struct PlanStatistics {
     //  JSON key                     results.csv column     value
     f("planning_seconds", "seconds", s.planning_seconds);
     f("execution_seconds", "execution_seconds", s.execution_seconds);
+    f("max_held_tilt_deg", "max_held_tilt_deg", s.max_held_tilt_deg);
+    f("min_held_clearance_mm", "min_held_clearance_mm", s.min_held_clearance_mm);
     f("actions", "actions", s.actions);
     f("buffers", "buffers", s.buffers);
     f("buffers_dropped", "buffers_dropped", s.buffers_dropped);

@@ -1,6 +1,7 @@
 #include "shelf_rearrangement/task/planning.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "shelf_rearrangement/motion/manipulation_planner.h"
 #include "shelf_rearrangement/task/monotone_solver.h"
@@ -145,6 +146,8 @@ void RearrangementPlanner::validateAndDescribe(const Instance& instance, const D
   if (r.solved()) {
     const std::vector<TimedPoint> timed = timeParameterize(r.solution);
     r.stats.execution_seconds = timed.empty() ? 0.0 : timed.back().t;
+    r.stats.max_held_tilt_deg = v.max_held_tilt / kDegToRad;
+    if (std::isfinite(v.min_held_clearance)) r.stats.min_held_clearance_mm = v.min_held_clearance * 1000.0;
   }
   for (const Motion& m : r.solution.motions) {
     r.order.push_back(instance.objects[m.object].id);

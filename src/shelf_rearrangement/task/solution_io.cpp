@@ -10,8 +10,7 @@ namespace shelf {
 namespace {
 
 TrajectorySegment::Kind kindFrom(const YamlReader& r, const std::string& name) {
-  for (auto k : {TrajectorySegment::Kind::Transit, TrajectorySegment::Kind::Approach, TrajectorySegment::Kind::Transfer,
-                 TrajectorySegment::Kind::Place, TrajectorySegment::Kind::Retreat})
+  for (auto k : TrajectorySegment::kKinds)
     if (name == kindName(k)) return k;
   r.fail("kind", "unknown segment kind '" + name + "'");
 }

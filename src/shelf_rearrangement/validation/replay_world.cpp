@@ -62,6 +62,7 @@ ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::sh
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = b.center;
     e.object->setWorldTransform(toBt(t));
+    e.support = std::abs(b.center.z() + b.size.z() / 2 - scene.surface_z) < 1e-9;
   }
   for (int k = 0; k < objects; ++k) {
     Entry& e = add(Kind::Object,
@@ -72,11 +73,11 @@ ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::sh
     e.active = false;
     object_entry_.push_back(static_cast<int>(entries_.size()) - 1);
   }
-  // The held cylinder, its bottom kHeldClearance above the true bottom (as CollisionWorld).
-  Entry& h = add(Kind::Held,
-                 std::make_unique<btCylinderShapeZ>(
-                     btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2 - kHeldClearance / 2)),
-                 "held object");
+  // The held cylinder, whole.
+  Entry& h = add(
+      Kind::Held,
+      std::make_unique<btCylinderShapeZ>(btVector3(scene.object_radius, scene.object_radius, scene.object_height / 2)),
+      "held object");
   h.active = false;
   held_entry_ = static_cast<int>(entries_.size()) - 1;
 
@@ -161,7 +162,7 @@ bool ReplayWorld::decide(const Entry& a, const Entry& b, double& depth) const {
     }
     const Eigen::Vector3d up = a.pose.linear().col(2);
     if (a.kind == Kind::Held && std::abs(up.x()) <= 1e-9 && std::abs(up.y()) <= 1e-9) {
-      const double hz = scene_.object_height / 2 - kHeldClearance / 2;  // as the held shape
+      const double hz = scene_.object_height / 2;
       const double cz = a.pose.translation().z();
       if (std::min(cz + hz, z1) - std::max(cz - hz, z0) <= kTouch) return false;
       const double d = 2 * r - (a.pose.translation().head<2>() - axis).norm();
@@ -204,7 +205,8 @@ bool ReplayWorld::checked(int self, int other) const {
     return false;  // the held object is checked from its own side
   }
   if (a.kind == Kind::Held) {
-    if (b.kind == Kind::Static || b.kind == Kind::Object) return true;
+    if (b.kind == Kind::Static) return !(b.support && held_on_support_);
+    if (b.kind == Kind::Object) return true;
     if (b.kind == Kind::Link) return !robot_->links()[b.link].rigid_with_tool;
   }
   return false;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "shelf_rearrangement/collision/held_object.h"  // the held object's pose and clearance only
+#include "shelf_rearrangement/collision/held_object.h"  // the held object's pose only
 #include "shelf_rearrangement/grasps/grasp_settings.h"
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/scene/arrangement.h"
@@ -16,8 +16,8 @@ namespace shelf {
 // The validator's replay world: a Bullet collision world of its own with the robot's link
 // primitives, the shelf boxes, one cylinder per object and the held cylinder. Shapes have no
 // margin; only penetration counts. It shares no collision code with the planner's
-// CollisionWorld on purpose (only the held object's pose and clearance, which define the
-// grasp rather than a check), so that the two check each other.
+// CollisionWorld on purpose (only the held object's pose, which defines the grasp rather than a
+// check), so that the two check each other.
 class ReplayWorld {
  public:
   enum class Kind { Link, Static, Object, Held };
@@ -31,6 +31,9 @@ class ReplayWorld {
   void setObject(int k, const Eigen::Vector2d& xy, bool present);
   void placeObjects(const Instance& inst, const Arrangement& a);
   void setHolding(bool holding) { entries_[held_entry_].active = holding; }
+  // At the grasp and release configurations the held object stands on the shelf box under it
+  // (the support, whose top is the surface): that pair alone is not checked while this is set.
+  void setHeldOnSupport(bool on_support) { held_on_support_ = on_support; }
   Kinematics& kinematics() { return kin_; }
 
   // Empty when q is free of penetration, otherwise what penetrates what and by how much.
@@ -48,6 +51,7 @@ class ReplayWorld {
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the world, as set in Bullet
     bool box = false;                                        // a link's box primitive
+    bool support = false;                                    // a shelf box whose top is the surface
     Eigen::Vector3d half = Eigen::Vector3d::Zero();          // its half extents
   };
 
@@ -107,6 +111,7 @@ class ReplayWorld {
   std::vector<Entry> entries_;  // reserved up front: btCollisionObject pointers stay put anyway
   std::vector<int> object_entry_;
   int held_entry_ = -1;
+  bool held_on_support_ = false;
   std::vector<std::vector<char>> link_pairs_;
   std::vector<Eigen::Isometry3d> poses_;
 };

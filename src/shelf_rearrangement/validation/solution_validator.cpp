@@ -17,6 +17,9 @@ constexpr double kGraspTiltTolerance = 0.02;      // rad, tool up axis vs world 
 
 std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" : "cell " + std::to_string(w); }
 
+using Kind = TrajectorySegment::Kind;
+bool isLiftOrLower(const TrajectorySegment& seg) { return seg.kind == Kind::Lift || seg.kind == Kind::Lower; }
+
 // One plan's replay, motion by motion: each check returns false after writing the first
 // failure to the report.
 class PlanReplay {
@@ -32,6 +35,7 @@ class PlanReplay {
         stop_(stop),
         report_(report),
         world_(scene, grasp, robot_, instance.size()),
+        held_(standardHeldObject(scene, grasp)),
         cur_(Arrangement::start(instance)),
         prev_(robot_->home()) {}
 
@@ -57,6 +61,26 @@ class PlanReplay {
   bool continuous(int m, int s, const TrajectorySegment& seg, const std::string& sname);
   // The replay itself: the first waypoint, then every piece at the validator step.
   bool collisionFree(int m, int s, const TrajectorySegment& seg, const std::string& sname);
+  // What is wrong at state q of seg, or empty: a collision, a held object tilted past the bound,
+  // a lift or lowering off the vertical through its grasp point. `at_contact`: the grasp (first
+  // state of a lift) or the release (last state of a lowering), where the held object stands on
+  // the shelf's support.
+  std::string stateFault(const JointVector& q, const TrajectorySegment& seg, bool at_contact);
+  // Whether xy lies above a shelf box whose top is the surface (outside the shelf a held object
+  // may go lower than the surface).
+  bool overSupport(const Eigen::Vector2d& xy) const {
+    for (const Box& b : scene_.obstacles)
+      if (std::abs(b.center.z() + b.size.z() / 2 - scene_.surface_z) < 1e-9 &&
+          ((xy - b.center.head<2>()).cwiseAbs() - b.size.head<2>() / 2).maxCoeff() <= 0.0)
+        return true;
+    return false;
+  }
+  // How high the tool is above the grasp height at q, metres.
+  double aboveGrasp(const JointVector& q) {
+    return world_.kinematics().toolPose(q).translation().z() - graspZ(scene_, grasp_);
+  }
+  // A lift must end lift_height up, a lowering start there.
+  bool liftedFully(int m, int s, const TrajectorySegment& seg, const std::string& sname);
 
   const Scene& scene_;
   const GraspSettings& grasp_;
@@ -66,6 +90,7 @@ class PlanReplay {
   const Deadline& stop_;
   ValidationReport& report_;
   ReplayWorld world_;
+  HeldObject held_;
   Arrangement cur_;
   JointVector prev_;
   Eigen::Vector2d from_xy_, to_xy_;  // of the motion in progress
@@ -132,6 +157,9 @@ bool PlanReplay::motion(int m, const Motion& mo) {
     return fail(m, -1, -1, mname + ": no holding segment, object " + std::to_string(k) + " is never grasped");
   if (!released) {
     std::string why;
+    if (mo.segments.back().kind != Kind::Lower)
+      return fail(m, static_cast<int>(mo.segments.size()) - 1, -1,
+                  mname + ": ends holding the object without lowering it onto cell " + std::to_string(mo.to));
     if (!graspsAt(prev_, to_xy_, why))
       return fail(m, static_cast<int>(mo.segments.size()) - 1, -1,
                   mname + ": ends holding the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
@@ -148,12 +176,19 @@ bool PlanReplay::segment(int m, int s, const Motion& mo, bool& grasped, bool& re
   if (!waypointsInLimits(m, s, seg, sname) || !continuous(m, s, seg, sname)) return false;
   // Grasp where the object stands; release at the target cell.
   std::string why;
+  if (isLiftOrLower(seg) && !seg.holding) return fail(m, s, 0, sname + ": a lift or lowering without the object");
   if (seg.holding) {
     if (released) return fail(m, s, 0, sname + ": object grasped again after its release");
+    if (!grasped && seg.kind != Kind::Lift)
+      return fail(m, s, 0,
+                  sname + ": carries the object without lifting it first (the first holding segment must be a lift)");
     if (!grasped && !graspsAt(seg.waypoints.front(), from_xy_, why))
       return fail(m, s, 0, sname + ": holds the object but does not grasp it where it stands (" + why + ")");
     grasped = true;
   } else if (grasped && !released) {
+    if (mo.segments[s - 1].kind != Kind::Lower)
+      return fail(m, s, 0,
+                  sname + ": releases the object without lowering it (the last holding segment must be a lowering)");
     if (!graspsAt(seg.waypoints.front(), to_xy_, why))
       return fail(m, s, 0, sname + ": releases the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
     released = true;
@@ -162,9 +197,11 @@ bool PlanReplay::segment(int m, int s, const Motion& mo, bool& grasped, bool& re
   // grasp and where it was put from the release on, checked like any other object. No link
   // pair is exempt, not even at the grasp and release configurations: the open gripper
   // clears the object there (the knuckles end 5 mm short of it, the pads 13 mm to each side).
+  // The one pair exempt is the held object and the shelf's support, at the grasp and release
+  // states only (stateFault).
   world_.setHolding(seg.holding);
   world_.setObject(mo.object, released ? to_xy_ : from_xy_, !seg.holding);
-  if (!collisionFree(m, s, seg, sname)) return false;
+  if (!collisionFree(m, s, seg, sname) || !liftedFully(m, s, seg, sname)) return false;
   waypoints_ += static_cast<long>(seg.waypoints.size());
   prev_ = seg.waypoints.back();
   return true;
@@ -196,18 +233,68 @@ bool PlanReplay::continuous(int m, int s, const TrajectorySegment& seg, const st
   return fail(m, s, 0, sname + ": does not start at " + after + " (jump of " + formatFixed(jump) + " rad)");
 }
 
-bool PlanReplay::collisionFree(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
-  std::string hit = world_.collision(seg.waypoints.front());
+std::string PlanReplay::stateFault(const JointVector& q, const TrajectorySegment& seg, bool at_contact) {
+  if (seg.holding) {
+    const Eigen::Isometry3d tool = world_.kinematics().toolPose(q);
+    const double up = (tool.linear() * grasp_.tool_up_axis.normalized()).z();
+    const double tilt = std::acos(std::min(1.0, std::max(-1.0, up)));
+    report_.max_held_tilt = std::max(report_.max_held_tilt, tilt);
+    if (!isLiftOrLower(seg)) {
+      // The cylinder's lowest point: from its centre half the height down the axis, then the
+      // radius across it, towards where the end face slopes down.
+      const Eigen::Isometry3d object = tool * held_.tool_T_object;
+      const Eigen::Vector3d axis = object.linear().col(2) * (object.linear()(2, 2) >= 0 ? 1.0 : -1.0);
+      Eigen::Vector3d across = Eigen::Vector3d::UnitZ() - axis.z() * axis;
+      across = across.norm() > 1e-12 ? across.normalized() : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d lowest =
+          object.translation() - scene_.object_height / 2 * axis - scene_.object_radius * across;
+      if (overSupport(lowest.head<2>()))
+        report_.min_held_clearance = std::min(report_.min_held_clearance, lowest.z() - scene_.surface_z);
+    }
+    if (tilt > validator_.max_held_tilt + 1e-9)
+      return "the held object is tilted " + formatFixed(tilt / kDegToRad, 2) + " deg from upright (bound " +
+             formatFixed(validator_.max_held_tilt / kDegToRad, 2) + " deg)";
+    if (isLiftOrLower(seg)) {
+      const Eigen::Vector2d& xy = seg.kind == Kind::Lift ? from_xy_ : to_xy_;
+      const double off = (tool.translation().head<2>() - xy).norm();
+      const double z = tool.translation().z() - graspZ(scene_, grasp_);
+      if (off > kGraspPositionTolerance || z < -kGraspPositionTolerance ||
+          z > grasp_.lift_height + kGraspPositionTolerance)
+        return std::string(seg.kind == Kind::Lift ? "lifts the object off the vertical over where it stood"
+                                                  : "lowers the object off the vertical over its target cell") +
+               " (the tool " + formatFixed(off * 1000.0, 1) + " mm aside, " + formatFixed(z * 1000.0, 1) +
+               " mm above the grasp height; lift_height " + formatFixed(grasp_.lift_height * 1000.0, 1) + " mm)";
+    }
+  }
+  world_.setHeldOnSupport(at_contact);
   ++checks_;
+  return world_.collision(q);
+}
+
+bool PlanReplay::liftedFully(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+  if (!isLiftOrLower(seg)) return true;
+  const bool lift = seg.kind == Kind::Lift;
+  const int w = lift ? static_cast<int>(seg.waypoints.size()) - 1 : 0;
+  const double z = aboveGrasp(seg.waypoints[w]);
+  if (z >= grasp_.lift_height - kGraspPositionTolerance) return true;
+  return fail(m, s, w,
+              sname + (lift ? ": lifts the object only " : ": lowers the object from only ") +
+                  formatFixed(z * 1000.0, 1) + " mm (lift_height " + formatFixed(grasp_.lift_height * 1000.0, 1) +
+                  " mm)");
+}
+
+bool PlanReplay::collisionFree(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+  const int last = static_cast<int>(seg.waypoints.size()) - 1;
+  const bool front_at_contact = seg.kind == Kind::Lift || (seg.kind == Kind::Lower && last == 0);
+  std::string hit = stateFault(seg.waypoints.front(), seg, front_at_contact);
   if (!hit.empty()) return fail(m, s, 0, sname + " waypoint 0: " + hit);
-  for (int w = 0; w + 1 < static_cast<int>(seg.waypoints.size()); ++w) {
+  for (int w = 0; w < last; ++w) {
     const JointVector& a = seg.waypoints[w];
     const JointVector& b = seg.waypoints[w + 1];
     const int pieces = interpolationSegments(a, b, validator_.step);
     for (int i = 1; i <= pieces; ++i) {
       const JointVector q = a + (b - a) * (static_cast<double>(i) / pieces);
-      hit = world_.collision(q);
-      ++checks_;
+      hit = stateFault(q, seg, seg.kind == Kind::Lower && w + 1 == last && i == pieces);
       if (hit.empty()) continue;
       if (i == pieces) return fail(m, s, w + 1, sname + " waypoint " + std::to_string(w + 1) + ": " + hit);
       return fail(m, s, w,
@@ -228,6 +315,7 @@ void IndependentCollisionCheck::setObject(int k, const Eigen::Vector2d& xy, bool
   world_->setObject(k, xy, present);
 }
 void IndependentCollisionCheck::setHolding(bool holding) { world_->setHolding(holding); }
+void IndependentCollisionCheck::setHeldOnSupport(bool on_support) { world_->setHeldOnSupport(on_support); }
 std::string IndependentCollisionCheck::collision(const JointVector& q) { return world_->collision(q); }
 
 ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -21,6 +22,11 @@ struct ValidationReport {
   int motion = -1;
   int segment = -1;
   int waypoint = -1;
+  // The held object over the states replayed: its largest tilt from upright (rad), and the
+  // smallest height of its lowest point above the surface between each lift and lowering, where
+  // it is over the shelf's support (m; infinity when nothing was carried there).
+  double max_held_tilt = 0.0;
+  double min_held_clearance = std::numeric_limits<double>::infinity();
 };
 
 // Replays a plan against a collision check of its own, independent of CollisionWorld: a Bullet
@@ -29,6 +35,12 @@ struct ValidationReport {
 // too (standing where it stood up to its grasp, attached to the tool in `holding` segments,
 // standing at its target cell from its release on; no link pair is exempt from it), with no
 // margin: only real penetration (distance < 0) is a collision; touching within 1e-9 m is clear.
+// The held object is the whole cylinder. The one pair exempt is the held object and the shelf
+// box under it (the support) at the grasp and release configurations, where it stands on it.
+// Holding starts with a lift and ends with a lowering: straight up or down over the grasp point
+// (the tool within 2 mm of the vertical through it, between the grasp height and lift_height
+// above it at every state), the lift ending and the lowering starting lift_height up. At every
+// holding state the object is upright within ValidatorSettings::max_held_tilt.
 // Narrow phase: the world's contactTest, then a decision on every checked pair whose bounding
 // boxes overlap. Against an object (an upright cylinder) it is exact and Bullet-free (Bullet's
 // GJK/EPA missed real box-cylinder penetrations): a link box is cut to the objects' height slab
@@ -55,6 +67,8 @@ class IndependentCollisionCheck {
   ~IndependentCollisionCheck();
   void setObject(int index, const Eigen::Vector2d& xy, bool present = true);
   void setHolding(bool holding);
+  // The grasp or release state: the held object stands on the support (that pair not checked).
+  void setHeldOnSupport(bool on_support);
   // Empty when q is free of penetration, otherwise which shapes penetrate and by how much.
   std::string collision(const JointVector& q);
 

@@ -57,7 +57,7 @@ grasp:
   approach_yaws_deg: [0, 15, -15, 30, -30, 45, -45]
   below_top: 0.03
   pregrasp_distance: 0.05
-  lift: 0.05
+  lift_height: 0.01
   tool_up_axis: [1.0, 0.0, 0.0]
 roadmap:
   nodes: 16000
@@ -71,6 +71,7 @@ roadmap:
   cache_dir: ~/.ros/shelf_rearrangement
 motion:
   check_step_deg: 0.5
+  max_held_tilt_deg: 30.0
   connect_neighbours: 20
   max_lazy_repairs: 30
   shortcut_iterations: 40

@@ -77,7 +77,7 @@ grasp:
   approach_yaws_deg: [0, 15, -15, 30, -30, 45, -45]   # K = 7 side grasps per position
   below_top: 0.03        # grasp point on the axis, this far below the object's top
   pregrasp_distance: 0.05
-  lift: 0.05
+  lift_height: 0.01
   # Axis of the tool frame that points straight up while grasping (the fingers close along the
   # horizontal axis perpendicular to the approach, the tool's z).
   tool_up_axis: [1.0, 0.0, 0.0]
@@ -100,6 +100,7 @@ roadmap:
 
 motion:
   check_step_deg: 0.5          # every exact check of a motion (and the validator) steps this finely
+  max_held_tilt_deg: 30.0
   connect_neighbours: 20       # nearest nodes tried when joining a configuration to the roadmap
   max_lazy_repairs: 30         # A* reruns after an edge fails the exact check
   shortcut_iterations: 40
