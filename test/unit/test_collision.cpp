@@ -37,9 +37,14 @@ class Collision : public ::testing::Test {
     world.setConfiguration(q);
     return true;
   }
+  // The grasps of a cell in the middle of the shelf, by the grasp rule.
+  PositionGrasps middleCellGrasps() { return gen.generate(s.grid.center(middle_cell), 3); }
+
   const Config& c = test::config();
   const Scene& s = c.scene;
   CollisionWorld world{s, test::robot(), c.ik};
+  GraspGenerator gen{world, c.grasp, c.collision};
+  const int middle_cell = s.grid.index(1, 10);
 };
 
 }  // namespace
@@ -74,9 +79,8 @@ TEST_F(Collision, GripperInASideWallIsDetected) {
 }
 
 TEST_F(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
-  GraspGenerator gen(world, c.grasp, c.collision);
-  const int cell = s.grid.index(1, 10);
-  const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
+  const int cell = middle_cell;
+  const PositionGrasps pg = middleCellGrasps();
   ASSERT_FALSE(pg.grasps.empty());
   const HeldObject held = test::heldObject();
   for (const Grasp& g : pg.grasps) {
@@ -112,15 +116,14 @@ TEST_F(Collision, GripperInsideAnObjectIsDetectedAndTheHeldObjectIsClear) {
 // than the 0.5 mm the IK's tolerance allows, on top of IK's own error) the support is hit even
 // on_support.
 TEST_F(Collision, TheHeldObjectMayRestOnTheSupportButNotSinkIntoIt) {
-  GraspGenerator gen(world, c.grasp, c.collision);
-  const int cell = s.grid.index(1, 10);
-  const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
+  const PositionGrasps pg = middleCellGrasps();
   ASSERT_FALSE(pg.grasps.empty());
   const Grasp& g = pg.grasps.front();
   const HeldObject held = test::heldObject();
   std::mt19937_64 rng(5);
   JointVector sunk;
-  ASSERT_TRUE(world.kinematics().solve(gen.toolTarget(s.grid.center(cell), g.yaw, 0.0, -0.002), g.q_grasp, rng, sunk));
+  ASSERT_TRUE(
+      world.kinematics().solve(gen.toolTarget(s.grid.center(middle_cell), g.yaw, 0.0, -0.002), g.q_grasp, rng, sunk));
   world.setConfiguration(sunk, &held);
   ASSERT_LT(world.toolPose().translation().z(), graspZ(s, c.grasp) - 0.0015);
   EXPECT_FALSE(world.heldValid(c.collision.safety_margin, c.collision.max_held_tilt, true));
@@ -130,9 +133,7 @@ TEST_F(Collision, TheHeldObjectMayRestOnTheSupportButNotSinkIntoIt) {
 // Rolling the wrist tilts the held object: past max_held_tilt it is not valid, whatever it
 // clears; within the bound it is.
 TEST_F(Collision, TheHeldObjectIsKeptUprightWithinTheBound) {
-  GraspGenerator gen(world, c.grasp, c.collision);
-  const int cell = s.grid.index(1, 10);
-  const PositionGrasps pg = gen.generate(s.grid.center(cell), 3);
+  const PositionGrasps pg = middleCellGrasps();
   ASSERT_FALSE(pg.grasps.empty());
   const HeldObject held = test::heldObject();
   const double bound = c.collision.max_held_tilt;
@@ -151,7 +152,6 @@ TEST_F(Collision, TheHeldObjectIsKeptUprightWithinTheBound) {
 
 TEST_F(Collision, TouchedCellBitsetAgreesWithExactCheck) {
   const auto robot = test::robot();
-  GraspGenerator gen(world, c.grasp, c.collision);
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const RoadmapSettings& rm = c.roadmap;

@@ -19,8 +19,10 @@ using namespace shelf;
 
 namespace {
 
-// One query among objects on cells: from home to a pre-grasp of a grasp at `cell`, holding or
-// not, with objects on random cells clear of that grasp.
+// One query among objects on cells, alternately: from home to a pre-grasp of a grasp at a cell,
+// empty-handed; and holding, from that pre-grasp to the pre-grasp of a grasp at another cell (a
+// transfer: at home a held object would be far from upright). Objects on random cells clear of
+// the grasps.
 struct ShelfQuery {
   std::vector<Eigen::Vector2d> xy;
   SceneObjects objects;
@@ -32,6 +34,9 @@ std::vector<ShelfQuery> shelfQueries(const Scene& s, const LabeledRoadmap& rm, i
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> pick_cell(0, s.grid.size() - 1);
   std::vector<ShelfQuery> out;
+  const Grasp* picked = nullptr;  // the grasp the last transit query went to, at picked_cell
+  int picked_cell = -1;
+  CellMask picked_cells;
   while (static_cast<int>(out.size()) < count) {
     const int cell = pick_cell(rng);
     const PositionGrasps& grasps = rm.cell_grasps[static_cast<std::size_t>(cell)];
@@ -39,7 +44,9 @@ std::vector<ShelfQuery> shelfQueries(const Scene& s, const LabeledRoadmap& rm, i
     const Grasp& g = grasps.grasps[rng() % grasps.grasps.size()];
     ShelfQuery q;
     q.holding = out.size() % 2 == 1;
-    const CellMask keep_clear = g.allCells() | g.holding_cells | CellMask().set(cell);
+    const CellMask own = g.allCells() | g.holding_cells | CellMask().set(cell);
+    if (q.holding && cell == picked_cell) continue;
+    const CellMask keep_clear = own | (q.holding ? picked_cells : CellMask());
     std::set<int> cells;
     while (cells.size() < 8) {
       const int c = pick_cell(rng);
@@ -49,8 +56,13 @@ std::vector<ShelfQuery> shelfQueries(const Scene& s, const LabeledRoadmap& rm, i
       q.xy.push_back(s.grid.center(c));
       q.objects.occupied.set(c);
     }
-    q.from = rm.nodeConfig(rm.home_node);
+    q.from = q.holding ? picked->q_pregrasp : rm.nodeConfig(rm.home_node);
     q.to = g.q_pregrasp;
+    if (!q.holding) {
+      picked = &g;
+      picked_cell = cell;
+      picked_cells = own;
+    }
     out.push_back(std::move(q));
   }
   for (ShelfQuery& q : out) q.objects = {q.xy.data(), static_cast<int>(q.xy.size()), q.objects.occupied, 0};
