@@ -51,6 +51,8 @@ class PlanReplay {
     report_.message = msg;
     return false;
   }
+  // How far the tool's up axis (the held object's axis) is from the vertical, radians.
+  double tiltOf(const Eigen::Isometry3d& tool) const;
   // Whether the tool, at q, grasps an object standing at xy (the grasp rule).
   bool graspsAt(const JointVector& q, const Eigen::Vector2d& xy, std::string& why);
   bool motion(int m, const Motion& mo);
@@ -97,11 +99,15 @@ class PlanReplay {
   long checks_ = 0, waypoints_ = 0;
 };
 
+double PlanReplay::tiltOf(const Eigen::Isometry3d& tool) const {
+  const double up = (tool.linear() * grasp_.tool_up_axis.normalized()).z();
+  return std::acos(std::min(1.0, std::max(-1.0, up)));
+}
+
 bool PlanReplay::graspsAt(const JointVector& q, const Eigen::Vector2d& xy, std::string& why) {
-  const Eigen::Vector3d up_tool = grasp_.tool_up_axis.normalized();
   const Eigen::Isometry3d t = world_.kinematics().toolPose(q);
   const double dp = (t.translation() - Eigen::Vector3d(xy.x(), xy.y(), graspZ(scene_, grasp_))).norm();
-  const double tilt = std::acos(std::min(1.0, std::max(-1.0, (t.linear() * up_tool).dot(Eigen::Vector3d::UnitZ()))));
+  const double tilt = tiltOf(t);
   why =
       "tool point " + formatFixed(dp * 1000.0, 1) + " mm from the grasp point, tilted " + formatFixed(tilt, 3) + " rad";
   return dp <= kGraspPositionTolerance && tilt <= kGraspTiltTolerance;
@@ -236,8 +242,7 @@ bool PlanReplay::continuous(int m, int s, const TrajectorySegment& seg, const st
 std::string PlanReplay::stateFault(const JointVector& q, const TrajectorySegment& seg, bool at_contact) {
   if (seg.holding) {
     const Eigen::Isometry3d tool = world_.kinematics().toolPose(q);
-    const double up = (tool.linear() * grasp_.tool_up_axis.normalized()).z();
-    const double tilt = std::acos(std::min(1.0, std::max(-1.0, up)));
+    const double tilt = tiltOf(tool);
     report_.max_held_tilt = std::max(report_.max_held_tilt, tilt);
     if (!isLiftOrLower(seg)) {
       // The cylinder's lowest point: from its centre half the height down the axis, then the
