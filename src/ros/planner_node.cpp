@@ -1,5 +1,6 @@
 #include "planner_node.h"
 
+#include <malloc.h>
 #include <std_msgs/Bool.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -354,10 +355,15 @@ void PlannerNode::runPlanJob(const PlanJob& job, shelf::RearrangementPlanner& pl
     res.message = "a plan is already running; one at a time";
     return;
   }
-  struct Release {
+  // Runs after the plan's locals are freed: their pages (several MB for a plan) go back to the
+  // system, so an idle node holds what it keeps rather than its largest plan so far.
+  struct EndOfPlan {
     std::atomic<bool>& flag;
-    ~Release() { flag = false; }
-  } release{planning_};
+    ~EndOfPlan() {
+      malloc_trim(0);
+      flag = false;
+    }
+  } end_of_plan{planning_};
 
   shelf::Instance instance;
   if (!requestedInstance(job, instance, res.message)) return;

@@ -1,5 +1,5 @@
 // Integration test of planner_node under load: while a playback runs, 20 ~plan requests arrive
-// at once from 20 threads, in two batches. Every request is answered (a plan, or the node's
+// at once from 20 threads, in two batches of the same request. Every request is answered (a plan, or the node's
 // busy refusal: it plans one request at a time), the node keeps answering afterwards, and its
 // resident memory does not grow from the first batch to the second.
 #include <gtest/gtest.h>
@@ -83,8 +83,10 @@ class PlanLoad : public ::testing::Test {
     ASSERT_TRUE(exec.response.success) << exec.response.message;
   }
 
-  // kRequests ~plan calls released at the same moment, one ServiceClient per thread.
-  std::vector<Answer> batch(int first_seed) {
+  // kRequests ~plan calls of one request released at the same moment, one ServiceClient per
+  // thread. One request for all: which of them the node plans depends on the order they arrive
+  // in, and the memory comparison between batches needs the same plans in both.
+  std::vector<Answer> batch(int objects, int seed) {
     std::vector<Answer> answers(kRequests);
     std::mutex m;
     std::condition_variable cv;
@@ -95,7 +97,7 @@ class PlanLoad : public ::testing::Test {
       threads.emplace_back([&, i] {
         ros::ServiceClient client = nh.serviceClient<shelf_rearrangement::Plan>("/planner_node/plan");
         shelf_rearrangement::Plan srv;
-        srv.request = drawnRequest(3 + i % 2, first_seed + i, 5);
+        srv.request = drawnRequest(objects, seed, 5);
         {
           std::unique_lock<std::mutex> lock(m);
           ++ready;
@@ -144,13 +146,13 @@ TEST_F(PlanLoad, TwentyAtOnceAreAllAnsweredAndMemoryStaysFlat) {
   ASSERT_GT(pid, 0) << "cannot find planner_node's process";
   const long before = residentKb(pid);
 
-  const auto first = batch(1);
+  const auto first = batch(4, 3);
   const int first_plans = expectAllAnswered(first);
   const long after_first = residentKb(pid);
 
   startPlayback();
   const int states_before = joint_states;
-  const auto second = batch(1);
+  const auto second = batch(4, 3);
   const int second_plans = expectAllAnswered(second);
   const long after_second = residentKb(pid);
 
@@ -159,11 +161,10 @@ TEST_F(PlanLoad, TwentyAtOnceAreAllAnsweredAndMemoryStaysFlat) {
             << " after batch 2 (growth " << after_second - after_first << " kB)" << std::endl;
   EXPECT_GE(first_plans, 1) << "the first request of a batch to arrive plans";
   EXPECT_GE(second_plans, 1) << "the first request of a batch to arrive plans";
-  // Batch 2 repeats batch 1's requests, so what they need was allocated once already (batch 1
-  // grows the node by about 4 MB, a plan's working memory, which the one malloc arena of the
-  // launch file then reuses). Batch 2 grew by 0-0.8 MB in six runs and by nothing in eight
-  // more batches; 3 MB is well above that, and below what keeping the working memory of the
-  // two plans in between, or 150 kB for each of the 20 requests, would add.
+  // Batch 2 repeats batch 1's request. The node hands a plan's working memory (about 4 MB)
+  // back to the system when the plan ends, so a batch leaves the node within a few hundred kB
+  // of where it was; 3 MB is well above that, and below what keeping the working memory of a
+  // plan, or 150 kB for each of the 20 requests, would add.
   ASSERT_GT(after_first, 0);
   ASSERT_GT(after_second, 0) << "planner_node is gone";
 #ifndef __SANITIZE_ADDRESS__

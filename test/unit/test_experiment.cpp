@@ -210,7 +210,9 @@ namespace {
 ExperimentConfig tinySoak(std::vector<std::string> methods) {
   ExperimentConfig config = configOf(kSoak, {6, 7, 8});
   config.instances = methods.size() > 1 ? 2 : 4;
-  config.time_limit = 5.0;
+  // A budget no run nears (1-3 s each in the Release build, several times that under the
+  // sanitizers): these tests check validation and crash handling, never speed.
+  config.time_limit = 60.0;
   config.jobs = 2;
   config.seed = 3;
   config.methods = std::move(methods);
