@@ -57,6 +57,10 @@ install: build
 # The unit-test binaries share one small roadmap: `make test` builds it afresh in its first binary
 # that needs it, `make test-sanitize` loads it when it is there.
 SMALL_ROADMAP := SHELF_TEST_SMALL_ROADMAP_CACHE=$(WS)/test_small_roadmap.bin
+# The gtest binaries run JOBS at a time (each has its own temporary folder, and the small
+# roadmap's cache is written atomically); the rostests one at a time, each planner_node on all
+# cores.
+RUN_TESTS = $(1) -j$(JOBS) run_tests_$(PKG)_gtest; $(1) -j1 run_tests_$(PKG)_rostest
 
 # Unit tests (gtest), integration tests (rostest) and the packaging checks (launch by package
 # name, the install space alone, a downstream package). catkin_make run_tests exits 0 even on
@@ -64,7 +68,7 @@ SMALL_ROADMAP := SHELF_TEST_SMALL_ROADMAP_CACHE=$(WS)/test_small_roadmap.bin
 test: deps build
 	@rm -rf $(WS)/build/test_results $(WS)/test_small_roadmap.bin
 	cd $(WS) && $(CATKIN) -j$(JOBS) tests
-	cd $(WS) && $(RUN) export $(SMALL_ROADMAP) && $(CATKIN) -j1 run_tests
+	cd $(WS) && $(RUN) export $(SMALL_ROADMAP) && $(call RUN_TESTS,$(CATKIN))
 	@prefix=$$(mktemp -d /tmp/$(PKG)_install.XXXXXX); \
 	$(MAKE) --no-print-directory install PREFIX=$$prefix > $(WS)/test_install.log 2>&1 \
 	  || { tail -30 $(WS)/test_install.log; echo "make install failed"; }; \
@@ -96,8 +100,11 @@ SAN_REPORTS  := $(WS)/sanitize_reports
 SAN_CXXFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 SAN_ENV      := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:exitcode=66:log_path=$(SAN_REPORTS)/asan \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=66:log_path=$(SAN_REPORTS)/ubsan
+# -O1 -g1, as AddressSanitizer advises: reports keep their file and line, and the build takes
+# half the time of -O2 -g.
 SAN_MAKE     := catkin_make --build $(SAN_BUILD) -DCATKIN_DEVEL_PREFIX=$(SAN_DEVEL) \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$(SAN_CXXFLAGS)" -DPYTHON_EXECUTABLE=$(PYTHON)
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS="$(SAN_CXXFLAGS)" -DPYTHON_EXECUTABLE=$(PYTHON)
 
 test-sanitize: deps workspace
 	@rm -rf $(SAN_BUILD)/test_results $(SAN_REPORTS) && mkdir -p $(SAN_REPORTS)
@@ -105,7 +112,7 @@ test-sanitize: deps workspace
 	( cd $(WS) && $(SAN_MAKE) -j$(JOBS) && $(SAN_MAKE) -j$(JOBS) tests ) || exit 1; \
 	t1=$$(date +%s); \
 	( cd $(WS) && source $(SAN_DEVEL)/setup.bash && \
-	  export $(SAN_ENV) $(SMALL_ROADMAP) && $(SAN_MAKE) -j1 run_tests ); \
+	  export $(SAN_ENV) $(SMALL_ROADMAP) && $(call RUN_TESTS,$(SAN_MAKE)) ); \
 	t2=$$(date +%s); \
 	$(PYTHON) test/summarize_results.py $(SAN_BUILD)/test_results; tests=$$?; \
 	reports=$$(find $(SAN_REPORTS) -type f | wc -l); \

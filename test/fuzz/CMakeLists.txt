@@ -33,7 +33,7 @@ target_include_directories(core_fuzz PUBLIC
   ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 target_compile_definitions(core_fuzz PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
   SHELF_REARRANGEMENT_SOURCE_DIR="${PACKAGE_DIR}")
-target_compile_options(core_fuzz PUBLIC -O1 -g ${SANITIZERS} -fsanitize=fuzzer-no-link)
+target_compile_options(core_fuzz PUBLIC -O1 -g1 ${SANITIZERS} -fsanitize=fuzzer-no-link)
 # orocos-kdl first, as in the package's CMakeLists.txt (which says why).
 target_link_libraries(core_fuzz PUBLIC
   ${orocos_kdl_LIBRARIES} BulletCollision LinearMath ${OMPL_LIBRARIES} ${urdfdom_LIBRARIES}

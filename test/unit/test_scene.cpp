@@ -44,6 +44,23 @@ TEST(Scene, MovedSceneCarriesItsPositionsAndDrawsTheSameInstanceMoved) {
   }
 }
 
+// The support is the box the objects stand on, found by its top; the walls and the pedestal
+// are not; a point just inside the open face is over it, one just in front of the shelf is not.
+TEST(Scene, TheSupportIsTheBoxWhoseTopIsTheSurface) {
+  const Scene& s = test::scene();
+  int supports = 0;
+  for (const Box& b : s.obstacles) {
+    EXPECT_EQ(s.isSupport(b), b.name == "support") << b.name;
+    supports += s.isSupport(b);
+  }
+  EXPECT_EQ(supports, 1);
+  EXPECT_TRUE(s.overSupport(s.grid.center(70)));
+  EXPECT_TRUE(s.overSupport(Eigen::Vector2d(s.interior_min.x() + 0.005, 0.0)));
+  EXPECT_FALSE(s.overSupport(Eigen::Vector2d(s.interior_min.x() - 0.005, 0.0)));
+  const Scene raised = s.movedBy(Eigen::Vector3d(0.0, 0.0, 0.02));
+  EXPECT_TRUE(raised.isSupport(raised.obstacles[0]));
+}
+
 TEST(Scene, OffGridObjectOccupiesEveryOverlappingCell) {
   const Scene& s = test::scene();
   const Eigen::Vector2d between = 0.5 * (s.grid.center(0) + s.grid.center(22));  // diagonal gap

@@ -109,7 +109,7 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
     s.half_extents = btVector3(b.size.x() / 2, b.size.y() / 2, b.size.z() / 2);
     s.world = btTransform(btMatrix3x3::getIdentity(), btVector3(b.center.x(), b.center.y(), b.center.z()));
     s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
-    s.support = std::abs(b.center.z() + b.size.z() / 2 - scene.surface_z) < 1e-9;
+    s.support = scene.isSupport(b);
     static_shapes_.push_back(std::move(s));
   }
   const btVector3 held_half(scene.object_radius, scene.object_radius, scene.object_height / 2);

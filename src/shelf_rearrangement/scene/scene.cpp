@@ -105,6 +105,14 @@ bool Scene::insideShelf(const Eigen::Vector2d& p) const {
          p.y() - r >= interior_min.y() - 1e-9 && p.y() + r <= interior_max.y() + 1e-9;
 }
 
+bool Scene::isSupport(const Box& b) const { return std::abs(b.center.z() + b.size.z() / 2 - surface_z) < 1e-9; }
+
+bool Scene::overSupport(const Eigen::Vector2d& xy) const {
+  for (const Box& b : obstacles)
+    if (isSupport(b) && ((xy - b.center.head<2>()).cwiseAbs() - b.size.head<2>() / 2).maxCoeff() <= 0.0) return true;
+  return false;
+}
+
 Scene Scene::movedBy(const Eigen::Vector3d& offset) const {
   Scene moved = *this;
   for (Box& b : moved.obstacles) b.center += offset;

@@ -71,6 +71,11 @@ struct Scene {
   Scene movedBy(const Eigen::Vector3d& offset) const;
   // True when an object of this scene standing at p lies inside the shelf's free interior.
   bool insideShelf(const Eigen::Vector2d& p) const;
+  // Whether the objects stand on box b: its top is the surface.
+  bool isSupport(const Box& b) const;
+  // Whether xy lies above a support box (outside the shelf, a held object may go lower than the
+  // surface).
+  bool overSupport(const Eigen::Vector2d& xy) const;
 };
 
 // Reads and checks the scene's sections of a config file; throws InputError naming the file and

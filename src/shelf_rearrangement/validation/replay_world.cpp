@@ -62,7 +62,7 @@ ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::sh
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = b.center;
     e.object->setWorldTransform(toBt(t));
-    e.support = std::abs(b.center.z() + b.size.z() / 2 - scene.surface_z) < 1e-9;
+    e.support = scene.isSupport(b);
   }
   for (int k = 0; k < objects; ++k) {
     Entry& e = add(Kind::Object,

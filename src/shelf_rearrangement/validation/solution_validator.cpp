@@ -68,15 +68,6 @@ class PlanReplay {
   // state of a lift) or the release (last state of a lowering), where the held object stands on
   // the shelf's support.
   std::string stateFault(const JointVector& q, const TrajectorySegment& seg, bool at_contact);
-  // Whether xy lies above a shelf box whose top is the surface (outside the shelf a held object
-  // may go lower than the surface).
-  bool overSupport(const Eigen::Vector2d& xy) const {
-    for (const Box& b : scene_.obstacles)
-      if (std::abs(b.center.z() + b.size.z() / 2 - scene_.surface_z) < 1e-9 &&
-          ((xy - b.center.head<2>()).cwiseAbs() - b.size.head<2>() / 2).maxCoeff() <= 0.0)
-        return true;
-    return false;
-  }
   // How high the tool is above the grasp height at q, metres.
   double aboveGrasp(const JointVector& q) {
     return world_.kinematics().toolPose(q).translation().z() - graspZ(scene_, grasp_);
@@ -253,7 +244,7 @@ std::string PlanReplay::stateFault(const JointVector& q, const TrajectorySegment
       across = across.norm() > 1e-12 ? across.normalized() : Eigen::Vector3d::Zero();
       const Eigen::Vector3d lowest =
           object.translation() - scene_.object_height / 2 * axis - scene_.object_radius * across;
-      if (overSupport(lowest.head<2>()))
+      if (scene_.overSupport(lowest.head<2>()))
         report_.min_held_clearance = std::min(report_.min_held_clearance, lowest.z() - scene_.surface_z);
     }
     if (tilt > validator_.max_held_tilt + 1e-9)
