@@ -54,8 +54,8 @@ build: workspace
 install: build
 	cd $(WS) && $(CATKIN) -DCMAKE_INSTALL_PREFIX=$(abspath $(PREFIX)) -j$(JOBS) install
 
-# The unit-test binaries share one small roadmap: `make test` builds it afresh in its first binary
-# that needs it, `make test-sanitize` loads it when it is there.
+# The unit-test binaries and the rostests on the default scene share one small roadmap: `make test`
+# builds it afresh in its first binary that needs it, `make test-sanitize` loads it when it is there.
 SMALL_ROADMAP := SHELF_TEST_SMALL_ROADMAP_CACHE=$(WS)/test_small_roadmap.bin
 # The gtest binaries run JOBS at a time (each has its own temporary folder, and the small
 # roadmap's cache is written atomically); the rostests one at a time, each planner_node on all

@@ -210,11 +210,12 @@ namespace {
 ExperimentConfig tinySoak(std::vector<std::string> methods) {
   ExperimentConfig config = configOf(kSoak, {6, 7, 8});
   config.instances = methods.size() > 1 ? 2 : 4;
-  // A budget no run nears (1-3 s each in the Release build, several times that under the
-  // sanitizers): these tests check validation and crash handling, never speed.
+  // A budget no run nears: these tests check validation and crash handling, never speed. Seed 5
+  // draws four instances that plan in 0.5-2 s each in the Release build (seed 3's took 2-6 s,
+  // minutes under the sanitizers).
   config.time_limit = 60.0;
   config.jobs = 2;
-  config.seed = 3;
+  config.seed = 5;
   config.methods = std::move(methods);
   return config;
 }
