@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <random>
 
 #include "shelf_rearrangement/bench/statistics.h"
@@ -29,7 +30,7 @@ Arrangement randomArrangement(const Instance& inst, std::mt19937_64& rng) {
 
 // What each benchmark measured, over all samples.
 struct MicroSamples {
-  std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves, bound_build;
+  std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves, bound_build, straight, straight_clear;
   int labeled_found = 0, nonlabeled_found = 0, agree = 0, moved = 0;
 };
 
@@ -82,6 +83,31 @@ void timeCheckAndIk(const CollisionSettings& collision, const RobotModel& robot,
   out.ik.push_back(micros(t0, Clock::now()));
 }
 
+// A roadmap pre-grasp node and the cell it is a pre-grasp of.
+struct Pregrasp {
+  int node, cell;
+};
+
+// One exact check of the straight motion between the pre-grasps of two cells at least half the
+// shelf's width apart: the longest straight motions the queries' joins and shortcuts ask about.
+// Timed with the arrangement's objects standing (most fail early), and with none standing, where
+// the motions that pass have had every waypoint checked.
+void timeStraightMotion(const CellGrid& grid, const LabeledRoadmap& roadmap, MotionChecker& checker,
+                        const std::vector<Pregrasp>& pregrasps, const StandingObjects& objects, std::mt19937_64& rng,
+                        MicroSamples& out) {
+  const Pregrasp& a = pregrasps[rng() % pregrasps.size()];
+  Pregrasp b = pregrasps[rng() % pregrasps.size()];
+  for (int tries = 0; tries < 1000 && 2 * std::abs(grid.colOf(a.cell) - grid.colOf(b.cell)) < grid.cols(); ++tries)
+    b = pregrasps[rng() % pregrasps.size()];
+  const JointVector from = roadmap.nodeConfig(a.node), to = roadmap.nodeConfig(b.node);
+  auto t0 = Clock::now();
+  checker.segmentValid(from, to, objects, false, MotionChecker::Statics::All);
+  out.straight.push_back(micros(t0, Clock::now()));
+  t0 = Clock::now();
+  const bool clear = checker.segmentValid(from, to, StandingObjects{}, false, MotionChecker::Statics::All);
+  if (clear) out.straight_clear.push_back(micros(t0, Clock::now()));
+}
+
 // One complete pick-and-place of an object not yet at its goal (none: nothing measured).
 void timeMove(const LabeledRoadmap& roadmap, CollisionWorld& world, const ManipulationSettings& settings,
               const Instance& inst, const Arrangement& a, unsigned seed, MicroSamples& out) {
@@ -125,7 +151,10 @@ std::map<std::string, double> medians(const MicroSamples& m, int samples) {
           {"ik_us_median", median(m.ik)},
           {"move_ms_median", median(m.moves)},
           {"move_success_fraction", m.moves.empty() ? 0.0 : static_cast<double>(m.moved) / m.moves.size()},
-          {"buffer_bound_ms_median", median(m.bound_build)}};
+          {"buffer_bound_ms_median", median(m.bound_build)},
+          {"straight_motion_check_us_median", median(m.straight)},
+          {"straight_motion_clear_check_us_median", median(m.straight_clear)},
+          {"straight_motion_clear_fraction", static_cast<double>(m.straight_clear.size()) / samples}};
 }
 
 }  // namespace
@@ -136,10 +165,15 @@ std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::share
   std::mt19937_64 rng(seed);
   CollisionWorld world(scene, robot, setup.ik);
   RoadmapPlanner planner(roadmap, world, setup.roadmap_query, setup.collision, standardHeldObject(scene, setup.grasp));
+  MotionChecker checker(world, setup.collision, standardHeldObject(scene, setup.grasp));
   std::vector<int> pregrasps;
-  for (const auto& cell : roadmap.pregrasp_node)
-    for (int v : cell)
-      if (v >= 0) pregrasps.push_back(v);
+  std::vector<Pregrasp> cell_pregrasps;
+  for (int cell = 0; cell < static_cast<int>(roadmap.pregrasp_node.size()); ++cell)
+    for (int v : roadmap.pregrasp_node[cell])
+      if (v >= 0) {
+        pregrasps.push_back(v);
+        cell_pregrasps.push_back({v, cell});
+      }
   MicroSamples out;
   std::vector<JointVector> path;
   for (int i = 0; i < samples; ++i) {
@@ -153,6 +187,7 @@ std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::share
     const SceneObjects objects = objectsOf(scene, inst, a, -1, xy);
     timeQueries(roadmap, planner, pregrasps, objects, rng, path, out);
     timeCheckAndIk(setup.collision, *robot, roadmap, world, xy.data(), objects.count, rng, out);
+    timeStraightMotion(scene.grid, roadmap, checker, cell_pregrasps, objects, rng, out);
     timeMove(roadmap, world, setup.manipulation(), inst, a, seed + i, out);
     // On the first few instances only.
     if (i < kBoundSamples) timeBufferBound(roadmap, world, setup.manipulation(), inst, seed + i, out);

@@ -11,7 +11,9 @@ namespace shelf {
 // at their starts or goals at random): medians in microseconds (move in milliseconds), keyed
 // astar_labeled_us_median, astar_nonlabeled_us_median, collision_check_us_median,
 // ik_us_median, move_ms_median, buffer_bound_ms_median (PERTS's lower bound on buffers, built
-// for the instance), plus counts and success fractions.
+// for the instance), straight_motion_check_us_median (one exact check of a straight motion
+// across the shelf at the check step; _clear_: of those that pass with no object standing), plus
+// counts and success fractions.
 std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                  const LabeledRoadmap& roadmap, int samples, unsigned seed);
 
