@@ -28,6 +28,11 @@ Arrangement randomArrangement(const Instance& inst, std::mt19937_64& rng) {
   return a;
 }
 
+// A roadmap pre-grasp node and the cell it is a pre-grasp of.
+struct Pregrasp {
+  int node, cell;
+};
+
 // What each benchmark measured, over all samples.
 struct MicroSamples {
   std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves, bound_build, straight, straight_clear;
@@ -35,15 +40,15 @@ struct MicroSamples {
 };
 
 // The same A* query with and without labels, between two pre-grasps clear of the objects.
-void timeQueries(const LabeledRoadmap& roadmap, RoadmapPlanner& planner, const std::vector<int>& pregrasps,
+void timeQueries(const LabeledRoadmap& roadmap, RoadmapPlanner& planner, const std::vector<Pregrasp>& pregrasps,
                  const SceneObjects& objects, std::mt19937_64& rng, std::vector<JointVector>& path, MicroSamples& out) {
   // Ends clear of the objects (drawn again, a bounded number of times): a query from inside
   // an object fails before any search.
   const auto clearPregrasp = [&] {
-    JointVector q = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()]);
+    JointVector q = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()].node);
     for (int tries = 0; tries < 1000 && !planner.configurationValid(q, objects, false, RoadmapPlanner::Statics::All);
          ++tries)
-      q = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()]);
+      q = roadmap.nodeConfig(pregrasps[rng() % pregrasps.size()].node);
     return q;
   };
   const JointVector from = clearPregrasp(), to = clearPregrasp();
@@ -82,11 +87,6 @@ void timeCheckAndIk(const CollisionSettings& collision, const RobotModel& robot,
   world.kinematics().solve(target, ik_seed, rng, solution);
   out.ik.push_back(micros(t0, Clock::now()));
 }
-
-// A roadmap pre-grasp node and the cell it is a pre-grasp of.
-struct Pregrasp {
-  int node, cell;
-};
 
 // One exact check of the straight motion between the pre-grasps of two cells at least half the
 // shelf's width apart: the longest straight motions the queries' joins and shortcuts ask about.
@@ -166,14 +166,10 @@ std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::share
   CollisionWorld world(scene, robot, setup.ik);
   RoadmapPlanner planner(roadmap, world, setup.roadmap_query, setup.collision, standardHeldObject(scene, setup.grasp));
   MotionChecker checker(world, setup.collision, standardHeldObject(scene, setup.grasp));
-  std::vector<int> pregrasps;
-  std::vector<Pregrasp> cell_pregrasps;
+  std::vector<Pregrasp> pregrasps;
   for (int cell = 0; cell < static_cast<int>(roadmap.pregrasp_node.size()); ++cell)
     for (int v : roadmap.pregrasp_node[cell])
-      if (v >= 0) {
-        pregrasps.push_back(v);
-        cell_pregrasps.push_back({v, cell});
-      }
+      if (v >= 0) pregrasps.push_back({v, cell});
   MicroSamples out;
   std::vector<JointVector> path;
   for (int i = 0; i < samples; ++i) {
@@ -187,7 +183,7 @@ std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::share
     const SceneObjects objects = objectsOf(scene, inst, a, -1, xy);
     timeQueries(roadmap, planner, pregrasps, objects, rng, path, out);
     timeCheckAndIk(setup.collision, *robot, roadmap, world, xy.data(), objects.count, rng, out);
-    timeStraightMotion(scene.grid, roadmap, checker, cell_pregrasps, objects, rng, out);
+    timeStraightMotion(scene.grid, roadmap, checker, pregrasps, objects, rng, out);
     timeMove(roadmap, world, setup.manipulation(), inst, a, seed + i, out);
     // On the first few instances only.
     if (i < kBoundSamples) timeBufferBound(roadmap, world, setup.manipulation(), inst, seed + i, out);
