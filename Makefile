@@ -22,7 +22,7 @@ DEBS := build-essential cmake catkin python3-catkin python3-catkin-pkg ros-core-
   libvisualization-msgs-dev libtrajectory-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev \
   libstd-msgs-dev libstd-srvs-dev ros-std-srvs ros-robot-state-publisher ros-message-generation \
   ros-message-runtime libompl-dev libbullet-dev liburdfdom-dev liburdfdom-tools \
-  liborocos-kdl-dev libeigen3-dev libyaml-cpp-dev libgtest-dev googletest libbenchmark-dev \
+  liborocos-kdl-dev libeigen3-dev libyaml-cpp-dev libxxhash-dev libgtest-dev googletest libbenchmark-dev \
   python3-matplotlib parallel xvfb xauth imagemagick util-linux clang libclang-rt-14-dev clang-format
 
 deps:

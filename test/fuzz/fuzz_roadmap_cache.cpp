@@ -3,7 +3,7 @@
 // In this build the reader skips the payload checksum (FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION).
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
+#include <vector>
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 
@@ -56,10 +56,11 @@ void walk(const LabeledRoadmap& rm) {
 }
 
 void load(const std::string& bytes, uint64_t hash) {
-  std::istringstream in(bytes);
+  // A buffer of the input's exact size, so that AddressSanitizer sees a read one byte past it.
+  const std::vector<char> exact(bytes.begin(), bytes.end());
   LabeledRoadmap rm;
   std::string why;
-  if (loadRoadmap(in, "fuzz.bin", hash, kDof, rm, why)) {
+  if (loadRoadmap(exact.data(), exact.size(), "fuzz.bin", hash, kDof, rm, why)) {
     walk(rm);
   } else if (why.empty()) {
     std::fprintf(stderr, "loadRoadmap refused without a reason\n");

@@ -1,6 +1,8 @@
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,11 +24,16 @@
 #include "shelf_rearrangement/util/interpolation.h"
 #include "shelf_rearrangement/util/parallel.h"
 
+// xxHash compiled into this file (header-only use of the library): the payload's checksum.
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
 namespace shelf {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'R', 'M', 'A', 'P', '\0', '\1'};
-constexpr uint32_t kFormatVersion = 2;
+// 3: the payload's checksum is XXH3-64 (FNV-1a before: a byte at a time, a third of a load).
+constexpr uint32_t kFormatVersion = 3;
 constexpr int kSampleAttempts = 200;
 
 uint64_t fnv1a(const void* data, std::size_t n, uint64_t h = 1469598103934665603ull) {
@@ -121,6 +128,11 @@ struct EdgeLabeler {
 
 // The two ends of the payload's field list (payloadFields): the writer appends each field given,
 // the reader fills each field from the bytes, throwing on anything short or out of bounds.
+// A mask is stored as its 64-bit words, lowest cells first.
+constexpr std::size_t kMaskWords = kMaxCells / 64;
+static_assert(kMaxCells % 64 == 0, "masks are stored as whole words");
+const CellMask kLowWord(~0ull);
+
 class Writer {
  public:
   template <class T>
@@ -135,11 +147,7 @@ class Writer {
     buf_.insert(buf_.end(), p, p + v.size() * sizeof(T));
   }
   void mask(const CellMask& m) {
-    for (std::size_t w = 0; w < kMaxCells / 64; ++w) {
-      uint64_t word = 0;
-      for (int b = 0; b < 64; ++b) word |= static_cast<uint64_t>(m[w * 64 + b]) << b;
-      pod(word);
-    }
+    for (std::size_t w = 0; w < kMaskWords; ++w) pod(((m >> (64 * w)) & kLowWord).to_ullong());
   }
   void joints(const JointVector& q) {
     pod<uint32_t>(q.size());
@@ -186,12 +194,16 @@ class Reader {
     if (n > 0) std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
     p_ += n * sizeof(T);
   }
+  // Highest word first, each shifted in whole: a bit at a time made the masks most of a load.
   void mask(CellMask& m) {
+    need(kMaskWords * sizeof(uint64_t));
+    uint64_t words[kMaskWords];
+    std::memcpy(words, p_, sizeof words);
+    p_ += sizeof words;
     m.reset();
-    for (std::size_t w = 0; w < kMaxCells / 64; ++w) {
-      const uint64_t word = read<uint64_t>();
-      for (int b = 0; b < 64; ++b)
-        if (word >> b & 1u) m.set(w * 64 + b);
+    for (std::size_t w = kMaskWords; w-- > 0;) {
+      m <<= 64;
+      m |= CellMask(words[w]);
     }
   }
   void joints(JointVector& q) {
@@ -507,7 +519,7 @@ void saveRoadmap(const LabeledRoadmap& rm, uint64_t source_hash, const std::stri
   put(kFormatVersion);
   put(source_hash);
   put(static_cast<uint64_t>(payload.size()));
-  put(fnv1a(payload.data(), payload.size()));
+  put(static_cast<uint64_t>(XXH3_64bits(payload.data(), payload.size())));
   writeAll(tmp.fd, header.data(), header.size(), tmp.path);
   writeAll(tmp.fd, payload.data(), payload.size(), tmp.path);
   // On disk before it gets the cache's name: after a crash the name holds a whole file or none.
@@ -522,31 +534,26 @@ void saveRoadmap(const LabeledRoadmap& rm, uint64_t source_hash, const std::stri
   tmp.committed = true;
 }
 
-bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = "no cache file at " + path;
-    return false;
-  }
-  return loadRoadmap(in, path, source_hash, dof, out, why);
-}
-
 namespace {
 
-// The header checked and the payload read, or false with the reason.
-bool readPayload(std::istream& in, const std::string& path, uint64_t source_hash, std::vector<char>& payload,
-                 std::string& why) {
-  char magic[8];
+// The header checked against the bytes after it, or false with the reason; `payload` and `size`
+// then name the payload inside `data`.
+bool checkHeader(const char* data, std::size_t n, const std::string& path, uint64_t source_hash, const char*& payload,
+                 std::size_t& size, std::string& why) {
   uint32_t version = 0;
-  uint64_t hash = 0, size = 0, checksum = 0;
-  in.read(magic, sizeof magic);
-  in.read(reinterpret_cast<char*>(&version), sizeof version);
-  in.read(reinterpret_cast<char*>(&hash), sizeof hash);
-  in.read(reinterpret_cast<char*>(&size), sizeof size);
-  in.read(reinterpret_cast<char*>(&checksum), sizeof checksum);
-  if (!in || std::memcmp(magic, kMagic, sizeof magic) != 0) {
+  uint64_t hash = 0, stored_size = 0, checksum = 0;
+  constexpr std::size_t header = sizeof kMagic + sizeof version + sizeof hash + sizeof stored_size + sizeof checksum;
+  if (n < header || std::memcmp(data, kMagic, sizeof kMagic) != 0) {
     why = path + " is not a roadmap cache";
     return false;
+  }
+  const char* p = data + sizeof kMagic;
+  for (auto [field, bytes] : {std::pair<void*, std::size_t>{&version, sizeof version},
+                              {&hash, sizeof hash},
+                              {&stored_size, sizeof stored_size},
+                              {&checksum, sizeof checksum}}) {
+    std::memcpy(field, p, bytes);
+    p += bytes;
   }
   if (version != kFormatVersion) {
     why = path + " has format version " + std::to_string(version) + ", expected " + std::to_string(kFormatVersion);
@@ -556,30 +563,65 @@ bool readPayload(std::istream& in, const std::string& path, uint64_t source_hash
     why = path + " was built from another scene, robot or parameters (stale)";
     return false;
   }
-  // The size field is checked against the file before anything is allocated for it: a damaged
-  // one could ask for more memory than there is.
-  const std::streamoff payload_at = in.tellg();
-  in.seekg(0, std::ios::end);
-  const std::streamoff file_end = in.tellg();
-  if (!in || static_cast<uint64_t>(file_end - payload_at) != size) {
+  if (stored_size != n - header) {
     why = path + " is truncated or has trailing bytes";
     return false;
   }
-  in.seekg(payload_at);
-  payload.resize(size);
-  in.read(payload.data(), static_cast<std::streamsize>(size));
-  if (static_cast<uint64_t>(in.gcount()) != size) {
-    why = path + " is truncated (changed while being read)";
-    return false;
-  }
 #ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // so that a fuzzer's mutations reach the parser below
-  if (fnv1a(payload.data(), payload.size()) != checksum) {
+  if (XXH3_64bits(p, n - header) != checksum) {
     why = path + " is damaged (checksum mismatch)";
     return false;
   }
 #endif
+  payload = p;
+  size = n - header;
   return true;
 }
+
+// A file mapped read-only for as long as it lives: the reader copies its fields straight from
+// the page cache instead of reading the whole file into a buffer first. Writers replace a cache
+// by rename(), never in place, so the mapped file cannot shrink under the reader.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+      missing_ = errno == ENOENT;
+      error_ = std::strerror(errno);
+      return;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) {
+      error_ = std::strerror(errno);
+    } else if (st.st_size > 0) {
+      void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+      if (p == MAP_FAILED) {
+        error_ = std::strerror(errno);
+      } else {
+        data_ = static_cast<const char*>(p);
+        size_ = static_cast<std::size_t>(st.st_size);
+        ::madvise(p, size_, MADV_SEQUENTIAL | MADV_WILLNEED);
+      }
+    }
+    ::close(fd);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  bool opened() const { return error_.empty(); }
+  bool missing() const { return missing_; }
+  const std::string& error() const { return error_; }
+  const char* data() const { return data_; }
+  std::size_t size() const { return size_; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  bool missing_ = false;
+  std::string error_;
+};
 
 // Every index the search and the planners follow without a check; throws on the first missing.
 void checkIndices(const LabeledRoadmap& rm, int dof, bool read_to_end) {
@@ -610,12 +652,13 @@ void checkIndices(const LabeledRoadmap& rm, int dof, bool read_to_end) {
 
 }  // namespace
 
-bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
-                 std::string& why) {
-  std::vector<char> payload;
-  if (!readPayload(in, path, source_hash, payload, why)) return false;
+bool loadRoadmap(const char* data, std::size_t size, const std::string& path, uint64_t source_hash, int dof,
+                 LabeledRoadmap& out, std::string& why) {
+  const char* payload = nullptr;
+  std::size_t payload_size = 0;
+  if (!checkHeader(data, size, path, source_hash, payload, payload_size, why)) return false;
   try {
-    Reader r(payload.data(), payload.size(), dof);
+    Reader r(payload, payload_size, dof);
     LabeledRoadmap rm;
     payloadFields(r, rm);
     checkIndices(rm, dof, r.atEnd());
@@ -626,6 +669,15 @@ bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash
     why = path + " is damaged (" + e.what() + ")";
     return false;
   }
+}
+
+bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why) {
+  const MappedFile file(path);
+  if (!file.opened()) {
+    why = file.missing() ? "no cache file at " + path : "cannot read " + path + ": " + file.error();
+    return false;
+  }
+  return loadRoadmap(file.data(), file.size(), path, source_hash, dof, out, why);
 }
 
 LabeledRoadmap loadOrBuildRoadmap(const RoadmapInputs& inputs, std::shared_ptr<const RobotModel> robot,

@@ -1,5 +1,5 @@
 #pragma once
-#include <iosfwd>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,9 +66,9 @@ std::string defaultCachePath(const RoadmapSettings& roadmap);  // roadmap.bin in
 void saveRoadmap(const LabeledRoadmap& roadmap, uint64_t source_hash, const std::string& path);
 // Returns false (with the reason) when the file is missing, truncated, damaged or stale.
 bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why);
-// The same from a stream; `path` names it in the reason.
-bool loadRoadmap(std::istream& in, const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out,
-                 std::string& why);
+// The same from the file's bytes; `path` names them in the reason.
+bool loadRoadmap(const char* data, std::size_t size, const std::string& path, uint64_t source_hash, int dof,
+                 LabeledRoadmap& out, std::string& why);
 uint64_t sourceHash(const RoadmapInputs& inputs, const RobotModel& robot);
 
 // Load when the cache matches, otherwise build (warning through `progress` why) and save.
