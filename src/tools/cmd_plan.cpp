@@ -65,8 +65,7 @@ int plan(int argc, char** argv) {
   if (r.solved() && args.has("out")) saveSolution(r.solution, r.method, args.text("out"));
   if (args.flag("json")) {
     Json j;
-    forEachPlanField(r, req, planner.roadmapInfo().loaded_from_cache,
-                     [&j](const char* key, const auto& value) { j.add(key, value); });
+    forEachPlanField(r, req, planner.roadmapInfo(), [&j](const char* key, const auto& value) { j.add(key, value); });
     std::cout << j.str() << "\n";
   } else {
     printSummary(r, inst);

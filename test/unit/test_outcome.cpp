@@ -38,6 +38,7 @@ PlanResult distinctFigures() {
   s.moves_tried = 81;
   s.pruned_moves = 82;
   s.planning_seconds = 1.5;
+  s.validation_seconds = 0.125;
   s.execution_seconds = 60.25;
   s.max_held_tilt_deg = 2.5;
   s.min_held_clearance_mm = 7.75;
@@ -54,8 +55,11 @@ PlanResult distinctFigures() {
 std::vector<std::pair<std::string, std::string>> jsonFields(const PlanResult& r, bool labeled, bool from_cache) {
   PlanRequest request;
   request.labeled = labeled;
+  RoadmapBuildInfo roadmap;
+  roadmap.loaded_from_cache = from_cache;
+  roadmap.seconds = 0.375;
   std::vector<std::pair<std::string, std::string>> out;
-  forEachPlanField(r, request, from_cache, [&](const char* key, const auto& value) {
+  forEachPlanField(r, request, roadmap, [&](const char* key, const auto& value) {
     std::ostringstream text;
     if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::vector<int>>) {
       for (int v : value) text << v << ' ';
@@ -80,6 +84,7 @@ TEST(Outcome, JsonLineHasItsKeysInOrder) {
                                           "labeled",
                                           "objects",
                                           "planning_seconds",
+                                          "validation_seconds",
                                           "execution_seconds",
                                           "max_held_tilt_deg",
                                           "min_held_clearance_mm",
@@ -100,7 +105,8 @@ TEST(Outcome, JsonLineHasItsKeysInOrder) {
                                           "sampling_queries",
                                           "sampling_solved",
                                           "ordering",
-                                          "roadmap_loaded_from_cache"};
+                                          "roadmap_loaded_from_cache",
+                                          "roadmap_seconds"};
   EXPECT_EQ(keys, expected);
 }
 
@@ -115,6 +121,7 @@ TEST(Outcome, JsonLineKeysShowTheirOwnFigures) {
                                                     {"labeled", "false"},
                                                     {"objects", "9"},
                                                     {"planning_seconds", "1.5"},
+                                                    {"validation_seconds", "0.125"},
                                                     {"execution_seconds", "60.25"},
                                                     {"max_held_tilt_deg", "2.5"},
                                                     {"min_held_clearance_mm", "7.75"},
@@ -135,7 +142,8 @@ TEST(Outcome, JsonLineKeysShowTheirOwnFigures) {
                                                     {"sampling_queries", "84"},
                                                     {"sampling_solved", "85"},
                                                     {"ordering", "3 1 2 "},
-                                                    {"roadmap_loaded_from_cache", "true"}};
+                                                    {"roadmap_loaded_from_cache", "true"},
+                                                    {"roadmap_seconds", "0.375"}};
   EXPECT_EQ(fields, expected);
 }
 

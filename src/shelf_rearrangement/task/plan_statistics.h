@@ -23,6 +23,7 @@ struct PlanStatistics {
   long moves_tried = 0;              // every move planned: local solvers, perturbations, grasp model, dropBuffers
   long pruned_moves = 0;             // moves CIRS skipped by its invalidity constraints
   double planning_seconds = 0.0;     // from the request to the smoothed plan, validation excluded
+  double validation_seconds = 0.0;   // the validator's replay of the plan found (0: none found)
   double execution_seconds = 0.0;    // duration of the solved plan's timed trajectory
   // The held object in the validated plan (ValidationReport; -1: no plan validated): its
   // largest tilt from upright, its lowest point's smallest height above the surface while carried.
@@ -49,6 +50,7 @@ struct PlanStatistics {
   static void visitFields(Self& s, F& f) {
     //  JSON key                     results.csv column     value
     f("planning_seconds", "seconds", s.planning_seconds);
+    f("validation_seconds", nullptr, s.validation_seconds);
     f("execution_seconds", "execution_seconds", s.execution_seconds);
     f("max_held_tilt_deg", "max_held_tilt_deg", s.max_held_tilt_deg);
     f("min_held_clearance_mm", "min_held_clearance_mm", s.min_held_clearance_mm);

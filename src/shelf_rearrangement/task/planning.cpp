@@ -126,7 +126,9 @@ PlanResult RearrangementPlanner::plan(const Instance& instance, const PlanReques
   r.stats.planning_seconds = seconds();
   if (found) {
     progress.stage(PlanStage::Validating);
+    const double validation_from = seconds();
     validateAndDescribe(instance, Deadline::never().cancelledBy(request.cancel), r);
+    r.stats.validation_seconds = seconds() - validation_from;
   }
   return r;
 }

@@ -44,9 +44,10 @@ struct PlanResult {
 };
 
 // One plan as the JSON line of `rearrange plan --json` gives it: f(key, value) per field, in
-// order: the outcome, the request, the figures (PlanStatistics::forEachField), the order of moves.
+// order: the outcome, the request, the figures (PlanStatistics::forEachField), the order of moves,
+// how the roadmap was had (its seconds: loading or building it, before the request).
 template <class F>
-void forEachPlanField(const PlanResult& r, const PlanRequest& request, bool roadmap_loaded_from_cache, F&& f) {
+void forEachPlanField(const PlanResult& r, const PlanRequest& request, const RoadmapBuildInfo& roadmap, F&& f) {
   f("solved", r.solved());
   f("validated", r.solved());
   f("unsolvable", r.unsolvable());
@@ -56,7 +57,8 @@ void forEachPlanField(const PlanResult& r, const PlanRequest& request, bool road
   f("objects", r.objects);
   r.stats.forEachField([&](const char* key, const char* /*column*/, const auto& value) { f(key, value); });
   f("ordering", r.order);
-  f("roadmap_loaded_from_cache", roadmap_loaded_from_cache);
+  f("roadmap_loaded_from_cache", roadmap.loaded_from_cache);
+  f("roadmap_seconds", roadmap.seconds);
 }
 
 // The whole pipeline behind every front end (CLI, ROS node, benchmarks): the roadmap (loaded
