@@ -133,3 +133,4 @@ planner:
 
 validator:
   step_deg: 0.5
+  threads: 0  # motions replayed at once, each on a thread of its own; 0: one per core

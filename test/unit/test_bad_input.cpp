@@ -86,6 +86,11 @@ TEST(BadInput, NegativeSamplingBudget) {
   expectInputError([&] { loadConfig(p); }, {p, "motion.sampling_samples", "0 (off) or positive"});
 }
 
+TEST(BadInput, NegativeValidatorThreads) {
+  const std::string p = test::sceneVariant("negative_threads.yaml", "  threads: 0  #", "  threads: -2  #");
+  expectInputError([&] { loadConfig(p); }, {p, "validator.threads", "0 (one per core) or a positive count"});
+}
+
 // A misspelt optional key used to leave its default in place unnoticed; every key no reader asks
 // for is an error naming it, and the others are listed.
 TEST(BadInput, UnknownSceneKey) {

@@ -110,6 +110,7 @@ TEST(Config, SettingsDefaultsAreTheShippedValues) {
 
   const ValidatorSettings validator;
   EXPECT_EQ(c.validator.step, validator.step);
+  EXPECT_EQ(c.validator.threads, validator.threads);
 
   const RobotSettings robot;
   EXPECT_TRUE(robot.urdf_path.empty() && robot.planning_joints.empty() && robot.home.empty() &&

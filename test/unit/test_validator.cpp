@@ -570,6 +570,47 @@ TEST_F(ValidatorMovedObject, RealPlansAreValid) {
   }
 }
 
+// Motions replayed on several threads at once give, field by field, the report of one thread
+// replaying them in order: for the valid plans, and for a plan broken in two motions (a waypoint
+// past a joint limit in the second and in the last), whose first failure is the one reported.
+TEST_F(ValidatorMovedObject, MotionsReplayedAtOnceGiveTheReportOfAReplayInOrder) {
+  const Config& c = test::smallConfig();
+  const auto validateOn = [&](const RealPlan& p, const Solution& sol, int threads) {
+    ValidatorSettings settings = c.validator;
+    settings.threads = threads;
+    return validateSolution(c.scene, c.grasp, settings, test::robot(), p.instance, sol);
+  };
+  const auto expectSame = [](const ValidationReport& a, const ValidationReport& b) {
+    EXPECT_EQ(a.valid, b.valid);
+    EXPECT_EQ(a.message, b.message);
+    EXPECT_EQ(a.motion, b.motion);
+    EXPECT_EQ(a.segment, b.segment);
+    EXPECT_EQ(a.waypoint, b.waypoint);
+    EXPECT_EQ(a.max_held_tilt, b.max_held_tilt);
+    EXPECT_EQ(a.min_held_clearance, b.min_held_clearance);
+  };
+  int broken_plans = 0;
+  for (const RealPlan& p : plans_) {
+    const ValidationReport in_order = validateOn(p, p.solution, 1);
+    EXPECT_TRUE(in_order.valid) << in_order.message;
+    for (int threads : {2, 4}) expectSame(validateOn(p, p.solution, threads), in_order);
+    const int motions = static_cast<int>(p.solution.motions.size());
+    if (motions < 3) continue;
+    Solution broken = p.solution;
+    for (int m : {1, motions - 1}) {
+      JointVector& q = broken.motions[m].segments[2].waypoints[0];
+      q[0] = test::robot()->upper()[0] + 0.1;
+    }
+    const ValidationReport first = validateOn(p, broken, 1);
+    EXPECT_FALSE(first.valid);
+    EXPECT_EQ(first.motion, 1) << first.message;
+    EXPECT_EQ(first.segment, 2) << first.message;
+    for (int threads : {2, 4}) expectSame(validateOn(p, broken, threads), first);
+    ++broken_plans;
+  }
+  EXPECT_GE(broken_plans, 1);
+}
+
 // The approach turns the wrist (the last joint by pi/2) on its way in and back at the grasp: the
 // fingers, now above and below the grasp point, sweep through the object to be picked.
 TEST_F(ValidatorMovedObject, ApproachWithTheWristTurnedIsRejected) {

@@ -30,8 +30,6 @@ ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::sh
                          int objects)
     : scene_(scene),
       robot_(std::move(robot)),
-      dispatcher_(&config_),
-      world_(&dispatcher_, &broadphase_, &config_),
       kin_(robot_, IkSettings()),  // forward kinematics only: the IK settings play no part
       held_(standardHeldObject(scene, grasp)) {
   const auto& links = robot_->links();
@@ -61,7 +59,7 @@ ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::sh
             "shelf " + b.name);
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.translation() = b.center;
-    e.object->setWorldTransform(toBt(t));
+    place(e, t);
     e.support = scene.isSupport(b);
   }
   for (int k = 0; k < objects; ++k) {
@@ -95,16 +93,20 @@ ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::sh
   }
 }
 
-ReplayWorld::~ReplayWorld() {
-  for (Entry& e : entries_) world_.removeCollisionObject(e.object.get());
+ReplayWorld::~ReplayWorld() = default;
+
+void ReplayWorld::place(Entry& e, const Eigen::Isometry3d& pose) {
+  e.pose = pose;
+  e.transform = toBt(pose);
+  e.shape->getAabb(e.transform, e.aabb_min, e.aabb_max);
 }
 
 void ReplayWorld::setObject(int k, const Eigen::Vector2d& xy, bool present) {
   Entry& e = entries_[object_entry_.at(k)];
   e.active = present;
-  e.pose = Eigen::Isometry3d::Identity();
-  e.pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene_.objectCenterZ());
-  e.object->setWorldTransform(toBt(e.pose));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), scene_.objectCenterZ());
+  place(e, pose);
 }
 
 void ReplayWorld::placeObjects(const Instance& inst, const Arrangement& a) {
@@ -114,32 +116,20 @@ void ReplayWorld::placeObjects(const Instance& inst, const Arrangement& a) {
 std::string ReplayWorld::collision(const JointVector& q) {
   kin_.linkPosesReference(q, poses_);  // KDL's, not the planner's own product
   for (Entry& e : entries_) {
-    if (e.kind == Kind::Link) e.pose = poses_[e.link] * e.local;
-    if (e.kind == Kind::Held) e.pose = poses_.back() * held_.tool_T_object;
-    if (e.kind == Kind::Link || e.kind == Kind::Held) e.object->setWorldTransform(toBt(e.pose));
+    if (e.kind == Kind::Link) place(e, poses_[e.link] * e.local);
+    if (e.kind == Kind::Held) place(e, poses_.back() * held_.tool_T_object);
   }
-  world_.updateAabbs();
   for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
     const Entry& e = entries_[i];
     if (!e.active || (e.kind != Kind::Link && e.kind != Kind::Held)) continue;
-    // Bullet's world query first (broadphase, then the dispatcher's closest-point GJK).
-    Callback cb(*this, i);
-    world_.contactTest(e.object.get(), cb);
-    if (cb.hit) {
-      // Margin-free GJK can flip the sign of a tiny separation (seen: boxes 0.07 mm apart
-      // reported 0.07 mm deep); GJK/EPA's penetration query decides.
-      double depth = -cb.depth;
-      if (decide(e, entries_[cb.other], depth))
-        return e.name + " penetrates " + entries_[cb.other].name + " by " + formatFixed(depth * 1000.0, 2) + " mm";
-    }
-    // Then the penetration query on every checked pair whose bounding boxes overlap:
-    // contactTest misses some shallow penetrations (seen: 0.67 mm of a box into a cylinder).
-    const btBroadphaseProxy* pa = e.object->getBroadphaseHandle();
+    // The decision on every checked pair whose bounding boxes overlap: shapes whose boxes are
+    // apart are apart. Bullet's contactTest is not asked: it misses shallow penetrations (seen:
+    // 0.67 mm of a box into a cylinder) and its margin-free GJK flips the sign of tiny
+    // separations (boxes 0.07 mm apart reported 0.07 mm deep).
     for (int j = 0; j < static_cast<int>(entries_.size()); ++j) {
       if (!checked(i, j)) continue;
       const Entry& f = entries_[j];
-      const btBroadphaseProxy* pb = f.object->getBroadphaseHandle();
-      if (!TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax)) continue;
+      if (!TestAabbAgainstAabb2(e.aabb_min, e.aabb_max, f.aabb_min, f.aabb_max)) continue;
       double depth = 0.0;
       if (decide(e, f, depth))
         return e.name + " penetrates " + f.name + " by " + formatFixed(depth * 1000.0, 2) + " mm";
@@ -175,16 +165,15 @@ bool ReplayWorld::decide(const Entry& a, const Entry& b, double& depth) const {
 }
 
 ReplayWorld::Verdict ReplayWorld::penetration(const Entry& a, const Entry& b, double& depth) const {
-  const btTransform& ta = a.object->getWorldTransform();
-  const btTransform& tb = b.object->getWorldTransform();
+  const btTransform& ta = a.transform;
+  const btTransform& tb = b.transform;
   const btVector3 centres = tb.getOrigin() - ta.getOrigin();
   const btVector3 guesses[] = {centres, -centres, btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)};
   Verdict verdict = Verdict::Separated;
   for (const btVector3& g : guesses) {
     if (g.length2() < 1e-12) continue;
     btGjkEpaSolver2::sResults res;
-    const bool ok = btGjkEpaSolver2::Penetration(static_cast<const btConvexShape*>(a.shape.get()), ta,
-                                                 static_cast<const btConvexShape*>(b.shape.get()), tb, g, res);
+    const bool ok = btGjkEpaSolver2::Penetration(a.shape.get(), ta, b.shape.get(), tb, g, res);
     if (ok && res.distance < 0) {
       depth = -res.distance;
       return Verdict::Penetrating;
@@ -217,12 +206,8 @@ ReplayWorld::Entry& ReplayWorld::add(Kind kind, std::unique_ptr<btConvexShape> s
   Entry e;
   e.kind = kind;
   e.name = name;
-  e.object = std::make_unique<btCollisionObject>();
-  e.object->setCollisionShape(shape.get());
-  e.object->setUserIndex(static_cast<int>(entries_.size()));
   e.shape = std::move(shape);
   entries_.push_back(std::move(e));
-  world_.addCollisionObject(entries_.back().object.get());
   return entries_.back();
 }
 

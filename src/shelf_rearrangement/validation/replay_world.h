@@ -13,9 +13,10 @@
 
 namespace shelf {
 
-// The validator's replay world: a Bullet collision world of its own with the robot's link
-// primitives, the shelf boxes, one cylinder per object and the held cylinder. Shapes have no
-// margin; only penetration counts. It shares no collision code with the planner's
+// The validator's replay world: Bullet shapes of its own for the robot's link primitives, the
+// shelf boxes, one cylinder per object and the held cylinder, paired by their bounding boxes and
+// decided by exact tests or Bullet's GJK/EPA (decide). Shapes have no margin; only penetration
+// counts. It shares no collision code with the planner's
 // CollisionWorld on purpose (only the held object's pose, which defines the grasp rather than a
 // check), so that the two check each other.
 class ReplayWorld {
@@ -46,10 +47,11 @@ class ReplayWorld {
     int link = -1, index = -1;
     bool active = true;
     std::string name;
-    std::unique_ptr<btCollisionShape> shape;
-    std::unique_ptr<btCollisionObject> object;
+    std::unique_ptr<btConvexShape> shape;
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the world, as set in Bullet
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the world
+    btTransform transform = btTransform::getIdentity();      // the same for Bullet
+    btVector3 aabb_min{0, 0, 0}, aabb_max{0, 0, 0};          // the shape's box there (Bullet's getAabb)
     bool box = false;                                        // a link's box primitive
     bool support = false;                                    // a shelf box whose top is the surface
     Eigen::Vector3d half = Eigen::Vector3d::Zero();          // its half extents
@@ -74,41 +76,15 @@ class ReplayWorld {
   // object); each link pair once.
   bool checked(int self, int other) const;
 
-  struct Callback : btCollisionWorld::ContactResultCallback {
-    Callback(const ReplayWorld& w, int self) : world(w), self(self) {}
-    bool needsCollision(btBroadphaseProxy* proxy) const override {
-      const auto* o = static_cast<const btCollisionObject*>(proxy->m_clientObject);
-      return world.checked(self, o->getUserIndex());
-    }
-    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
-                             const btCollisionObjectWrapper* b, int, int) override {
-      const double d = cp.getDistance();
-      if (d < 0.0 && (!hit || d < depth)) {
-        hit = true;
-        depth = d;
-        const int ia = a->getCollisionObject()->getUserIndex(), ib = b->getCollisionObject()->getUserIndex();
-        other = ia == self ? ib : ia;
-      }
-      return 0;
-    }
-    const ReplayWorld& world;
-    int self;
-    bool hit = false;
-    int other = -1;
-    double depth = 0.0;
-  };
-
   Entry& add(Kind kind, std::unique_ptr<btConvexShape> shape, const std::string& name);
+  // Sets e's pose, and its bounding box there.
+  static void place(Entry& e, const Eigen::Isometry3d& pose);
 
   const Scene& scene_;
   std::shared_ptr<const RobotModel> robot_;
-  btDefaultCollisionConfiguration config_;
-  btCollisionDispatcher dispatcher_;
-  btDbvtBroadphase broadphase_;
-  btCollisionWorld world_;
   Kinematics kin_;
   HeldObject held_;
-  std::vector<Entry> entries_;  // reserved up front: btCollisionObject pointers stay put anyway
+  std::vector<Entry> entries_;
   std::vector<int> object_entry_;
   int held_entry_ = -1;
   bool held_on_support_ = false;

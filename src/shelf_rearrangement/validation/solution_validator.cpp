@@ -1,11 +1,15 @@
 #include "shelf_rearrangement/validation/solution_validator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "shelf_rearrangement/robot/kinematics.h"
 #include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/util/interpolation.h"
+#include "shelf_rearrangement/util/parallel.h"
 #include "shelf_rearrangement/validation/replay_world.h"
 
 namespace shelf {
@@ -20,35 +24,49 @@ std::string where(int16_t w) { return w == Arrangement::kAtStart ? "its start" :
 using Kind = TrajectorySegment::Kind;
 bool isLiftOrLower(const TrajectorySegment& seg) { return seg.kind == Kind::Lift || seg.kind == Kind::Lower; }
 
-// One plan's replay, motion by motion: each check returns false after writing the first
-// failure to the report.
-class PlanReplay {
+// What the replay of one motion found: the report's fields for it (the first failure, the held
+// object's figures) and what it counted.
+struct MotionVerdict {
+  ValidationReport report;
+  long checks = 0, waypoints = 0;
+};
+
+// The replay of single motions, each from the arrangement and the configuration the motions
+// before it leave: each check returns false after writing the first failure to the verdict. One
+// per thread (its collision world is its own).
+class MotionReplay {
  public:
-  PlanReplay(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
-             std::shared_ptr<const RobotModel> robot, const Instance& instance, const Deadline& stop,
-             ValidationReport& report)
+  MotionReplay(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
+               std::shared_ptr<const RobotModel> robot, const Instance& instance, const Deadline& stop)
       : scene_(scene),
         grasp_(grasp),
         validator_(validator),
         robot_(std::move(robot)),
         instance_(instance),
         stop_(stop),
-        report_(report),
         world_(scene, grasp, robot_, instance.size()),
         held_(standardHeldObject(scene, grasp)),
-        cur_(Arrangement::start(instance)),
-        prev_(robot_->home()) {}
+        cur_(Arrangement::start(instance)) {}
 
-  // The motions in order, then the final arrangement.
-  bool all(const Solution& solution);
+  // Motion m, which starts from the arrangement `before` at configuration `from`.
+  MotionVerdict replay(int m, const Motion& mo, const Arrangement& before, const JointVector& from) {
+    MotionVerdict verdict;
+    verdict_ = &verdict;
+    cur_ = before;
+    prev_ = from;
+    motion(m, mo);
+    verdict_ = nullptr;
+    return verdict;
+  }
 
  private:
   bool fail(int m, int s, int w, const std::string& msg) {
-    report_.valid = false;
-    report_.motion = m;
-    report_.segment = s;
-    report_.waypoint = w;
-    report_.message = msg;
+    ValidationReport& r = verdict_->report;
+    r.valid = false;
+    r.motion = m;
+    r.segment = s;
+    r.waypoint = w;
+    r.message = msg;
     return false;
   }
   // How far the tool's up axis (the held object's axis) is from the vertical, radians.
@@ -81,21 +99,20 @@ class PlanReplay {
   std::shared_ptr<const RobotModel> robot_;
   const Instance& instance_;
   const Deadline& stop_;
-  ValidationReport& report_;
   ReplayWorld world_;
   HeldObject held_;
+  MotionVerdict* verdict_ = nullptr;  // of the motion in progress
   Arrangement cur_;
   JointVector prev_;
   Eigen::Vector2d from_xy_, to_xy_;  // of the motion in progress
-  long checks_ = 0, waypoints_ = 0;
 };
 
-double PlanReplay::tiltOf(const Eigen::Isometry3d& tool) const {
+double MotionReplay::tiltOf(const Eigen::Isometry3d& tool) const {
   const double up = (tool.linear() * grasp_.tool_up_axis.normalized()).z();
   return std::acos(std::min(1.0, std::max(-1.0, up)));
 }
 
-bool PlanReplay::graspsAt(const JointVector& q, const Eigen::Vector2d& xy, std::string& why) {
+bool MotionReplay::graspsAt(const JointVector& q, const Eigen::Vector2d& xy, std::string& why) {
   const Eigen::Isometry3d t = world_.kinematics().toolPose(q);
   const double dp = (t.translation() - Eigen::Vector3d(xy.x(), xy.y(), graspZ(scene_, grasp_))).norm();
   const double tilt = tiltOf(t);
@@ -104,24 +121,7 @@ bool PlanReplay::graspsAt(const JointVector& q, const Eigen::Vector2d& xy, std::
   return dp <= kGraspPositionTolerance && tilt <= kGraspTiltTolerance;
 }
 
-bool PlanReplay::all(const Solution& solution) {
-  for (int m = 0; m < static_cast<int>(solution.motions.size()); ++m)
-    if (!motion(m, solution.motions[m])) return false;
-  const Arrangement goal = Arrangement::goal(instance_);
-  if (cur_ != goal) {
-    std::string diff;
-    for (int k = 0; k < instance_.size(); ++k)
-      if (cur_.where[k] != goal.where[k])
-        diff += " object " + std::to_string(k) + " at " + where(cur_.where[k]) + " (goal cell " +
-                std::to_string(goal.where[k]) + ");";
-    return fail(-1, -1, -1, "final arrangement is not the goal:" + diff);
-  }
-  report_.message = "valid: " + std::to_string(solution.motions.size()) + " motions, " + std::to_string(waypoints_) +
-                    " waypoints, " + std::to_string(checks_) + " configurations checked";
-  return true;
-}
-
-bool PlanReplay::motionHeader(int m, const Motion& mo, const std::string& mname) {
+bool MotionReplay::motionHeader(int m, const Motion& mo, const std::string& mname) {
   const int n = instance_.size();
   if (mo.object < 0 || mo.object >= n) return fail(m, -1, -1, mname + ": no object " + std::to_string(mo.object));
   const int k = mo.object;
@@ -140,7 +140,7 @@ bool PlanReplay::motionHeader(int m, const Motion& mo, const std::string& mname)
   return true;
 }
 
-bool PlanReplay::motion(int m, const Motion& mo) {
+bool MotionReplay::motion(int m, const Motion& mo) {
   const std::string mname = "motion " + std::to_string(m);
   if (!motionHeader(m, mo, mname)) return false;
   const int k = mo.object;
@@ -161,11 +161,10 @@ bool PlanReplay::motion(int m, const Motion& mo) {
       return fail(m, static_cast<int>(mo.segments.size()) - 1, -1,
                   mname + ": ends holding the object away from cell " + std::to_string(mo.to) + " (" + why + ")");
   }
-  cur_.where[k] = mo.to;
   return true;
 }
 
-bool PlanReplay::segment(int m, int s, const Motion& mo, bool& grasped, bool& released) {
+bool MotionReplay::segment(int m, int s, const Motion& mo, bool& grasped, bool& released) {
   const TrajectorySegment& seg = mo.segments[s];
   const std::string sname = "motion " + std::to_string(m) + " (object " + std::to_string(mo.object) + ") segment " +
                             std::to_string(s) + " (" + kindName(seg.kind) + (seg.holding ? ", holding" : "") + ")";
@@ -199,12 +198,12 @@ bool PlanReplay::segment(int m, int s, const Motion& mo, bool& grasped, bool& re
   world_.setHolding(seg.holding);
   world_.setObject(mo.object, released ? to_xy_ : from_xy_, !seg.holding);
   if (!collisionFree(m, s, seg, sname) || !liftedFully(m, s, seg, sname)) return false;
-  waypoints_ += static_cast<long>(seg.waypoints.size());
+  verdict_->waypoints += static_cast<long>(seg.waypoints.size());
   prev_ = seg.waypoints.back();
   return true;
 }
 
-bool PlanReplay::waypointsInLimits(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+bool MotionReplay::waypointsInLimits(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
   const RobotModel& robot = *robot_;
   const int dof = robot.dof();
   for (int w = 0; w < static_cast<int>(seg.waypoints.size()); ++w) {
@@ -221,7 +220,7 @@ bool PlanReplay::waypointsInLimits(int m, int s, const TrajectorySegment& seg, c
   return true;
 }
 
-bool PlanReplay::continuous(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+bool MotionReplay::continuous(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
   const double jump = (seg.waypoints.front() - prev_).cwiseAbs().maxCoeff();
   if (jump <= kContinuityTolerance) return true;
   const std::string after = (m == 0 && s == 0) ? "the robot's home"
@@ -230,11 +229,12 @@ bool PlanReplay::continuous(int m, int s, const TrajectorySegment& seg, const st
   return fail(m, s, 0, sname + ": does not start at " + after + " (jump of " + formatFixed(jump) + " rad)");
 }
 
-std::string PlanReplay::stateFault(const JointVector& q, const TrajectorySegment& seg, bool at_contact) {
+std::string MotionReplay::stateFault(const JointVector& q, const TrajectorySegment& seg, bool at_contact) {
   if (seg.holding) {
     const Eigen::Isometry3d tool = world_.kinematics().toolPose(q);
     const double tilt = tiltOf(tool);
-    report_.max_held_tilt = std::max(report_.max_held_tilt, tilt);
+    ValidationReport& report = verdict_->report;
+    report.max_held_tilt = std::max(report.max_held_tilt, tilt);
     if (!isLiftOrLower(seg)) {
       // The cylinder's lowest point: from its centre half the height down the axis, then the
       // radius across it, towards where the end face slopes down.
@@ -245,7 +245,7 @@ std::string PlanReplay::stateFault(const JointVector& q, const TrajectorySegment
       const Eigen::Vector3d lowest =
           object.translation() - scene_.object_height / 2 * axis - scene_.object_radius * across;
       if (scene_.overSupport(lowest.head<2>()))
-        report_.min_held_clearance = std::min(report_.min_held_clearance, lowest.z() - scene_.surface_z);
+        report.min_held_clearance = std::min(report.min_held_clearance, lowest.z() - scene_.surface_z);
     }
     if (tilt > validator_.max_held_tilt + 1e-9)
       return "the held object is tilted " + formatFixed(tilt / kDegToRad, 2) + " deg from upright (bound " +
@@ -263,11 +263,11 @@ std::string PlanReplay::stateFault(const JointVector& q, const TrajectorySegment
     }
   }
   world_.setHeldOnSupport(at_contact);
-  ++checks_;
+  ++verdict_->checks;
   return world_.collision(q);
 }
 
-bool PlanReplay::liftedFully(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+bool MotionReplay::liftedFully(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
   if (!isLiftOrLower(seg)) return true;
   const bool lift = seg.kind == Kind::Lift;
   const int w = lift ? static_cast<int>(seg.waypoints.size()) - 1 : 0;
@@ -279,7 +279,7 @@ bool PlanReplay::liftedFully(int m, int s, const TrajectorySegment& seg, const s
                   " mm)");
 }
 
-bool PlanReplay::collisionFree(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
+bool MotionReplay::collisionFree(int m, int s, const TrajectorySegment& seg, const std::string& sname) {
   const int last = static_cast<int>(seg.waypoints.size()) - 1;
   const bool front_at_contact = seg.kind == Kind::Lift || (seg.kind == Kind::Lower && last == 0);
   std::string hit = stateFault(seg.waypoints.front(), seg, front_at_contact);
@@ -299,6 +299,71 @@ bool PlanReplay::collisionFree(int m, int s, const TrajectorySegment& seg, const
     }
   }
   return true;
+}
+
+// The motions replayed at once, each from where the motions before it leave the objects and the
+// robot, then their verdicts joined in order: the report is the one a replay in order would
+// give, the first failure and the figures up to it.
+void replayAll(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
+               std::shared_ptr<const RobotModel> robot, const Instance& instance, const Solution& solution,
+               const Deadline& stop, ValidationReport& rep) {
+  const int motions = static_cast<int>(solution.motions.size());
+  // Where each motion starts when those before it are valid (a failing one is reported before
+  // any motion after it is looked at); before[motions]: where the plan leaves the objects.
+  std::vector<Arrangement> before(motions + 1, Arrangement::start(instance));
+  std::vector<JointVector> from(motions + 1, robot->home());
+  for (int m = 1; m <= motions; ++m) {
+    const Motion& last = solution.motions[m - 1];
+    before[m] = before[m - 1];
+    from[m] = from[m - 1];
+    if (last.object >= 0 && last.object < instance.size()) before[m].where[last.object] = last.to;
+    if (!last.segments.empty() && !last.segments.back().waypoints.empty())
+      from[m] = last.segments.back().waypoints.back();
+  }
+  const int threads =
+      std::max(1, std::min(motions, validator.threads > 0 ? validator.threads
+                                                          : static_cast<int>(std::thread::hardware_concurrency())));
+  std::vector<std::unique_ptr<MotionReplay>> replays;
+  for (int t = 0; t < threads; ++t)
+    replays.push_back(std::make_unique<MotionReplay>(scene, grasp, validator, robot, instance, stop));
+  std::vector<MotionVerdict> verdicts(motions);
+  std::atomic<int> first_failure{motions};
+  parallelFor(motions, threads, [&](int t, int m) {
+    if (m > first_failure.load()) return;
+    verdicts[m] = replays[t]->replay(m, solution.motions[m], before[m], from[m]);
+    if (verdicts[m].report.valid) return;
+    for (int seen = first_failure.load(); m < seen && !first_failure.compare_exchange_weak(seen, m);) {
+    }
+  });
+  long checks = 0, waypoints = 0;
+  for (int m = 0; m < motions; ++m) {
+    const ValidationReport& v = verdicts[m].report;
+    rep.max_held_tilt = std::max(rep.max_held_tilt, v.max_held_tilt);
+    rep.min_held_clearance = std::min(rep.min_held_clearance, v.min_held_clearance);
+    checks += verdicts[m].checks;
+    waypoints += verdicts[m].waypoints;
+    if (v.valid) continue;
+    rep.valid = false;
+    rep.motion = v.motion;
+    rep.segment = v.segment;
+    rep.waypoint = v.waypoint;
+    rep.message = v.message;
+    return;
+  }
+  const Arrangement goal = Arrangement::goal(instance);
+  const Arrangement& end = before[motions];
+  if (end != goal) {
+    std::string diff;
+    for (int k = 0; k < instance.size(); ++k)
+      if (end.where[k] != goal.where[k])
+        diff += " object " + std::to_string(k) + " at " + where(end.where[k]) + " (goal cell " +
+                std::to_string(goal.where[k]) + ");";
+    rep.valid = false;
+    rep.message = "final arrangement is not the goal:" + diff;
+    return;
+  }
+  rep.message = "valid: " + std::to_string(motions) + " motions, " + std::to_string(waypoints) + " waypoints, " +
+                std::to_string(checks) + " configurations checked";
 }
 
 }  // namespace
@@ -334,7 +399,7 @@ ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp
     rep.message = "valid: nothing to move";
     return rep;
   }
-  PlanReplay(scene, grasp, validator, std::move(robot), instance, stop, rep).all(solution);
+  replayAll(scene, grasp, validator, std::move(robot), instance, solution, stop, rep);
   return rep;
 }
 

@@ -29,9 +29,9 @@ struct ValidationReport {
   double min_held_clearance = std::numeric_limits<double>::infinity();
 };
 
-// Replays a plan against a collision check of its own, independent of CollisionWorld: a Bullet
-// btCollisionWorld with the robot's link primitives (posed by KDL forward kinematics), the shelf
-// boxes, every object at its true position in the arrangement before each motion, the moved one
+// Replays a plan against a collision check of its own, independent of CollisionWorld (the
+// ReplayWorld): Bullet shapes for the robot's link primitives (posed by KDL forward kinematics),
+// the shelf boxes, every object at its true position in the arrangement before each motion, the moved one
 // too (standing where it stood up to its grasp, attached to the tool in `holding` segments,
 // standing at its target cell from its release on; no link pair is exempt from it), with no
 // margin: only real penetration (distance < 0) is a collision; touching within 1e-9 m is clear.
@@ -41,9 +41,9 @@ struct ValidationReport {
 // (the tool within 2 mm of the vertical through it, between the grasp height and lift_height
 // above it at every state), the lift ending and the lowering starting lift_height up. At every
 // holding state the object is upright within ValidatorSettings::max_held_tilt.
-// Narrow phase: the world's contactTest, then a decision on every checked pair whose bounding
-// boxes overlap. Against an object (an upright cylinder) it is exact and Bullet-free (Bullet's
-// GJK/EPA missed real box-cylinder penetrations): a link box is cut to the objects' height slab
+// Narrow phase: a decision on every checked pair whose bounding boxes overlap (Bullet's
+// broadphase boxes, widened by its contact threshold). Against an object (an upright cylinder) it is exact and
+// Bullet-free (Bullet's GJK/EPA missed real box-cylinder penetrations): a link box is cut to the objects' height slab
 // (its faces clipped by Sutherland-Hodgman), and penetrates when the cylinder's axis lies
 // strictly within the radius of the cut's planar shadow; an upright held cylinder (axis vertical
 // within 1e-9) is two circles with overlapping height ranges. Elsewhere Bullet's GJK/EPA
@@ -77,7 +77,9 @@ class IndependentCollisionCheck {
 };
 
 // `stop` (a cancel, never a time limit: a plan is validated whole) is polled before each
-// segment; once it has expired the report is invalid, "stopped before the end".
+// segment; once it has expired the report is invalid, "stopped before the end". The motions are
+// replayed on validator.threads threads, each from where the motions before it leave objects
+// and robot; the report is the one a replay in order gives.
 ValidationReport validateSolution(const Scene& scene, const GraspSettings& grasp, const ValidatorSettings& validator,
                                   std::shared_ptr<const RobotModel> robot, const Instance& instance,
                                   const Solution& solution, const Deadline& stop = Deadline::never());

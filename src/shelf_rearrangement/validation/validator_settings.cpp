@@ -9,6 +9,8 @@ ValidatorSettings readValidatorSettings(const YamlReader& root) {
   ValidatorSettings s;
   s.step = v.number("step_deg") * kDegToRad;
   v.requirePositive("step_deg", s.step);
+  s.threads = v.integerOr("threads", 0);
+  if (s.threads < 0) v.fail("threads", "expected 0 (one per core) or a positive count");
   return s;
 }
 
