@@ -62,9 +62,9 @@ std::string plotScript() {
 }
 
 // The --micro benchmarks, printed or as one JSON line.
-int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap) {
-  const auto m =
-      runMicroBenchmarks(ctx.config, ctx.robot, roadmap, args.integer("samples", 200), args.integer("seed", 1));
+int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap, const std::string& cache_path) {
+  const auto m = runMicroBenchmarks(ctx.config, ctx.robot, roadmap, cache_path, args.integer("samples", 200),
+                                    args.integer("seed", 1));
   Json j;
   for (const auto& [k, v] : m) j.add(k, v);
   j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());
@@ -190,10 +190,10 @@ int run(int argc, char** argv) {
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
-  const LabeledRoadmap roadmap = loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot,
-                                                    args.text("cache", defaultCachePath(ctx.config.roadmap)), false, 0,
-                                                    Progress::stderrSink(), info);
-  if (args.flag("micro")) return runMicro(args, ctx, roadmap);
+  const std::string cache_path = args.text("cache", defaultCachePath(ctx.config.roadmap));
+  const LabeledRoadmap roadmap =
+      loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, cache_path, false, 0, Progress::stderrSink(), info);
+  if (args.flag("micro")) return runMicro(args, ctx, roadmap, cache_path);
   const ExperimentConfig cfg = experimentConfig(args, ctx.config);
   const bool soak = cfg.kind == ExperimentKind::Soak;
   const std::string out = args.text("out", std::string("bench_out/") + experimentName(cfg.kind));

@@ -16,6 +16,7 @@ using Clock = std::chrono::steady_clock;
 // A query without a path makes the non-labeled search check every edge it can reach; bound it.
 constexpr double kQuerySeconds = 5.0;
 constexpr int kBoundSamples = 10;
+constexpr int kLoadSamples = 5;
 
 double micros(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::micro>(b - a).count();
@@ -35,7 +36,8 @@ struct Pregrasp {
 
 // What each benchmark measured, over all samples.
 struct MicroSamples {
-  std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves, bound_build, straight, straight_clear;
+  std::vector<double> labeled, labeled_search, nonlabeled, checks, ik, moves, bound_build, straight, straight_clear,
+      loads;
   int labeled_found = 0, nonlabeled_found = 0, agree = 0, moved = 0;
 };
 
@@ -137,6 +139,20 @@ void timeBufferBound(const LabeledRoadmap& roadmap, CollisionWorld& world, const
   out.bound_build.push_back(micros(t0, Clock::now()) / 1000.0);
 }
 
+// The cache file loaded as a planner loads it (empty when it does not load: no figure).
+std::vector<double> timeCacheLoads(const Config& setup, const RobotModel& robot, const std::string& cache_path) {
+  const uint64_t hash = sourceHash(setup.roadmapInputs(), robot);
+  std::vector<double> ms;
+  for (int i = 0; i < kLoadSamples; ++i) {
+    LabeledRoadmap loaded;
+    std::string why;
+    const auto t0 = Clock::now();
+    if (!loadRoadmap(cache_path, hash, robot.dof(), loaded, why)) return {};
+    ms.push_back(micros(t0, Clock::now()) / 1000.0);
+  }
+  return ms;
+}
+
 std::map<std::string, double> medians(const MicroSamples& m, int samples) {
   const double ln = median(m.labeled), nl = median(m.nonlabeled);
   return {{"samples", static_cast<double>(samples)},
@@ -154,13 +170,15 @@ std::map<std::string, double> medians(const MicroSamples& m, int samples) {
           {"buffer_bound_ms_median", median(m.bound_build)},
           {"straight_motion_check_us_median", median(m.straight)},
           {"straight_motion_clear_check_us_median", median(m.straight_clear)},
-          {"straight_motion_clear_fraction", static_cast<double>(m.straight_clear.size()) / samples}};
+          {"straight_motion_clear_fraction", static_cast<double>(m.straight_clear.size()) / samples},
+          {"roadmap_load_ms_median", median(m.loads)}};
 }
 
 }  // namespace
 
 std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::shared_ptr<const RobotModel> robot,
-                                                 const LabeledRoadmap& roadmap, int samples, unsigned seed) {
+                                                 const LabeledRoadmap& roadmap, const std::string& cache_path,
+                                                 int samples, unsigned seed) {
   const Scene& scene = setup.scene;
   std::mt19937_64 rng(seed);
   CollisionWorld world(scene, robot, setup.ik);
@@ -171,6 +189,7 @@ std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::share
     for (int v : roadmap.pregrasp_node[cell])
       if (v >= 0) pregrasps.push_back({v, cell});
   MicroSamples out;
+  out.loads = timeCacheLoads(setup, *robot, cache_path);
   std::vector<JointVector> path;
   for (int i = 0; i < samples; ++i) {
     const Instance inst = generateInstance(scene, std::min<int>(12, scene.goal_cells.size()), seed + i);
