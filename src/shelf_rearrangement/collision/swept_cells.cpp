@@ -1,7 +1,9 @@
 #include "shelf_rearrangement/collision/swept_cells.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 namespace shelf {
 namespace {
@@ -10,8 +12,36 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
+// Drops the points strictly inside the polygon of the extreme points in x, y, x + y and x - y
+// (Akl-Toussaint): none of them is a vertex of the hull, so the hull is the same, from fewer
+// points to sort.
+void dropInteriorPoints(std::vector<Eigen::Vector2d>& pts) {
+  if (pts.size() < 16) return;
+  const auto keyed = [&pts](auto key) {
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      if (key(pts[i]) < key(pts[lo])) lo = i;
+      if (key(pts[i]) > key(pts[hi])) hi = i;
+    }
+    return std::pair<Eigen::Vector2d, Eigen::Vector2d>{pts[lo], pts[hi]};
+  };
+  const auto [min_x, max_x] = keyed([](const Eigen::Vector2d& p) { return p.x(); });
+  const auto [min_y, max_y] = keyed([](const Eigen::Vector2d& p) { return p.y(); });
+  const auto [min_s, max_s] = keyed([](const Eigen::Vector2d& p) { return p.x() + p.y(); });
+  const auto [min_d, max_d] = keyed([](const Eigen::Vector2d& p) { return p.x() - p.y(); });
+  // Counter-clockwise: the lowest, the lowest-right, the rightmost, ... around.
+  const std::array<Eigen::Vector2d, 8> ring{min_y, max_d, max_x, max_s, max_y, min_d, min_x, min_s};
+  const auto strictlyInside = [&ring](const Eigen::Vector2d& p) {
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      if (cross(ring[i], ring[(i + 1) % ring.size()], p) <= 0) return false;
+    return true;
+  };
+  pts.erase(std::remove_if(pts.begin(), pts.end(), strictlyInside), pts.end());
+}
+
 // Andrew's monotone chain; `pts` is reordered. Hull counter-clockwise, no repeated first point.
 void convexHull(std::vector<Eigen::Vector2d>& pts, std::vector<Eigen::Vector2d>& hull) {
+  dropInteriorPoints(pts);
   std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
@@ -92,6 +122,12 @@ void SweptCellLabeler::add(const BoxCorners& a, const BoxCorners& b, double clea
   const int col_lo = std::max(0, static_cast<int>(std::ceil((mn.y() - reach - g.origin().y()) / g.step())));
   const int col_hi = std::min(g.cols() - 1, static_cast<int>(std::floor((mx.y() + reach - g.origin().y()) / g.step())));
   if (row_lo > row_hi || col_lo > col_hi) return;
+  // Nothing to add when every cell within reach is in already (the sweeps of an edge's
+  // consecutive pieces overlap).
+  bool all_in = true;
+  for (int row = row_lo; row <= row_hi && all_in; ++row)
+    for (int col = col_lo; col <= col_hi && all_in; ++col) all_in = cells.test(g.index(row, col));
+  if (all_in) return;
 
   slabShadow(v.data(), 16, lo, hi, points_, hull_);
   if (hull_.empty()) return;
