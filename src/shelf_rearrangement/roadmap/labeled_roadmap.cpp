@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -124,6 +125,23 @@ struct EdgeLabeler {
   }
 };
 
+// Sizes a new vector to n elements, asking the kernel to back a large one with huge pages before
+// anything touches it: faulting the roadmap's ~200 MB of arrays in 4 KB at a time was most of a
+// load. A hint only, refused where huge pages are off.
+template <class T>
+void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
+  constexpr std::size_t kWorthIt = std::size_t{4} << 20;
+  if (v.empty() && n * sizeof(T) >= kWorthIt) {
+    v.reserve(n);
+    const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t first = (begin + page - 1) & ~(page - 1);
+    const std::uintptr_t last = (begin + n * sizeof(T)) & ~(page - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  }
+  v.resize(n);
+}
+
 // --- binary cache ---
 
 // The two ends of the payload's field list (payloadFields): the writer appends each field given,
@@ -189,7 +207,7 @@ class Reader {
   void vec(std::vector<T>& v) {
     const uint64_t n = read<uint64_t>();
     if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T)) throw std::runtime_error("truncated");
-    v.resize(n);
+    resizeOnHugePages(v, n);
     // An empty vector's data() may be null, which memcpy must not get even for 0 bytes.
     if (n > 0) std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
     p_ += n * sizeof(T);
@@ -230,7 +248,7 @@ class Reader {
   }
   template <class T>
   void resize(std::vector<T>& v, std::size_t n) {
-    v.resize(n);
+    resizeOnHugePages(v, n);
   }
   // Grown one element at a time: a damaged count runs out of bytes before it runs out of memory.
   template <class T>
@@ -489,8 +507,8 @@ LabeledRoadmap buildRoadmap(const RoadmapInputs& in, std::shared_ptr<const Robot
 }
 
 void LabeledRoadmap::indexHalfEdges() {
-  half_transit.resize(edge_of.size());
-  half_transfer.resize(edge_of.size());
+  resizeOnHugePages(half_transit, edge_of.size());
+  resizeOnHugePages(half_transfer, edge_of.size());
   for (std::size_t h = 0; h < edge_of.size(); ++h) {
     half_transit[h] = transit[static_cast<std::size_t>(edge_of[h])];
     half_transfer[h] = transfer[static_cast<std::size_t>(edge_of[h])];
