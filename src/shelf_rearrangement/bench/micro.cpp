@@ -139,7 +139,7 @@ void timeBufferBound(const LabeledRoadmap& roadmap, CollisionWorld& world, const
   out.bound_build.push_back(micros(t0, Clock::now()) / 1000.0);
 }
 
-// The cache file loaded as a planner loads it (empty when it does not load: no figure).
+// The cache file loaded as a planner loads it (none when it does not load: no figure then).
 std::vector<double> timeCacheLoads(const Config& setup, const RobotModel& robot, const std::string& cache_path) {
   const uint64_t hash = sourceHash(setup.roadmapInputs(), robot);
   std::vector<double> ms;
@@ -155,23 +155,25 @@ std::vector<double> timeCacheLoads(const Config& setup, const RobotModel& robot,
 
 std::map<std::string, double> medians(const MicroSamples& m, int samples) {
   const double ln = median(m.labeled), nl = median(m.nonlabeled);
-  return {{"samples", static_cast<double>(samples)},
-          {"astar_labeled_us_median", ln},
-          {"astar_labeled_search_us_median", median(m.labeled_search)},
-          {"astar_nonlabeled_us_median", nl},
-          {"astar_nonlabeled_over_labeled", ln > 0 ? nl / ln : 0.0},
-          {"astar_labeled_found_fraction", static_cast<double>(m.labeled_found) / samples},
-          {"astar_nonlabeled_found_fraction", static_cast<double>(m.nonlabeled_found) / samples},
-          {"astar_modes_agree_fraction", static_cast<double>(m.agree) / samples},
-          {"collision_check_us_median", median(m.checks)},
-          {"ik_us_median", median(m.ik)},
-          {"move_ms_median", median(m.moves)},
-          {"move_success_fraction", m.moves.empty() ? 0.0 : static_cast<double>(m.moved) / m.moves.size()},
-          {"buffer_bound_ms_median", median(m.bound_build)},
-          {"straight_motion_check_us_median", median(m.straight)},
-          {"straight_motion_clear_check_us_median", median(m.straight_clear)},
-          {"straight_motion_clear_fraction", static_cast<double>(m.straight_clear.size()) / samples},
-          {"roadmap_load_ms_median", median(m.loads)}};
+  std::map<std::string, double> out{
+      {"samples", static_cast<double>(samples)},
+      {"astar_labeled_us_median", ln},
+      {"astar_labeled_search_us_median", median(m.labeled_search)},
+      {"astar_nonlabeled_us_median", nl},
+      {"astar_nonlabeled_over_labeled", ln > 0 ? nl / ln : 0.0},
+      {"astar_labeled_found_fraction", static_cast<double>(m.labeled_found) / samples},
+      {"astar_nonlabeled_found_fraction", static_cast<double>(m.nonlabeled_found) / samples},
+      {"astar_modes_agree_fraction", static_cast<double>(m.agree) / samples},
+      {"collision_check_us_median", median(m.checks)},
+      {"ik_us_median", median(m.ik)},
+      {"move_ms_median", median(m.moves)},
+      {"move_success_fraction", m.moves.empty() ? 0.0 : static_cast<double>(m.moved) / m.moves.size()},
+      {"buffer_bound_ms_median", median(m.bound_build)},
+      {"straight_motion_check_us_median", median(m.straight)},
+      {"straight_motion_clear_check_us_median", median(m.straight_clear)},
+      {"straight_motion_clear_fraction", static_cast<double>(m.straight_clear.size()) / samples}};
+  if (!m.loads.empty()) out["roadmap_load_ms_median"] = median(m.loads);
+  return out;
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ namespace shelf {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'R', 'M', 'A', 'P', '\0', '\1'};
-// 3: the payload's checksum is XXH3-64 (FNV-1a before: a byte at a time, a third of a load).
+// 3: the payload's checksum is XXH3-64.
 constexpr uint32_t kFormatVersion = 3;
 constexpr int kSampleAttempts = 200;
 
@@ -144,13 +144,13 @@ void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
 
 // --- binary cache ---
 
-// The two ends of the payload's field list (payloadFields): the writer appends each field given,
-// the reader fills each field from the bytes, throwing on anything short or out of bounds.
 // A mask is stored as its 64-bit words, lowest cells first.
 constexpr std::size_t kMaskWords = kMaxCells / 64;
 static_assert(kMaxCells % 64 == 0, "masks are stored as whole words");
 const CellMask kLowWord(~0ull);
 
+// The two ends of the payload's field list (payloadFields): the writer appends each field given,
+// the reader fills each field from the bytes, throwing on anything short or out of bounds.
 class Writer {
  public:
   template <class T>
@@ -212,7 +212,7 @@ class Reader {
     if (n > 0) std::memcpy(reinterpret_cast<char*>(v.data()), p_, n * sizeof(T));
     p_ += n * sizeof(T);
   }
-  // Highest word first, each shifted in whole: a bit at a time made the masks most of a load.
+  // Whole words, highest first (bit by bit, the masks would be most of a load).
   void mask(CellMask& m) {
     need(kMaskWords * sizeof(uint64_t));
     uint64_t words[kMaskWords];
