@@ -211,8 +211,8 @@ ExperimentConfig tinySoak(std::vector<std::string> methods) {
   ExperimentConfig config = configOf(kSoak, {6, 7, 8});
   config.instances = methods.size() > 1 ? 2 : 4;
   // A budget no run nears: these tests check validation and crash handling, never speed. Seed 5
-  // draws four instances that plan in 0.5-2 s each in the Release build (seed 3's took 2-6 s,
-  // minutes under the sanitizers).
+  // draws four instances that plan in 0.5-2 s each in the Release build, so the tests stay short
+  // under the sanitizers too.
   config.time_limit = 60.0;
   config.jobs = 2;
   config.seed = 5;
