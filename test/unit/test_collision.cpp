@@ -37,6 +37,28 @@ class Collision : public ::testing::Test {
     world.setConfiguration(q);
     return true;
   }
+  // `uniform` configurations drawn from the joint limits, then `in_shelf` IK solutions with the
+  // tool somewhere in the region the roadmap samples densely.
+  std::vector<JointVector> sampleConfigurations(std::size_t uniform, std::size_t in_shelf) {
+    const auto robot = test::robot();
+    std::mt19937_64 rng(2024);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const RoadmapSettings& rm = c.roadmap;
+    std::vector<JointVector> configs;
+    while (configs.size() < uniform) configs.push_back(uniformConfiguration(*robot, rng));
+    int attempts = 0;
+    while (configs.size() < uniform + in_shelf && attempts < 20000) {
+      ++attempts;
+      const Eigen::Vector3d p = rm.biased_region_min.array() + (rm.biased_region_max - rm.biased_region_min).array() *
+                                                                   Eigen::Array3d(u(rng), u(rng), u(rng));
+      const double yaw = c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()];
+      JointVector q;
+      if (world.kinematics().solve(toolAt(world, p, yaw), uniformConfiguration(*robot, rng), rng, q, 5))
+        configs.push_back(q);
+    }
+    EXPECT_EQ(configs.size(), uniform + in_shelf);
+    return configs;
+  }
   // The grasps of a cell in the middle of the shelf, by the grasp rule.
   PositionGrasps middleCellGrasps() { return gen.generate(s.grid.center(middle_cell), 3); }
 
@@ -151,23 +173,7 @@ TEST_F(Collision, TheHeldObjectIsKeptUprightWithinTheBound) {
 }
 
 TEST_F(Collision, TouchedCellBitsetAgreesWithExactCheck) {
-  const auto robot = test::robot();
-  std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const RoadmapSettings& rm = c.roadmap;
-  std::vector<JointVector> configs;
-  while (configs.size() < 500) configs.push_back(uniformConfiguration(*robot, rng));
-  int attempts = 0;
-  while (configs.size() < 1000 && attempts < 20000) {
-    ++attempts;
-    const Eigen::Vector3d p = rm.biased_region_min.array() + (rm.biased_region_max - rm.biased_region_min).array() *
-                                                                 Eigen::Array3d(u(rng), u(rng), u(rng));
-    const double yaw = c.grasp.approach_yaws[rng() % c.grasp.approach_yaws.size()];
-    JointVector q;
-    if (world.kinematics().solve(toolAt(world, p, yaw), uniformConfiguration(*robot, rng), rng, q, 5))
-      configs.push_back(q);
-  }
-  ASSERT_EQ(configs.size(), 1000u);
+  const std::vector<JointVector> configs = sampleConfigurations(500, 500);
   long disagreements = 0, touched = 0;
   for (double margin : {0.0, c.collision.safety_margin}) {
     for (const JointVector& q : configs) {
@@ -185,4 +191,49 @@ TEST_F(Collision, TouchedCellBitsetAgreesWithExactCheck) {
   EXPECT_EQ(disagreements, 0);
   // The sample is meaningful: the in-shelf half touches many cells.
   EXPECT_GT(touched, 1000);
+}
+
+// A link's shapes are placed when a query first looks at them: whichever query comes first after
+// a new configuration, it answers as it does after armCells (which places every shape).
+TEST_F(Collision, EachQueryAnswersTheSameWhenItIsTheFirstAfterAConfiguration) {
+  const std::vector<JointVector> configs = sampleConfigurations(150, 150);
+  const HeldObject held = test::heldObject();
+  const double margin = c.collision.safety_margin;
+  std::vector<Eigen::Vector2d> goals;
+  for (int cell : s.goal_cells) goals.push_back(s.grid.center(cell));
+  const int n = static_cast<int>(goals.size());
+  CollisionWorld first{s, test::robot(), c.ik};
+  int blocked = 0, invalid = 0, held_invalid = 0;
+  for (const JointVector& q : configs) {
+    world.setConfiguration(q, &held);
+    (void)world.armCells(margin);
+    const bool robot_valid = world.robotValid(margin);
+    const bool clear = world.clearOfObjects(goals.data(), n, margin);
+    const bool held_valid = world.heldValid(margin, M_PI);
+    std::vector<BoxCorners> corners, first_corners;
+    BoxCorners held_corners, first_held_corners;
+    world.boxCorners(corners, held_corners);
+    invalid += !robot_valid;
+    blocked += !clear;
+    held_invalid += !held_valid;
+
+    first.setConfiguration(q, &held);
+    EXPECT_EQ(first.robotValid(margin), robot_valid);
+    first.setConfiguration(q, &held);
+    EXPECT_EQ(first.clearOfObjects(goals.data(), n, margin), clear);
+    first.setConfiguration(q, &held);
+    EXPECT_EQ(first.heldValid(margin, M_PI), held_valid);
+    first.setConfiguration(q, &held);
+    first.boxCorners(first_corners, first_held_corners);
+    ASSERT_EQ(first_corners.size(), corners.size());
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      for (int k = 0; k < 8; ++k) EXPECT_LT((first_corners[i][k] - corners[i][k]).norm(), 1e-12);
+  }
+  // Both answers of each query occur in the sample.
+  EXPECT_GT(invalid, 10);
+  EXPECT_LT(invalid, 290);
+  EXPECT_GT(blocked, 10);
+  EXPECT_LT(blocked, 290);
+  EXPECT_GT(held_invalid, 10);
+  EXPECT_LT(held_invalid, 290);
 }

@@ -101,7 +101,6 @@ TEST_F(GraspsOfAllCells, GraspAndPregraspPosesMatchTheirTargets) {
 
 TEST_F(GraspsOfAllCells, OwnFootprintIsNeverAColliderAndGraspsAreValid) {
   const Config& c = test::config();
-  const Scene& s = c.scene;
   for (const PositionGrasps& pg : *all_) {
     ASSERT_GE(pg.cell, 0);
     EXPECT_TRUE(pg.footprint.test(pg.cell));

@@ -83,6 +83,23 @@ bool boxesSeparated(const btTransform& ta, const btVector3& ha, const btTransfor
   return false;
 }
 
+// The axis-aligned box around a box of half-extents `half` at pose t (what Bullet's
+// btBoxShape::getAabb gives, without the virtual call).
+void boxAabb(const btTransform& t, const btVector3& half, btVector3& lo, btVector3& hi) {
+  const btMatrix3x3 a = t.getBasis().absolute();
+  const btVector3 extent(a[0].dot(half), a[1].dot(half), a[2].dot(half));
+  lo = t.getOrigin() - extent;
+  hi = t.getOrigin() + extent;
+}
+
+// Axis-aligned boxes closer than `margin` (or overlapping).
+bool boxesOverlap(const btVector3& lo_a, const btVector3& hi_a, const btVector3& lo_b, const btVector3& hi_b,
+                  double margin) {
+  const btScalar m = static_cast<btScalar>(margin);
+  return lo_a.x() <= hi_b.x() + m && hi_a.x() + m >= lo_b.x() && lo_a.y() <= hi_b.y() + m && hi_a.y() + m >= lo_b.y() &&
+         lo_a.z() <= hi_b.z() + m && hi_a.z() + m >= lo_b.z();
+}
+
 }  // namespace
 
 CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotModel> robot, const IkSettings& ik)
@@ -136,12 +153,29 @@ CollisionWorld::CollisionWorld(const Scene& scene, std::shared_ptr<const RobotMo
     return false;
   };
   for (std::size_t i = 0; i < robot_shapes_.size(); ++i) {
-    const int li = robot_shapes_[i].link;
-    if (!links[li].rigid_with_tool) held_check_shapes_.push_back(static_cast<int>(i));
-    for (std::size_t j = i + 1; j < robot_shapes_.size(); ++j) {
-      const int lj = robot_shapes_[j].link;
-      if (std::abs(body[li] - body[lj]) <= 1 || disabled(li, lj)) continue;
-      self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    const Shape& s = robot_shapes_[i];
+    if (link_shapes_.empty() || link_shapes_.back().link != s.link)
+      link_shapes_.push_back({static_cast<int>(i), static_cast<int>(i), s.link});
+    link_shapes_.back().end = static_cast<int>(i) + 1;
+  }
+  for (LinkShapes& l : link_shapes_) {
+    btVector3 lo(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT), hi = -lo;
+    for (int i = l.begin; i < l.end; ++i) {
+      btVector3 shape_lo, shape_hi;
+      boxAabb(robot_shapes_[i].local, robot_shapes_[i].half_extents, shape_lo, shape_hi);
+      lo.setMin(shape_lo);
+      hi.setMax(shape_hi);
+    }
+    l.local_center = (lo + hi) / 2;
+    l.local_half = (hi - lo) / 2;
+  }
+  for (std::size_t a = 0; a < link_shapes_.size(); ++a) {
+    const int la = link_shapes_[a].link;
+    if (!links[la].rigid_with_tool) held_check_links_.push_back(static_cast<int>(a));
+    for (std::size_t b = a + 1; b < link_shapes_.size(); ++b) {
+      const int lb = link_shapes_[b].link;
+      if (std::abs(body[la] - body[lb]) <= 1 || disabled(la, lb)) continue;
+      self_link_pairs_.emplace_back(static_cast<int>(a), static_cast<int>(b));
     }
   }
   link_poses_.reserve(links.size());
@@ -157,9 +191,9 @@ double CollisionWorld::reachBound(const HeldObject& held) const {
 void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* held) {
   ++config_stamp_;
   kin_.linkPoses(q, link_poses_);
-  for (Shape& s : robot_shapes_) {
-    s.world = toBt(link_poses_[s.link]) * s.local;
-    s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
+  for (LinkShapes& l : link_shapes_) {
+    l.pose = toBt(link_poses_[l.link]);
+    boxAabb(btTransform(l.pose.getBasis(), l.pose * l.local_center), l.local_half, l.aabb_min, l.aabb_max);
   }
   has_held_ = held != nullptr;
   if (has_held_) {
@@ -171,13 +205,26 @@ void CollisionWorld::setConfiguration(const JointVector& q, const HeldObject* he
   band_min_.setValue(BT_LARGE_FLOAT, BT_LARGE_FLOAT, BT_LARGE_FLOAT);
   band_max_ = -band_min_;
   const double band_lo = scene_.surface_z - kBandSlack, band_hi = scene_.surface_z + scene_.object_height + kBandSlack;
-  auto widen = [&](const Shape& s) {
-    if (s.aabb_max.z() < band_lo || s.aabb_min.z() > band_hi) return;
-    band_min_.setMin(s.aabb_min);
-    band_max_.setMax(s.aabb_max);
+  auto widen = [&](const btVector3& lo, const btVector3& hi) {
+    if (hi.z() < band_lo || lo.z() > band_hi) return;
+    band_min_.setMin(lo);
+    band_max_.setMax(hi);
   };
-  for (const Shape& s : robot_shapes_) widen(s);
-  if (has_held_) widen(held_);
+  for (const LinkShapes& l : link_shapes_) widen(l.aabb_min, l.aabb_max);
+  if (has_held_) widen(held_.aabb_min, held_.aabb_max);
+}
+
+void CollisionWorld::placeShapes(const LinkShapes& l) const {
+  if (l.placed_stamp == config_stamp_) return;
+  l.placed_stamp = config_stamp_;
+  for (int i = l.begin; i < l.end; ++i) {
+    Shape& s = robot_shapes_[i];
+    s.world = l.pose * s.local;
+    if (s.is_box)
+      boxAabb(s.world, s.half_extents, s.aabb_min, s.aabb_max);
+    else
+      s.shape->getAabb(s.world, s.aabb_min, s.aabb_max);
+  }
 }
 
 void CollisionWorld::cornersOf(const Shape& s, BoxCorners& out) {
@@ -200,14 +247,16 @@ const std::vector<Eigen::Vector2d>& CollisionWorld::shadowOf(const Shape& s, dou
   return s.shadow;
 }
 
-bool CollisionWorld::aabbOverlap(const Shape& s, const btVector3& lo, const btVector3& hi, double margin) const {
-  const btScalar m = static_cast<btScalar>(margin);
-  return s.aabb_min.x() <= hi.x() + m && s.aabb_max.x() + m >= lo.x() && s.aabb_min.y() <= hi.y() + m &&
-         s.aabb_max.y() + m >= lo.y() && s.aabb_min.z() <= hi.z() + m && s.aabb_max.z() + m >= lo.z();
+bool CollisionWorld::touchesAny(const LinkShapes& link, const Shape& other, double margin) const {
+  if (!boxesOverlap(link.aabb_min, link.aabb_max, other.aabb_min, other.aabb_max, margin)) return false;
+  placeShapes(link);
+  for (int i = link.begin; i < link.end; ++i)
+    if (touches(robot_shapes_[i], other, margin)) return true;
+  return false;
 }
 
 bool CollisionWorld::touches(const Shape& a, const Shape& b, double margin) const {
-  if (!aabbOverlap(a, b.aabb_min, b.aabb_max, margin)) return false;
+  if (!boxesOverlap(a.aabb_min, a.aabb_max, b.aabb_min, b.aabb_max, margin)) return false;
   if (a.is_box && b.is_box) return !boxesSeparated(a.world, a.half_extents, b.world, b.half_extents, margin);
   btGjkPairDetector detector(a.shape.get(), b.shape.get(), &simplex_, &epa_);
   btGjkPairDetector::ClosestPointInput input;
@@ -222,7 +271,7 @@ bool CollisionWorld::touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy
   const btScalar r = static_cast<btScalar>(scene_.object_radius);
   const btVector3 lo(xy.x() - r, xy.y() - r, scene_.surface_z);
   const btVector3 hi(xy.x() + r, xy.y() + r, scene_.surface_z + scene_.object_height);
-  if (!aabbOverlap(s, lo, hi, margin)) return false;
+  if (!boxesOverlap(s.aabb_min, s.aabb_max, lo, hi, margin)) return false;
   if (&s == &held_ && held_upright_) {  // two upright cylinders; the z ranges overlap (AABB test)
     const btVector3& c = s.world.getOrigin();
     return std::hypot(c.x() - xy.x(), c.y() - xy.y()) < 2.0 * scene_.object_radius + margin;
@@ -232,11 +281,16 @@ bool CollisionWorld::touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy
 }
 
 bool CollisionWorld::robotValid(double margin) const {
-  for (const Shape& r : robot_shapes_)
+  for (const LinkShapes& l : link_shapes_)
     for (const Shape& s : static_shapes_)
-      if (touches(r, s, margin)) return false;
-  for (const auto& [i, j] : self_pairs_)
-    if (touches(robot_shapes_[i], robot_shapes_[j], margin)) return false;
+      if (touchesAny(l, s, margin)) return false;
+  for (const auto& [a, b] : self_link_pairs_) {
+    const LinkShapes &la = link_shapes_[a], &lb = link_shapes_[b];
+    if (!boxesOverlap(la.aabb_min, la.aabb_max, lb.aabb_min, lb.aabb_max, margin)) continue;
+    placeShapes(lb);
+    for (int j = lb.begin; j < lb.end; ++j)
+      if (touchesAny(la, robot_shapes_[j], margin)) return false;
+  }
   return true;
 }
 
@@ -260,8 +314,8 @@ bool CollisionWorld::heldValid(double margin, double max_tilt, bool on_support) 
       return false;
     }
   }
-  for (int i : held_check_shapes_)
-    if (touches(held_, robot_shapes_[i], margin)) return false;
+  for (int l : held_check_links_)
+    if (touchesAny(link_shapes_[l], held_, margin)) return false;
   return true;
 }
 
@@ -272,8 +326,15 @@ bool CollisionWorld::clearOfObjects(const Eigen::Vector2d* objects, int count, d
     if (banded && (objects[k].x() + reach < band_min_.x() || objects[k].x() - reach > band_max_.x() ||
                    objects[k].y() + reach < band_min_.y() || objects[k].y() - reach > band_max_.y()))
       continue;
-    for (const Shape& r : robot_shapes_)
-      if (touchesCylinderAt(r, objects[k], margin)) return false;
+    const btScalar r = static_cast<btScalar>(scene_.object_radius);
+    const btVector3 lo(objects[k].x() - r, objects[k].y() - r, scene_.surface_z);
+    const btVector3 hi(objects[k].x() + r, objects[k].y() + r, scene_.surface_z + scene_.object_height);
+    for (const LinkShapes& l : link_shapes_) {
+      if (!boxesOverlap(l.aabb_min, l.aabb_max, lo, hi, margin)) continue;
+      placeShapes(l);
+      for (int i = l.begin; i < l.end; ++i)
+        if (touchesCylinderAt(robot_shapes_[i], objects[k], margin)) return false;
+    }
     if (has_held_ && touchesCylinderAt(held_, objects[k], margin)) return false;
   }
   return true;
@@ -301,6 +362,7 @@ CellMask CollisionWorld::cellsTouchedBy(const Shape& s, double margin) const {
 }
 
 void CollisionWorld::boxCorners(std::vector<BoxCorners>& robot, BoxCorners& held) const {
+  for (const LinkShapes& l : link_shapes_) placeShapes(l);
   robot.resize(robot_shapes_.size());
   for (std::size_t i = 0; i < robot_shapes_.size(); ++i) cornersOf(robot_shapes_[i], robot[i]);
   if (has_held_) cornersOf(held_, held);
@@ -308,7 +370,10 @@ void CollisionWorld::boxCorners(std::vector<BoxCorners>& robot, BoxCorners& held
 
 CellMask CollisionWorld::armCells(double margin) const {
   CellMask mask;
-  for (const Shape& r : robot_shapes_) mask |= cellsTouchedBy(r, margin);
+  for (const LinkShapes& l : link_shapes_) {
+    placeShapes(l);
+    for (int i = l.begin; i < l.end; ++i) mask |= cellsTouchedBy(robot_shapes_[i], margin);
+  }
   return mask;
 }
 

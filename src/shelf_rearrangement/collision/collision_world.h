@@ -89,18 +89,31 @@ class CollisionWorld {
   static void cornersOf(const Shape& s, BoxCorners& out);
   bool touches(const Shape& a, const Shape& b, double margin) const;
   bool touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const;
-  bool aabbOverlap(const Shape& s, const btVector3& lo, const btVector3& hi, double margin) const;
+  // The shapes of one link (a range of robot_shapes_) and the box around all of them, which the
+  // checks test first: a link may be covered by dozens of small boxes, placed (placeShapes) only
+  // when that box comes near something.
+  struct LinkShapes {
+    int begin = 0, end = 0;
+    int link = -1;
+    btVector3 local_center{0, 0, 0}, local_half{0, 0, 0};  // the shapes' bounding box, link frame
+    btTransform pose = btTransform::getIdentity();         // the link's, at the last configuration
+    btVector3 aabb_min{0, 0, 0}, aabb_max{0, 0, 0};
+    mutable long placed_stamp = -1;
+  };
+  void placeShapes(const LinkShapes& link) const;
+  bool touchesAny(const LinkShapes& link, const Shape& other, double margin) const;
   CellMask cellsTouchedBy(const Shape& s, double margin) const;
 
   const Scene& scene_;
   std::shared_ptr<const RobotModel> robot_;
   Kinematics kin_;
-  std::vector<Shape> robot_shapes_;
+  mutable std::vector<Shape> robot_shapes_;  // placed lazily, a link at a time (placeShapes)
   std::vector<Shape> static_shapes_;
   Shape held_;
   bool has_held_ = false;
-  std::vector<std::pair<int, int>> self_pairs_;  // indices into robot_shapes_
-  std::vector<int> held_check_shapes_;           // robot shapes the held object may hit
+  std::vector<LinkShapes> link_shapes_;               // links with shapes, in chain order
+  std::vector<std::pair<int, int>> self_link_pairs_;  // indices into link_shapes_
+  std::vector<int> held_check_links_;                 // links the held object may hit
   std::vector<Eigen::Isometry3d> link_poses_;
   double chain_reach_ = 0.0;     // the chain's joint offsets summed
   double farthest_shape_ = 0.0;  // the farthest shape corner of any link from its link frame
