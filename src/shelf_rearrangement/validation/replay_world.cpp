@@ -168,6 +168,14 @@ ReplayWorld::Verdict ReplayWorld::penetration(const Entry& a, const Entry& b, do
   const btTransform& ta = a.transform;
   const btTransform& tb = b.transform;
   const btVector3 centres = tb.getOrigin() - ta.getOrigin();
+  // A pair a millimetre or more apart is settled by one distance query (GJK is exact away from
+  // contact); the penetration queries from several starting directions, which resolve contacts
+  // and shallow overlaps, are for the pairs closer than that.
+  constexpr double kClearlyApart = 1e-3;
+  btGjkEpaSolver2::sResults apart;
+  if (centres.length2() >= 1e-12 && btGjkEpaSolver2::Distance(a.shape.get(), ta, b.shape.get(), tb, centres, apart) &&
+      apart.distance > kClearlyApart)
+    return Verdict::Separated;
   const btVector3 guesses[] = {centres, -centres, btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)};
   Verdict verdict = Verdict::Separated;
   for (const btVector3& g : guesses) {
