@@ -1,9 +1,15 @@
 <?xml version="1.0"?>
 <!-- shelf_arm: right arm + torso (8 DOF) of the dual-arm robot used in the paper, with a
-     two-finger parallel gripper. Written by hand from /work/shared/design/FACTS.md ("Robot").
-     Collision/visual boxes are the links' axis-aligned envelopes from FACTS (no padding):
-     box centre = (min+max)/2, size = max-min, in each link's own frame.
-     Inertials are placeholders (mass 1, diagonal 0.01), not real values. -->
+     two-finger parallel gripper. Written by hand from the design notes' robot facts.
+     Base, torso and links 1-4: one box each, the link's axis-aligned envelope (no padding):
+     box centre = (min+max)/2, size = max-min, in the link's own frame.
+     Wrist (links 5-7) and gripper: stepped covers of the links' convex hulls, from the
+     manufacturer meshes (gripper held fully open): each link cut into slabs along one axis,
+     each slab covered by three nested boxes, every sampled hull point inside the union.
+     The envelope boxes held 1.5-1.9x the hull's volume there, as the cross-sections are
+     near-circular. The gripper's finger boxes leave the space between the pads free, where
+     a grasped cylinder stands (z 0.105..0.165 around the tool point).
+     Visuals are the collision boxes. Inertials are placeholders (mass 1, diagonal 0.01). -->
 <robot name="shelf_arm">
 
   <material name="grey"><color rgba="0.6 0.6 0.6 1.0"/></material>
@@ -127,13 +133,139 @@
       <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
     </inertial>
     <visual>
-      <origin xyz="-0.0005 -0.008 -0.105" rpy="0 0 0"/>
-      <geometry><box size="0.117 0.13 0.21"/></geometry>
+      <origin xyz="-0.00087 -0.01594 -0.189" rpy="0 0 0"/>
+      <geometry><box size="0.10803 0.04709 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00135 -0.01594 -0.189" rpy="0 0 0"/>
+      <geometry><box size="0.10759 0.08969 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0.00054 -0.01594 -0.189" rpy="0 0 0"/>
+      <geometry><box size="0.0916 0.11212 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00123 -0.01414 -0.147" rpy="0 0 0"/>
+      <geometry><box size="0.11332 0.04939 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.0016 -0.01414 -0.147" rpy="0 0 0"/>
+      <geometry><box size="0.11256 0.09407 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0.00056 -0.01414 -0.147" rpy="0 0 0"/>
+      <geometry><box size="0.09382 0.11759 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00095 -0.01177 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.11448 0.05121 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00139 -0.01177 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.11307 0.09754 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0.00048 -0.01177 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.08781 0.12193 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00067 -0.00904 -0.063" rpy="0 0 0"/>
+      <geometry><box size="0.11564 0.05272 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00072 -0.00904 -0.063" rpy="0 0 0"/>
+      <geometry><box size="0.1112 0.10043 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00038 -0.00904 -0.063" rpy="0 0 0"/>
+      <geometry><box size="0.07648 0.12553 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.0005 -0.00344 -0.021" rpy="0 0 0"/>
+      <geometry><box size="0.11633 0.05114 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00035 -0.00344 -0.021" rpy="0 0 0"/>
+      <geometry><box size="0.10823 0.0974 0.042"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00031 -0.00344 -0.021" rpy="0 0 0"/>
+      <geometry><box size="0.07417 0.12176 0.042"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
-      <origin xyz="-0.0005 -0.008 -0.105" rpy="0 0 0"/>
-      <geometry><box size="0.117 0.13 0.21"/></geometry>
+      <origin xyz="-0.00087 -0.01594 -0.189" rpy="0 0 0"/>
+      <geometry><box size="0.10803 0.04709 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00135 -0.01594 -0.189" rpy="0 0 0"/>
+      <geometry><box size="0.10759 0.08969 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.00054 -0.01594 -0.189" rpy="0 0 0"/>
+      <geometry><box size="0.0916 0.11212 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00123 -0.01414 -0.147" rpy="0 0 0"/>
+      <geometry><box size="0.11332 0.04939 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0016 -0.01414 -0.147" rpy="0 0 0"/>
+      <geometry><box size="0.11256 0.09407 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.00056 -0.01414 -0.147" rpy="0 0 0"/>
+      <geometry><box size="0.09382 0.11759 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00095 -0.01177 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.11448 0.05121 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00139 -0.01177 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.11307 0.09754 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.00048 -0.01177 -0.105" rpy="0 0 0"/>
+      <geometry><box size="0.08781 0.12193 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00067 -0.00904 -0.063" rpy="0 0 0"/>
+      <geometry><box size="0.11564 0.05272 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00072 -0.00904 -0.063" rpy="0 0 0"/>
+      <geometry><box size="0.1112 0.10043 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00038 -0.00904 -0.063" rpy="0 0 0"/>
+      <geometry><box size="0.07648 0.12553 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0005 -0.00344 -0.021" rpy="0 0 0"/>
+      <geometry><box size="0.11633 0.05114 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00035 -0.00344 -0.021" rpy="0 0 0"/>
+      <geometry><box size="0.10823 0.0974 0.042"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00031 -0.00344 -0.021" rpy="0 0 0"/>
+      <geometry><box size="0.07417 0.12176 0.042"/></geometry>
     </collision>
   </link>
 
@@ -145,13 +277,166 @@
       <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
     </inertial>
     <visual>
-      <origin xyz="0 0.055 -0.006" rpy="0 0 0"/>
-      <geometry><box size="0.116 0.226 0.128"/></geometry>
+      <origin xyz="0.00002 -0.03867 0.01432" rpy="0 0 0"/>
+      <geometry><box size="0.10769 0.03758 0.03421"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0.00002 -0.03867 0.01432" rpy="0 0 0"/>
+      <geometry><box size="0.10781 0.03758 0.06516"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.03867 0.01432" rpy="0 0 0"/>
+      <geometry><box size="0.07517 0.03758 0.08145"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.00109 0.00647" rpy="0 0 0"/>
+      <geometry><box size="0.115 0.03758 0.04326"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00047 -0.00109 0.00647" rpy="0 0 0"/>
+      <geometry><box size="0.11034 0.03758 0.0824"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.00109 0.00647" rpy="0 0 0"/>
+      <geometry><box size="0.07572 0.03758 0.10299"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00007 0.03648 -0.00283" rpy="0 0 0"/>
+      <geometry><box size="0.11434 0.03758 0.05108"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00038 0.03648 -0.00283" rpy="0 0 0"/>
+      <geometry><box size="0.10894 0.03758 0.0973"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.03648 -0.00283" rpy="0 0 0"/>
+      <geometry><box size="0.08177 0.03758 0.12163"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00004 0.07406 -0.00894" rpy="0 0 0"/>
+      <geometry><box size="0.11256 0.03758 0.05065"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00014 0.07406 -0.00894" rpy="0 0 0"/>
+      <geometry><box size="0.1075 0.03758 0.09647"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.07406 -0.00894" rpy="0 0 0"/>
+      <geometry><box size="0.08464 0.03758 0.12059"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="-0.00001 0.11164 -0.01317" rpy="0 0 0"/>
+      <geometry><box size="0.11077 0.03758 0.04774"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.11164 -0.01317" rpy="0 0 0"/>
+      <geometry><box size="0.10361 0.03758 0.09093"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0.00001 0.11164 -0.01317" rpy="0 0 0"/>
+      <geometry><box size="0.07297 0.03758 0.11367"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.14921 -0.015" rpy="0 0 0"/>
+      <geometry><box size="0.10042 0.03758 0.04218"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.14921 -0.015" rpy="0 0 0"/>
+      <geometry><box size="0.09094 0.03758 0.08033"/></geometry>
+      <material name="orange"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.14921 -0.015" rpy="0 0 0"/>
+      <geometry><box size="0.05986 0.03758 0.10042"/></geometry>
       <material name="orange"/>
     </visual>
     <collision>
-      <origin xyz="0 0.055 -0.006" rpy="0 0 0"/>
-      <geometry><box size="0.116 0.226 0.128"/></geometry>
+      <origin xyz="0.00002 -0.03867 0.01432" rpy="0 0 0"/>
+      <geometry><box size="0.10769 0.03758 0.03421"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.00002 -0.03867 0.01432" rpy="0 0 0"/>
+      <geometry><box size="0.10781 0.03758 0.06516"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.03867 0.01432" rpy="0 0 0"/>
+      <geometry><box size="0.07517 0.03758 0.08145"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.00109 0.00647" rpy="0 0 0"/>
+      <geometry><box size="0.115 0.03758 0.04326"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00047 -0.00109 0.00647" rpy="0 0 0"/>
+      <geometry><box size="0.11034 0.03758 0.0824"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.00109 0.00647" rpy="0 0 0"/>
+      <geometry><box size="0.07572 0.03758 0.10299"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00007 0.03648 -0.00283" rpy="0 0 0"/>
+      <geometry><box size="0.11434 0.03758 0.05108"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00038 0.03648 -0.00283" rpy="0 0 0"/>
+      <geometry><box size="0.10894 0.03758 0.0973"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.03648 -0.00283" rpy="0 0 0"/>
+      <geometry><box size="0.08177 0.03758 0.12163"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00004 0.07406 -0.00894" rpy="0 0 0"/>
+      <geometry><box size="0.11256 0.03758 0.05065"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00014 0.07406 -0.00894" rpy="0 0 0"/>
+      <geometry><box size="0.1075 0.03758 0.09647"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.07406 -0.00894" rpy="0 0 0"/>
+      <geometry><box size="0.08464 0.03758 0.12059"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.00001 0.11164 -0.01317" rpy="0 0 0"/>
+      <geometry><box size="0.11077 0.03758 0.04774"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.11164 -0.01317" rpy="0 0 0"/>
+      <geometry><box size="0.10361 0.03758 0.09093"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.00001 0.11164 -0.01317" rpy="0 0 0"/>
+      <geometry><box size="0.07297 0.03758 0.11367"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.14921 -0.015" rpy="0 0 0"/>
+      <geometry><box size="0.10042 0.03758 0.04218"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.14921 -0.015" rpy="0 0 0"/>
+      <geometry><box size="0.09094 0.03758 0.08033"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.14921 -0.015" rpy="0 0 0"/>
+      <geometry><box size="0.05986 0.03758 0.10042"/></geometry>
     </collision>
   </link>
 
@@ -163,74 +448,349 @@
       <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.007" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.08 0.014"/></geometry>
+      <origin xyz="0 0 -0.00685" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.03357 0.0137"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.00685" rpy="0 0 0"/>
+      <geometry><box size="0.07255 0.06395 0.0137"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 -0.00685" rpy="0 0 0"/>
+      <geometry><box size="0.04796 0.07994 0.0137"/></geometry>
       <material name="dark_grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.007" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.08 0.014"/></geometry>
+      <origin xyz="0 0 -0.00685" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.03357 0.0137"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 -0.00685" rpy="0 0 0"/>
+      <geometry><box size="0.07255 0.06395 0.0137"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 -0.00685" rpy="0 0 0"/>
+      <geometry><box size="0.04796 0.07994 0.0137"/></geometry>
     </collision>
   </link>
 
   <!-- virtual frame: no geometry, no inertia -->
   <link name="arm_right_tool0"/>
 
-  <!-- gripper (held open), z = approach direction; parts: palm/body, left finger, right finger -->
+  <!-- gripper (held open), z = approach direction: body, left finger (y < 0), right finger (y > 0) -->
   <link name="gripper_base">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="1.0"/>
       <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
     </inertial>
-    <visual name="palm">
-      <origin xyz="0 0 0.0435" rpy="0 0 0"/>
-      <geometry><box size="0.075 0.0848 0.093"/></geometry>
+    <visual>
+      <origin xyz="0 0 0.00499" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.03228 0.01546"/></geometry>
       <material name="dark_grey"/>
     </visual>
-    <!-- Each finger is two boxes: the outer finger with its pad (|y| 0.043..0.0742, the full
-         length) and the knuckle towards the centre (|y| 0.0067..0.043), which ends at z 0.100,
-         below the space a grasped cylinder fills around the tool point (z 0.105..0.165).
-         One box per finger would fill the gap between the pads the object is held in. -->
-    <visual name="left_finger">
-      <origin xyz="0 -0.0586 0.097" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0312 0.104"/></geometry>
-      <material name="black"/>
+    <visual>
+      <origin xyz="0 0 0.00499" rpy="0 0 0"/>
+      <geometry><box size="0.06762 0.06148 0.01546"/></geometry>
+      <material name="dark_grey"/>
     </visual>
-    <visual name="left_knuckle">
-      <origin xyz="0 -0.02485 0.0725" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0363 0.055"/></geometry>
-      <material name="black"/>
+    <visual>
+      <origin xyz="0 0 0.00499" rpy="0 0 0"/>
+      <geometry><box size="0.04302 0.07685 0.01546"/></geometry>
+      <material name="dark_grey"/>
     </visual>
-    <visual name="right_finger">
-      <origin xyz="0 0.0586 0.097" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0312 0.104"/></geometry>
-      <material name="black"/>
+    <visual>
+      <origin xyz="0 0 0.02045" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.03353 0.01546"/></geometry>
+      <material name="dark_grey"/>
     </visual>
-    <visual name="right_knuckle">
-      <origin xyz="0 0.02485 0.0725" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0363 0.055"/></geometry>
-      <material name="black"/>
+    <visual>
+      <origin xyz="0 0 0.02045" rpy="0 0 0"/>
+      <geometry><box size="0.06705 0.06386 0.01546"/></geometry>
+      <material name="dark_grey"/>
     </visual>
-    <collision name="palm">
-      <origin xyz="0 0 0.0435" rpy="0 0 0"/>
-      <geometry><box size="0.075 0.0848 0.093"/></geometry>
+    <visual>
+      <origin xyz="0 0 0.02045" rpy="0 0 0"/>
+      <geometry><box size="0.04012 0.07982 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.0359" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.03477 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.0359" rpy="0 0 0"/>
+      <geometry><box size="0.06641 0.06624 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.0359" rpy="0 0 0"/>
+      <geometry><box size="0.03718 0.08279 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.05136" rpy="0 0 0"/>
+      <geometry><box size="0.0635 0.03565 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.05136" rpy="0 0 0"/>
+      <geometry><box size="0.05566 0.06791 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.05136" rpy="0 0 0"/>
+      <geometry><box size="0.03461 0.08489 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.06682" rpy="0 0 0"/>
+      <geometry><box size="0.049 0.03508 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.06682" rpy="0 0 0"/>
+      <geometry><box size="0.0433 0.06682 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.06682" rpy="0 0 0"/>
+      <geometry><box size="0.02594 0.08352 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.08227" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.0262 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.08227" rpy="0 0 0"/>
+      <geometry><box size="0.03415 0.04991 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.08227" rpy="0 0 0"/>
+      <geometry><box size="0.02292 0.06239 0.01546"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.04624 0.05629" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.04627 0.02294"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.06516 0.07437" rpy="0 0 0"/>
+      <geometry><box size="0.027 0.01811 0.05912"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.05925 0.11716" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.0299 0.05051"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.04618 0.13032" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.00635 0.0375"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.01701 0.06236" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.0206 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.02534 0.07622" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.02762 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.03718 0.09008" rpy="0 0 0"/>
+      <geometry><box size="0.03607 0.02762 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 -0.04551 0.10394" rpy="0 0 0"/>
+      <geometry><box size="0.03175 0.0206 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.04624 0.05629" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.04627 0.02294"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.06516 0.07437" rpy="0 0 0"/>
+      <geometry><box size="0.027 0.01811 0.05912"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.05925 0.11716" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.0299 0.05051"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.04618 0.13032" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.00635 0.0375"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.01701 0.06236" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.0206 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.02534 0.07622" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.02762 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.03718 0.09008" rpy="0 0 0"/>
+      <geometry><box size="0.03607 0.02762 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0 0.04551 0.10394" rpy="0 0 0"/>
+      <geometry><box size="0.03175 0.0206 0.01386"/></geometry>
+      <material name="dark_grey"/>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.00499" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.03228 0.01546"/></geometry>
     </collision>
-    <collision name="left_finger">
-      <origin xyz="0 -0.0586 0.097" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0312 0.104"/></geometry>
+    <collision>
+      <origin xyz="0 0 0.00499" rpy="0 0 0"/>
+      <geometry><box size="0.06762 0.06148 0.01546"/></geometry>
     </collision>
-    <collision name="left_knuckle">
-      <origin xyz="0 -0.02485 0.0725" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0363 0.055"/></geometry>
+    <collision>
+      <origin xyz="0 0 0.00499" rpy="0 0 0"/>
+      <geometry><box size="0.04302 0.07685 0.01546"/></geometry>
     </collision>
-    <collision name="right_finger">
-      <origin xyz="0 0.0586 0.097" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0312 0.104"/></geometry>
+    <collision>
+      <origin xyz="0 0 0.02045" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.03353 0.01546"/></geometry>
     </collision>
-    <collision name="right_knuckle">
-      <origin xyz="0 0.02485 0.0725" rpy="0 0 0"/>
-      <geometry><box size="0.039 0.0363 0.055"/></geometry>
+    <collision>
+      <origin xyz="0 0 0.02045" rpy="0 0 0"/>
+      <geometry><box size="0.06705 0.06386 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.02045" rpy="0 0 0"/>
+      <geometry><box size="0.04012 0.07982 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.0359" rpy="0 0 0"/>
+      <geometry><box size="0.075 0.03477 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.0359" rpy="0 0 0"/>
+      <geometry><box size="0.06641 0.06624 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.0359" rpy="0 0 0"/>
+      <geometry><box size="0.03718 0.08279 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.05136" rpy="0 0 0"/>
+      <geometry><box size="0.0635 0.03565 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.05136" rpy="0 0 0"/>
+      <geometry><box size="0.05566 0.06791 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.05136" rpy="0 0 0"/>
+      <geometry><box size="0.03461 0.08489 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.06682" rpy="0 0 0"/>
+      <geometry><box size="0.049 0.03508 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.06682" rpy="0 0 0"/>
+      <geometry><box size="0.0433 0.06682 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.06682" rpy="0 0 0"/>
+      <geometry><box size="0.02594 0.08352 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.08227" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.0262 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.08227" rpy="0 0 0"/>
+      <geometry><box size="0.03415 0.04991 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0 0.08227" rpy="0 0 0"/>
+      <geometry><box size="0.02292 0.06239 0.01546"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.04624 0.05629" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.04627 0.02294"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.06516 0.07437" rpy="0 0 0"/>
+      <geometry><box size="0.027 0.01811 0.05912"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.05925 0.11716" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.0299 0.05051"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.04618 0.13032" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.00635 0.0375"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.01701 0.06236" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.0206 0.01386"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.02534 0.07622" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.02762 0.01386"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.03718 0.09008" rpy="0 0 0"/>
+      <geometry><box size="0.03607 0.02762 0.01386"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 -0.04551 0.10394" rpy="0 0 0"/>
+      <geometry><box size="0.03175 0.0206 0.01386"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.04624 0.05629" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.04627 0.02294"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.06516 0.07437" rpy="0 0 0"/>
+      <geometry><box size="0.027 0.01811 0.05912"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.05925 0.11716" rpy="0 0 0"/>
+      <geometry><box size="0.015 0.0299 0.05051"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.04618 0.13032" rpy="0 0 0"/>
+      <geometry><box size="0.022 0.00635 0.0375"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.01701 0.06236" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.0206 0.01386"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.02534 0.07622" rpy="0 0 0"/>
+      <geometry><box size="0.039 0.02762 0.01386"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.03718 0.09008" rpy="0 0 0"/>
+      <geometry><box size="0.03607 0.02762 0.01386"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0 0.04551 0.10394" rpy="0 0 0"/>
+      <geometry><box size="0.03175 0.0206 0.01386"/></geometry>
     </collision>
   </link>
 
