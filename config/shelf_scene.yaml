@@ -86,6 +86,9 @@ grasp:
   # Axis of the tool frame that points straight up while grasping (the fingers close along the
   # horizontal axis perpendicular to the approach, the tool's z).
   tool_up_axis: [1.0, 0.0, 0.0]
+  # Valid arm postures compared per grasp (the full search's IK restarts): the one whose motions
+  # touch the fewest cells is kept.
+  postures: 1
 
 roadmap:
   # The paper used 2000 samples. With fewer than 16000, moves PERTS needed failed for want of

@@ -91,6 +91,11 @@ TEST(BadInput, NegativeValidatorThreads) {
   expectInputError([&] { loadConfig(p); }, {p, "validator.threads", "0 (one per core) or a positive count"});
 }
 
+TEST(BadInput, NoGraspPostures) {
+  const std::string p = test::sceneVariant("no_postures.yaml", "  postures: 1", "  postures: 0");
+  expectInputError([&] { loadConfig(p); }, {p, "grasp.postures", "at least 1"});
+}
+
 // A misspelt optional key used to leave its default in place unnoticed; every key no reader asks
 // for is an error naming it, and the others are listed.
 TEST(BadInput, UnknownSceneKey) {

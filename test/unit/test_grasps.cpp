@@ -140,6 +140,30 @@ TEST_F(GraspsOfAllCells, SameSeedGivesIdenticalGrasps) {
   }
 }
 
+// With several postures compared, the grasp of a cell's first yaw (whose search starts where the
+// single-posture one does) touches no more cells than the first valid posture, and fewer at some
+// cells; no yaw is lost.
+TEST_F(GraspsOfAllCells, ComparingPosturesKeepsTheOneTouchingFewestCells) {
+  const Config& c = test::config();
+  const Scene& s = c.scene;
+  GraspSettings compared = c.grasp;
+  compared.postures = 3;
+  CollisionWorld other(s, test::robot(), c.ik);
+  GraspGenerator gen(other, compared, c.collision);
+  const auto touched = [](const Grasp& g) { return (g.allCells() | g.holding_cells).count(); };
+  int fewer = 0;
+  for (int c : {22, 24, 27, 30, 45, 49, 52, 56, 66, 70, 73, 77, 88, 94, 98}) {
+    const PositionGrasps best = gen.generate(s.grid.center(c), 1u * 7919u + c);
+    const PositionGrasps& first = (*all_)[c];
+    ASSERT_EQ(best.grasps.size(), first.grasps.size()) << "cell " << c;
+    ASSERT_FALSE(first.grasps.empty()) << "cell " << c;
+    EXPECT_EQ(best.grasps[0].yaw, first.grasps[0].yaw);
+    EXPECT_LE(touched(best.grasps[0]), touched(first.grasps[0])) << "cell " << c;
+    fewer += touched(best.grasps[0]) < touched(first.grasps[0]);
+  }
+  EXPECT_GT(fewer, 0);
+}
+
 TEST(Grasps, InterpolationSegmentsRespectTheStep) {
   JointVector a = JointVector::Zero(8), b = JointVector::Zero(8);
   b[3] = 0.1;

@@ -77,9 +77,14 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
           if (g.yaw == yaw) seeds.push_back(g.q_grasp);
     if (seeds.empty()) seeds.push_back(hint);
     const int attempts = static_cast<int>(seeds.size()) + (around ? 0 : world_.kinematics().settings().restarts);
-    bool reached = false, found = false;
+    // Between grid cells the first valid posture is taken: the seeds are the postures chosen
+    // at the cells around.
+    const int wanted = around ? 1 : grasp_.postures;
+    bool reached = false;
+    int found = 0;
+    Grasp best;
     // The full search's random restarts take up to a second where no grasp exists.
-    for (int attempt = 0; attempt < attempts && !found && !deadline.expired(); ++attempt) {
+    for (int attempt = 0; attempt < attempts && found < wanted && !deadline.expired(); ++attempt) {
       Grasp g;
       g.yaw = yaw;
       const JointVector seed_q = attempt < static_cast<int>(seeds.size())
@@ -88,11 +93,14 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
       if (!solveGrasp(xy, seed_q, rng, g)) continue;
       reached = true;
       if (!labelGrasp(out, g)) continue;
-      hint = g.q_grasp;
-      out.grasps.push_back(g);
-      found = true;
+      if (found++ == 0 || (g.allCells() | g.holding_cells).count() < (best.allCells() | best.holding_cells).count())
+        best = g;
     }
-    if (!found) (reached ? blocked : unreachable)++;
+    if (found > 0) {
+      hint = best.q_grasp;
+      out.grasps.push_back(best);
+    }
+    if (found == 0) (reached ? blocked : unreachable)++;
   }
   if (out.grasps.empty()) out.failure = blocked > 0 ? "shelf (wall or ceiling) in the way" : "out of reach";
   return out;

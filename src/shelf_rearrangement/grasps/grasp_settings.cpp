@@ -47,6 +47,8 @@ GraspSettings readGraspSettings(const YamlReader& root, const Scene& scene) {
   s.tool_up_axis = g.vector3("tool_up_axis");
   if (s.tool_up_axis.norm() < 1e-9) g.fail("tool_up_axis", "must not be zero");
   s.tool_up_axis.normalize();
+  s.postures = g.integerOr("postures", s.postures);
+  if (s.postures < 1) g.fail("postures", "must be at least 1");
   g.requirePositive("pregrasp_distance", s.pregrasp_distance);
   g.requirePositive("lift_height", s.lift_height);
   if (!(s.below_top >= 0.0 && s.below_top < scene.object_height))

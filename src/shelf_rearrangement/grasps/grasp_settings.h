@@ -16,7 +16,10 @@ class YamlReader;
 // straight down at its place), so that a carried object never drags on the surface. The default
 // clears the 2 mm safety margin plus what the carried object's lowest point sinks below its
 // waypoints' height on joint-space motions (up to 1.7 mm measured, tilt included) with room to
-// spare, and keeps the arm close to the grasp postures the roadmap was built around.
+// spare, and keeps the arm close to the grasp postures the roadmap was built around. Of the
+// valid arm postures IK finds for a grasp, the first `postures` are compared and the one whose
+// motions touch the fewest cells is kept (the others differ in the elbow and wrist, and a
+// posture that reaches over fewer neighbours constrains the order less).
 struct GraspSettings {
   std::vector<double> approach_yaws = {0 * kDegToRad,   15 * kDegToRad, -15 * kDegToRad, 30 * kDegToRad,
                                        -30 * kDegToRad, 45 * kDegToRad, -45 * kDegToRad};  // rad, from +x
@@ -24,6 +27,7 @@ struct GraspSettings {
   double pregrasp_distance = 0.05;                                                         // m back along the approach
   double lift_height = 0.01;                                                               // m
   Eigen::Vector3d tool_up_axis = Eigen::Vector3d::UnitX();                                 // unit, in the tool frame
+  int postures = 1;                                                                        // compared per yaw
 };
 
 // Height of the tool point when it grasps an object standing on the scene's surface.

@@ -357,7 +357,7 @@ std::string roadmapFingerprint(const RoadmapInputs& in, const RobotModel& robot)
   for (const auto& p : robot.disabledCollisionPairs()) out << p.first << '-' << p.second << ',';
   for (double y : in.grasp.approach_yaws) out << y << ',';
   out << in.grasp.below_top << in.grasp.pregrasp_distance << in.grasp.lift_height << in.grasp.tool_up_axis.transpose()
-      << ';';
+      << in.grasp.postures << ';';
   out << in.ik.restarts << in.ik.max_iterations << in.ik.position_tolerance << in.ik.orientation_tolerance;
   out << roadmap.nodes << roadmap.biased_fraction << roadmap.biased_region_min.transpose()
       << roadmap.biased_region_max.transpose() << roadmap.include_pregrasps << roadmap.k_scale << roadmap.edge_step
