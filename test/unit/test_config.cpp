@@ -33,13 +33,13 @@ const char* const kShippedFingerprintHead =
     "torso_joint_b1,arm_right_joint_1_s,arm_right_joint_2_l,arm_right_joint_3_e,arm_right_joint_4_u,"
     "arm_right_joint_5_r,arm_right_joint_6_b,arm_right_joint_7_t,base_linkee;"
     "0,0.26179938779914941,-0.26179938779914941,0.52359877559829882,-0.52359877559829882,"
-    "0.78539816339744828,-0.78539816339744828,0.0299999999999999990.0500000000000000030.011 0 0;"
+    "0.78539816339744828,-0.78539816339744828,0.0299999999999999990.0500000000000000030.011 0 01;"
     "302000.000500000000000000010.0050000000000000001160000.5 0.83999999999999997 -0.60499999999999998"
     "   1.2849999999999999 1.2549999999999999 0.60499999999999998  1.524999999999999913.5"
     "0.0349065850398865910.008726646259971647710.0020.52359877559829882;";
 // The hash of the whole text, URDF included, as the shipped config and URDF give it.
-constexpr uint64_t kShippedSourceHash = 0x9e06dbce3d20b10dull;
-constexpr std::size_t kShippedFingerprintSize = 12936;
+constexpr uint64_t kShippedSourceHash = 0x31d9c66d77ac11afull;
+constexpr std::size_t kShippedFingerprintSize = 33301;
 
 }  // namespace
 
