@@ -119,7 +119,7 @@ class CollisionWorld {
   double farthest_shape_ = 0.0;  // the farthest shape corner of any link from its link frame
   long config_stamp_ = 0;
   bool held_upright_ = false;
-  // The box around every shape (held object included) that reaches the objects' height band
+  // The box around every link's box and the held object's that reach the objects' height band
   // widened by kBandSlack, at the last configuration: an object outside it, by more than the
   // margin, is clear of all (clearOfObjects tests it first; most objects stand far from the arm).
   static constexpr double kBandSlack = 0.05;

@@ -99,8 +99,9 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
     if (found > 0) {
       hint = best.q_grasp;
       out.grasps.push_back(best);
+    } else {
+      (reached ? blocked : unreachable)++;
     }
-    if (found == 0) (reached ? blocked : unreachable)++;
   }
   if (out.grasps.empty()) out.failure = blocked > 0 ? "shelf (wall or ceiling) in the way" : "out of reach";
   return out;
