@@ -267,17 +267,20 @@ bool CollisionWorld::touches(const Shape& a, const Shape& b, double margin) cons
   return result.m_hasResult && result.m_distance < margin;
 }
 
-bool CollisionWorld::touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const {
+CollisionWorld::StandingCylinder CollisionWorld::standingAt(const Eigen::Vector2d& xy) const {
   const btScalar r = static_cast<btScalar>(scene_.object_radius);
-  const btVector3 lo(xy.x() - r, xy.y() - r, scene_.surface_z);
-  const btVector3 hi(xy.x() + r, xy.y() + r, scene_.surface_z + scene_.object_height);
-  if (!boxesOverlap(s.aabb_min, s.aabb_max, lo, hi, margin)) return false;
+  return {xy, btVector3(xy.x() - r, xy.y() - r, scene_.surface_z),
+          btVector3(xy.x() + r, xy.y() + r, scene_.surface_z + scene_.object_height)};
+}
+
+bool CollisionWorld::touchesCylinder(const Shape& s, const StandingCylinder& object, double margin) const {
+  if (!boxesOverlap(s.aabb_min, s.aabb_max, object.lo, object.hi, margin)) return false;
   if (&s == &held_ && held_upright_) {  // two upright cylinders; the z ranges overlap (AABB test)
     const btVector3& c = s.world.getOrigin();
-    return std::hypot(c.x() - xy.x(), c.y() - xy.y()) < 2.0 * scene_.object_radius + margin;
+    return std::hypot(c.x() - object.xy.x(), c.y() - object.xy.y()) < 2.0 * scene_.object_radius + margin;
   }
   const std::vector<Eigen::Vector2d>& shadow = shadowOf(s, margin);
-  return !shadow.empty() && distanceToPolygon(xy, shadow) < scene_.object_radius + margin;
+  return !shadow.empty() && distanceToPolygon(object.xy, shadow) < scene_.object_radius + margin;
 }
 
 bool CollisionWorld::robotValid(double margin) const {
@@ -326,16 +329,14 @@ bool CollisionWorld::clearOfObjects(const Eigen::Vector2d* objects, int count, d
     if (banded && (objects[k].x() + reach < band_min_.x() || objects[k].x() - reach > band_max_.x() ||
                    objects[k].y() + reach < band_min_.y() || objects[k].y() - reach > band_max_.y()))
       continue;
-    const btScalar r = static_cast<btScalar>(scene_.object_radius);
-    const btVector3 lo(objects[k].x() - r, objects[k].y() - r, scene_.surface_z);
-    const btVector3 hi(objects[k].x() + r, objects[k].y() + r, scene_.surface_z + scene_.object_height);
+    const StandingCylinder object = standingAt(objects[k]);
     for (const LinkShapes& l : link_shapes_) {
-      if (!boxesOverlap(l.aabb_min, l.aabb_max, lo, hi, margin)) continue;
+      if (!boxesOverlap(l.aabb_min, l.aabb_max, object.lo, object.hi, margin)) continue;
       placeShapes(l);
       for (int i = l.begin; i < l.end; ++i)
-        if (touchesCylinderAt(robot_shapes_[i], objects[k], margin)) return false;
+        if (touchesCylinder(robot_shapes_[i], object, margin)) return false;
     }
-    if (has_held_ && touchesCylinderAt(held_, objects[k], margin)) return false;
+    if (has_held_ && touchesCylinder(held_, object, margin)) return false;
   }
   return true;
 }
@@ -356,7 +357,7 @@ CellMask CollisionWorld::cellsTouchedBy(const Shape& s, double margin) const {
   for (int row = row_lo; row <= row_hi; ++row)
     for (int col = col_lo; col <= col_hi; ++col) {
       const int cell = g.index(row, col);
-      if (touchesCylinderAt(s, g.center(cell), margin)) mask.set(cell);
+      if (touchesCylinder(s, standingAt(g.center(cell)), margin)) mask.set(cell);
     }
   return mask;
 }

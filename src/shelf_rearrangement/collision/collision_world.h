@@ -88,7 +88,13 @@ class CollisionWorld {
   const std::vector<Eigen::Vector2d>& shadowOf(const Shape& s, double margin) const;
   static void cornersOf(const Shape& s, BoxCorners& out);
   bool touches(const Shape& a, const Shape& b, double margin) const;
-  bool touchesCylinderAt(const Shape& s, const Eigen::Vector2d& xy, double margin) const;
+  // A cylinder standing on the surface with its axis at xy, and its bounding box.
+  struct StandingCylinder {
+    Eigen::Vector2d xy;
+    btVector3 lo, hi;
+  };
+  StandingCylinder standingAt(const Eigen::Vector2d& xy) const;
+  bool touchesCylinder(const Shape& s, const StandingCylinder& object, double margin) const;
   // The shapes of one link (a range of robot_shapes_) and the box around all of them, which the
   // checks test first: a link may be covered by dozens of small boxes, placed (placeShapes) only
   // when that box comes near something.

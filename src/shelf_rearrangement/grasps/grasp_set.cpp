@@ -83,6 +83,7 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
     bool reached = false;
     int found = 0;
     Grasp best;
+    std::size_t best_touched = 0;  // cells best's motions touch, arm and held object
     // The full search's random restarts take up to a second where no grasp exists.
     for (int attempt = 0; attempt < attempts && found < wanted && !deadline.expired(); ++attempt) {
       Grasp g;
@@ -93,8 +94,11 @@ PositionGrasps GraspGenerator::generateSeeded(const Eigen::Vector2d& xy, unsigne
       if (!solveGrasp(xy, seed_q, rng, g)) continue;
       reached = true;
       if (!labelGrasp(out, g)) continue;
-      if (found++ == 0 || (g.allCells() | g.holding_cells).count() < (best.allCells() | best.holding_cells).count())
+      const std::size_t touched = (g.allCells() | g.holding_cells).count();
+      if (found++ == 0 || touched < best_touched) {
         best = g;
+        best_touched = touched;
+      }
     }
     if (found > 0) {
       hint = best.q_grasp;
