@@ -107,6 +107,28 @@ TEST(BadInput, UnknownSceneKey) {
   expectInputError([&] { loadConfig(q); }, {q, "shelf.obstacles[0].colour: unknown key"});
 }
 
+// In a scene file that extends another, an error names the file the key was written in, and a
+// base that is missing, not a file name or part of a cycle is an error of the `extends` key.
+TEST(BadInput, ExtendedScenesNameTheFileOfTheKey) {
+  const std::string base = test::sceneVariant("base_typo.yaml", "  max_redraws: 10000", "  max_redraw: 10000");
+  const std::string mistyped =
+      test::writeTemp("derived_mistyped.yaml", "extends: base_typo.yaml\ngrid:\n  step: sixty\n");
+  expectInputError([&] { loadConfig(mistyped); }, {mistyped, "grid.step", "sixty"});
+  const std::string derived = test::writeTemp("derived.yaml", "extends: base_typo.yaml\nplanner:\n  time_limit: 5\n");
+  expectInputError([&] { loadConfig(derived); }, {base, "start_sampling.max_redraw: unknown key"});
+  const std::string typo =
+      test::writeTemp("derived_typo.yaml", "extends: " + defaultScenePath() + "\nplaner:\n  time_limit: 5\n");
+  expectInputError([&] { loadConfig(typo); }, {typo, "planer: unknown key"});
+  const std::string orphan = test::writeTemp("orphan.yaml", "extends: no_such_base.yaml\n");
+  expectInputError([&] { loadConfig(orphan); }, {test::tempPath("no_such_base.yaml"), "cannot open file"});
+  const std::string loop = test::writeTemp("loop.yaml", "extends: loop.yaml\n");
+  expectInputError([&] { loadConfig(loop); }, {loop, "extends", "8 files deep"});
+  const std::string device = test::writeTemp("extends_device.yaml", "extends: /dev/zero\n");
+  expectInputError([&] { loadConfig(device); }, {"/dev/zero", "not a regular file"});
+  const std::string list = test::writeTemp("extends_list.yaml", "extends: [a.yaml, b.yaml]\n");
+  expectInputError([&] { loadConfig(list); }, {list, "extends", "expected a file name"});
+}
+
 TEST(BadInput, JointAccelerationLimits) {
   const std::string key = "  max_joint_acceleration: [2.26, 2.95, 2.95, 2.95, 2.95, 3.48, 3.48, 6.97]";
   const std::string zero = test::sceneVariant(
@@ -143,6 +165,14 @@ TEST(BadInput, SceneGridWhoseCellCountOverflowsAnInt) {
 TEST(BadInput, SceneGoalCellFarOffTheGrid) {
   const std::string p = test::sceneVariant("far_goal.yaml", "    - [0, 0]\n", "    - [0, 1e10]\n");
   expectInputError([&] { loadConfig(p); }, {p, "goals.goal_cells[0]", "not a cell of the grid"});
+}
+
+TEST(BadInput, MoreGoalsThanAnInstanceHolds) {
+  std::string cells;
+  for (int col = 0; col < 17; ++col) cells += "    - [1, " + std::to_string(col) + "]\n";
+  const std::string p =
+      test::writeTemp("seventeen_goals.yaml", "extends: " + defaultScenePath() + "\ngoals:\n  goal_cells:\n" + cells);
+  expectInputError([&] { loadConfig(p); }, {p, "goals.goal_cells", "17 goals, more than the 16 objects"});
 }
 
 TEST(BadInput, MistypedInstanceValue) {

@@ -7,9 +7,9 @@ namespace shelf {
 
 RobotSettings readRobotSettings(const YamlReader& root) {
   RobotSettings s;
-  s.source_file = root.file();
   const YamlReader r = root.child("robot");
-  s.urdf_path = resolveRelative(root.file(), r.text("urdf"));
+  s.source_file = r.file();
+  s.urdf_path = resolveRelative(r.fileOf("urdf"), r.text("urdf"));
   s.base_link = r.text("base_link");
   s.tool_link = r.text("tool_link");
   s.planning_joints = r.texts("planning_joints");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/util/file_paths.h"
 #include "shelf_rearrangement/util/yaml_reader.h"
 
@@ -47,6 +48,10 @@ void readGrid(const YamlReader& root, Scene& s) {
     if (!s.insideShelf(s.grid.center(c))) g.fail("", "cell " + std::to_string(c) + " lies outside the shelf interior");
 
   const YamlReader goals = root.child("goals").child("goal_cells");
+  // One goal per object, and an arrangement holds at most kMaxObjects.
+  if (goals.size() > static_cast<std::size_t>(kMaxObjects))
+    goals.fail("", std::to_string(goals.size()) + " goals, more than the " + std::to_string(kMaxObjects) +
+                       " objects an instance holds");
   for (std::size_t i = 0; i < goals.size(); ++i) {
     const YamlReader e = goals.at(i);
     const std::vector<double> rc = e.asNumbers();

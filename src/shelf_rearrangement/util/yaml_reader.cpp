@@ -1,21 +1,11 @@
 #include "shelf_rearrangement/util/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
+
+#include "shelf_rearrangement/util/file_paths.h"
 
 namespace shelf {
-
-YamlReader YamlReader::parseFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot open file");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
-  }
-  if (!root.IsMap()) throw InputError(path, "", "expected a mapping at the top level");
-  return YamlReader(root, path, "", std::make_shared<KeysRead>());
-}
 
 namespace {
 
@@ -25,7 +15,82 @@ std::string joinKey(const std::string& parent, const std::string& name) {
   return parent + "." + name;
 }
 
+// True when `key` is `prefix` or lies under it ("a.b" and "a.b[0]" under "a.b", not "a.bc").
+bool under(const std::string& key, const std::string& prefix) {
+  if (key.compare(0, prefix.size(), prefix) != 0) return false;
+  return key.size() == prefix.size() || prefix.empty() || key[prefix.size()] == '.' || key[prefix.size()] == '[';
+}
+
+// Lays `over` (written in over_file) onto `base` at key path `key`: mappings merge, anything
+// else replaces, and each replaced subtree is recorded as written in over_file.
+void overlay(YAML::Node base, const YAML::Node& over, const std::string& key, const std::string& over_file,
+             std::map<std::string, std::string>& origins) {
+  for (const auto& entry : over) {
+    const std::string name = entry.first.Scalar();
+    const std::string path = joinKey(key, name);
+    YAML::Node below = base[name];
+    if (below && below.IsMap() && entry.second.IsMap()) {
+      overlay(below, entry.second, path, over_file, origins);
+      continue;
+    }
+    for (auto it = origins.lower_bound(path); it != origins.end() && under(it->first, path);) it = origins.erase(it);
+    base[name] = entry.second;
+    origins[path] = over_file;
+  }
+}
+
+// The file the key path was written in: its nearest recorded ancestor's, else `fallback`.
+std::string originOf(const std::map<std::string, std::string>& origins, std::string path, const std::string& fallback) {
+  for (;;) {
+    if (const auto it = origins.find(path); it != origins.end()) return it->second;
+    if (path.empty()) return fallback;
+    const auto cut = path.find_last_of(".[");
+    path = cut == std::string::npos ? std::string() : path.substr(0, cut);
+  }
+}
+
 }  // namespace
+
+YAML::Node YamlReader::loadExtended(const std::string& path, Origins& origins, int depth) {
+  // A device or a folder is no scene file (and /dev/zero would be read for ever).
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+    throw InputError(path, "", "not a regular file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "", "cannot open file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
+  }
+  if (!root.IsMap()) throw InputError(path, "", "expected a mapping at the top level");
+  for (const auto& entry : root)
+    if (!entry.first.IsScalar()) throw InputError(path, "", "a key that is not a string");
+  const YAML::Node extends = root["extends"];
+  if (!extends) return root;
+  if (!extends.IsScalar() || extends.Scalar().empty()) throw InputError(path, "extends", "expected a file name");
+  // Deeper than any sensible chain: a file that extends itself, directly or not.
+  if (depth >= 8) throw InputError(path, "extends", "more than 8 files deep (a file that extends itself?)");
+  const std::string base_path = resolveRelative(path, extends.Scalar());
+  YAML::Node base = loadExtended(base_path, origins, depth + 1);
+  origins.emplace("", base_path);  // kept when the base extends a file in its turn
+  root.remove("extends");
+  overlay(base, root, "", path, origins);
+  return base;
+}
+
+YamlReader YamlReader::parseFile(const std::string& path) {
+  auto origins = std::make_shared<Origins>();
+  YAML::Node root = loadExtended(path, *origins, 0);
+  return YamlReader(root, path, "", std::make_shared<KeysRead>(), std::move(origins));
+}
+
+std::string YamlReader::fileOf(const std::string& name) const { return originOf(*origins_, keyOf(name), file_); }
+
+YamlReader YamlReader::nested(YAML::Node node, const std::string& key) const {
+  return YamlReader(std::move(node), originOf(*origins_, key, file_), key, read_, origins_);
+}
 
 std::string YamlReader::keyOf(const std::string& name) const { return joinKey(key_, name); }
 
@@ -54,7 +119,7 @@ YamlReader YamlReader::child(const std::string& name) const {
       if (entry.first.IsScalar()) present += (present.empty() ? " (present: " : ", ") + entry.first.Scalar();
     fail(name, "missing key" + (present.empty() ? present : present + ")"));
   }
-  return YamlReader(c, file_, keyOf(name), read_);
+  return nested(c, keyOf(name));
 }
 
 void YamlReader::collectUnknown(const YAML::Node& node, const std::string& key, std::vector<std::string>& out) const {
@@ -79,7 +144,7 @@ void YamlReader::rejectUnknownKeys() const {
   std::string what = "unknown key";
   for (std::size_t i = 1; i < unknown.size(); ++i) what += (i == 1 ? " (also unknown: " : ", ") + unknown[i];
   if (unknown.size() > 1) what += ")";
-  throw InputError(file_, unknown.front(), what);
+  throw InputError(originOf(*origins_, unknown.front(), file_), unknown.front(), what);
 }
 
 std::size_t YamlReader::size() const {
@@ -89,7 +154,7 @@ std::size_t YamlReader::size() const {
 
 YamlReader YamlReader::at(std::size_t index) const {
   if (!node_.IsSequence() || index >= node_.size()) fail("", "expected a sequence element");
-  return YamlReader(node_[index], file_, key_ + "[" + std::to_string(index) + "]", read_);
+  return nested(node_[index], key_ + "[" + std::to_string(index) + "]");
 }
 
 double YamlReader::asNumber() const {
