@@ -190,7 +190,7 @@ int run(int argc, char** argv) {
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
-  const std::string cache_path = args.text("cache", defaultCachePath(ctx.config.roadmap));
+  const std::string cache_path = args.text("cache", defaultCachePath(ctx.config.roadmapInputs(), *ctx.robot));
   const LabeledRoadmap roadmap =
       loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, cache_path, false, 0, Progress::stderrSink(), info);
   if (args.flag("micro")) return runMicro(args, ctx, roadmap, cache_path);

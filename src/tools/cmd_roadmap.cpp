@@ -11,15 +11,17 @@ const char* kUsage =
     "rearrange roadmap [--scene FILE] [--cache FILE] [--nodes N] [--threads T] [--rebuild] [--json]\n"
     "  Loads the cached labeled roadmap when it matches the scene, robot and parameters, else\n"
     "  builds it (on all cores, with progress on stderr) and caches it. --nodes overrides\n"
-    "  roadmap.nodes; the cache defaults to roadmap.cache_dir/roadmap.bin.";
+    "  roadmap.nodes; the cache defaults to roadmap.cache_dir/roadmap_<hash>.bin, one file per\n"
+    "  roadmap the scene files ask for.";
 
 int run(int argc, char** argv) {
   const Args args(argc, argv, {"scene", "cache", "nodes", "threads"}, {"rebuild", "json"});
   const Context ctx = loadContext(args);
   RoadmapBuildInfo info;
-  const LabeledRoadmap rm = loadOrBuildRoadmap(
-      ctx.config.roadmapInputs(), ctx.robot, args.text("cache", defaultCachePath(ctx.config.roadmap)),
-      args.flag("rebuild"), args.integer("threads", 0), Progress::stderrSink(), info);
+  const LabeledRoadmap rm =
+      loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot,
+                         args.text("cache", defaultCachePath(ctx.config.roadmapInputs(), *ctx.robot)),
+                         args.flag("rebuild"), args.integer("threads", 0), Progress::stderrSink(), info);
   long holdable = 0;
   for (uint8_t h : rm.holdable) holdable += h;
   if (args.flag("json")) {

@@ -373,7 +373,11 @@ uint64_t sourceHash(const RoadmapInputs& inputs, const RobotModel& robot) {
   return fnv1a(f.data(), f.size());
 }
 
-std::string defaultCachePath(const RoadmapSettings& roadmap) { return expandHome(roadmap.cache_dir) + "/roadmap.bin"; }
+std::string defaultCachePath(const RoadmapInputs& inputs, const RobotModel& robot) {
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(sourceHash(inputs, robot)));
+  return expandHome(inputs.roadmap.cache_dir) + "/roadmap_" + hash + ".bin";
+}
 
 namespace {
 

@@ -62,7 +62,10 @@ std::string roadmapFingerprint(const RoadmapInputs& inputs, const RobotModel& ro
 
 // The cache file: a format version, a hash of everything the roadmap was built from
 // (roadmapFingerprint) and a checksum of the payload.
-std::string defaultCachePath(const RoadmapSettings& roadmap);  // roadmap.bin in cache_dir
+// roadmap_<hash>.bin in cache_dir, the hash of the fingerprint: scenes that need different
+// roadmaps keep a file each, and scenes that differ only in what the roadmap does not depend on
+// (their goals, say) share one.
+std::string defaultCachePath(const RoadmapInputs& inputs, const RobotModel& robot);
 void saveRoadmap(const LabeledRoadmap& roadmap, uint64_t source_hash, const std::string& path);
 // Returns false (with the reason) when the file is missing, truncated, damaged or stale.
 bool loadRoadmap(const std::string& path, uint64_t source_hash, int dof, LabeledRoadmap& out, std::string& why);

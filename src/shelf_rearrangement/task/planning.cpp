@@ -15,8 +15,8 @@ RearrangementPlanner::RearrangementPlanner(const Config& config, std::shared_ptr
                                            const std::string& cache_path)
     : config_(config), robot_(std::move(robot)) {
   roadmap_ = loadOrBuildRoadmap(config_.roadmapInputs(), robot_,
-                                cache_path.empty() ? defaultCachePath(config_.roadmap) : cache_path, false, 0, log,
-                                roadmap_info_);
+                                cache_path.empty() ? defaultCachePath(config_.roadmapInputs(), *robot_) : cache_path,
+                                false, 0, log, roadmap_info_);
   world_ = std::make_unique<CollisionWorld>(config_.scene, robot_, config_.ik);
   statics_ = std::make_shared<StaticEdgeVerdicts>(roadmap_.edgeCount());
 }
