@@ -102,18 +102,84 @@ TEST(BufferBound, NeverAboveTheFewestBuffersAPlanNeeds) {
   EXPECT_GE(checked_moves, 10);
 }
 
-TEST(BufferBound, GivesUpOnTooManyObjectsOrAPassedDeadline) {
+TEST(BufferBound, GivesUpOnAPassedDeadline) {
   const Scene scene = test::syntheticScene(4, 6);
-  for (const int n : {BufferBound::kMaxObjects + 1, BufferBound::kMaxObjects}) {
+  for (const int n : {13, kMaxObjects}) {
     const Instance inst = test::syntheticInstance(scene, n);
     SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1);
     BufferBound bound;
-    // 3^13 states take far longer than the 4096 steps between looks at the clock.
     bound.build(oracle, Arrangement::start(inst), Arrangement::goal(inst), Deadline::in(0.0));
     EXPECT_FALSE(bound.available()) << n << " objects";
     EXPECT_EQ(bound.remaining(Arrangement::start(inst)), 0);
     EXPECT_EQ(bound.optimalBufferMoves(Arrangement::start(inst)), 0u);
   }
+}
+
+// Two swaps that never touch: object 0 needs 1 parked, and 2 needs 3 parked (as in
+// OfTheOneBufferInstance). Solved apart, the groups' optima add up; with groups of one object the
+// blockers between them are ignored and the bound falls to 0, no longer exact.
+TEST(BufferBound, IndependentGroupsAddUp) {
+  const Scene scene = test::syntheticScene();
+  const Instance inst = test::syntheticInstance(scene, 4);
+  SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), 1, /*random=*/false);
+  for (int k : {0, 2}) {
+    oracle.setGrasps(k, Arrangement::kAtStart, {test::SyntheticGrasp{CellMask{}, 1u << (k + 1)}});
+    oracle.setGrasps(k, static_cast<int16_t>(k), {test::SyntheticGrasp{test::cells({k + 1}), 0}});
+  }
+  const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+  BufferBound whole, single(1);
+  whole.build(oracle, start, goal, Deadline::never());
+  single.build(oracle, start, goal, Deadline::never());
+  ASSERT_TRUE(whole.available() && single.available());
+  EXPECT_TRUE(whole.exact());
+  EXPECT_EQ(whole.largestGroup(), 2);
+  EXPECT_EQ(whole.remaining(start), 2);
+  EXPECT_EQ(whole.optimalBufferMoves(start), (1u << 1) | (1u << 3));
+  Arrangement one_parked = start;
+  one_parked.where[3] = 7;
+  EXPECT_EQ(whole.remaining(one_parked), 1);
+  EXPECT_EQ(whole.optimalBufferMoves(one_parked), 1u << 1);
+  EXPECT_FALSE(single.exact());
+  EXPECT_EQ(single.largestGroup(), 1);
+  EXPECT_EQ(single.remaining(start), 0);
+}
+
+// Groups split below their size (here at most two objects a part) lose the blockers between the
+// parts: the bound stays at most the exact one (and so at most any plan's), never calls an
+// unsolvable instance solvable where the exact one does not, and says it is no longer exact.
+TEST(BufferBound, SplitGroupsStayALowerBound) {
+  const Scene scene = test::syntheticScene(2, 4);
+  test::SyntheticParams params;
+  params.p_goal_cell = 0.3;
+  params.p_start_blocker = 0.2;
+  int split = 0, weaker = 0;
+  for (unsigned seed = 1; seed <= 200; ++seed) {
+    const int n = 4 + static_cast<int>(seed % 2);
+    const Instance inst = test::syntheticInstance(scene, n);
+    const Arrangement start = Arrangement::start(inst), goal = Arrangement::goal(inst);
+    SyntheticOracle oracle(test::goalCells(inst), scene.grid.size(), seed, true, params);
+    BufferBound whole, parts(2);
+    whole.build(oracle, start, goal, Deadline::never());
+    parts.build(oracle, start, goal, Deadline::never());
+    ASSERT_TRUE(whole.available() && parts.available());
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    EXPECT_TRUE(whole.exact());
+    EXPECT_LE(parts.largestGroup(), 2);
+    const int exact = whole.remaining(start), lower = parts.remaining(start);
+    EXPECT_EQ(parts.remaining(goal), 0);
+    if (parts.exact()) {
+      EXPECT_EQ(lower, exact);
+      continue;
+    }
+    ++split;
+    if (exact == BufferBound::kUnreachable) continue;
+    EXPECT_NE(lower, BufferBound::kUnreachable);
+    EXPECT_LE(lower, exact);
+    weaker += lower < exact;
+  }
+  std::printf("[ synthetic ] split into pairs, %d of 200 bounds lose exactness and %d are weaker\n", split, weaker);
+  EXPECT_GE(split, 100);
+  EXPECT_GE(weaker, 20);
 }
 
 TEST(BufferBound, OfTheOneBufferInstance) {

@@ -149,9 +149,10 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,max_held_tilt_deg,"
             "min_held_clearance_mm,actions,buffers,buffers_dropped,"
-            "relaxation_buffer_bound,buffer_lower_bound,model_buffer_bound,motion_queries,moves_tried,sampling_queries,"
+            "relaxation_buffer_bound,relaxation_bound_exact,buffer_lower_bound,model_buffer_bound,motion_queries,moves_"
+            "tried,sampling_queries,"
             "sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,3.5,8.25,10,1,2,1,1,1,0,0,0,0");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,3.5,8.25,10,1,2,1,-1,1,1,0,0,0,0");
   std::remove(path.c_str());
 }
 

@@ -30,6 +30,7 @@ PlanResult distinctFigures() {
   s.buffers = 2;
   s.buffers_dropped = 3;
   s.relaxation_buffer_bound = 0;
+  s.relaxation_bound_exact = -1;  // 0 and 1 are other figures'
   s.buffer_lower_bound = 1;
   s.first_plan_buffers = 5;
   s.model_plan_buffers = 4;
@@ -92,6 +93,7 @@ TEST(Outcome, JsonLineHasItsKeysInOrder) {
                                           "buffers",
                                           "buffers_dropped",
                                           "relaxation_buffer_bound",
+                                          "relaxation_bound_exact",
                                           "buffer_lower_bound",
                                           "first_plan_buffers",
                                           "model_plan_buffers",
@@ -129,6 +131,7 @@ TEST(Outcome, JsonLineKeysShowTheirOwnFigures) {
                                                     {"buffers", "2"},
                                                     {"buffers_dropped", "3"},
                                                     {"relaxation_buffer_bound", "0"},
+                                                    {"relaxation_bound_exact", "-1"},
                                                     {"buffer_lower_bound", "1"},
                                                     {"first_plan_buffers", "5"},
                                                     {"model_plan_buffers", "4"},
@@ -163,11 +166,12 @@ TEST(Outcome, CsvHeaderAndRowComeFromTheSameFigures) {
   ASSERT_TRUE(std::getline(in, row));
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,max_held_tilt_deg,"
-            "min_held_clearance_mm,actions,buffers,buffers_dropped,relaxation_buffer_bound,buffer_lower_bound,model_"
+            "min_held_clearance_mm,actions,buffers,buffers_dropped,relaxation_buffer_bound,relaxation_bound_exact,"
+            "buffer_lower_bound,model_"
             "buffer_bound,motion_queries,moves_tried,"
             "sampling_queries,"
             "sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,2.5,7.75,11,2,3,0,1,7,44,81,84,85");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,2.5,7.75,11,2,3,0,-1,1,7,44,81,84,85");
   std::remove(path.c_str());
 }
 

@@ -24,17 +24,27 @@ namespace shelf {
 // stricter), so the relaxed optimum never exceeds the real one; an arrangement the relaxation
 // cannot finish from has no plan at all.
 //
-// The table of optimal costs to the goal over all 3^n relaxed states is built once, backwards
-// from the goal (a bucketed Dijkstra), so a query is a lookup.
+// Objects that never block each other's grasps, directly or through others, are independent:
+// the optimum is the sum of the optima of these groups. Each group's table of optimal costs over
+// its 3^k relaxed states is built once, backwards from the goal (a bucketed Dijkstra), so a
+// query is a few lookups. A group larger than max_group is split, its objects' blockers in the
+// other parts ignored: the sum stays a lower bound (a plan restricted to a part is a plan of the
+// part, its moves only less constrained), no longer the exact optimum (exact() false).
 class BufferBound {
  public:
-  static constexpr int kMaxObjects = 13;  // 3^13 states, 1.6 MB
+  static constexpr int kMaxGroup = 13;  // 3^13 states, 1.6 MB, about 0.3 s
   static constexpr int kUnreachable = 255;
 
-  // Builds the table for start -> goal. Gives up (available() false, every bound 0) when the
-  // instance has more than kMaxObjects objects or the deadline passes first.
+  explicit BufferBound(int max_group = kMaxGroup) : max_group_(max_group) {}
+
+  // Builds the tables for start -> goal. Gives up (available() false, every bound 0) when the
+  // deadline passes first.
   void build(MoveOracle& oracle, const Arrangement& start, const Arrangement& goal, const Deadline& deadline);
-  bool available() const { return !cost_.empty(); }
+  bool available() const { return available_; }
+  // The bound is the relaxation's optimum: no group was split.
+  bool exact() const { return exact_; }
+  // The largest group's object count (the tables cost 3^k each).
+  int largestGroup() const;
 
   // Buffer visits any plan from a still needs (kUnreachable: no plan from a exists).
   int remaining(const Arrangement& a) const;
@@ -47,17 +57,28 @@ class BufferBound {
     uint32_t at_goal = 0;   // objects whose goal cell the grasp touches
     uint32_t at_start = 0;  // objects whose start position blocks the grasp
   };
+  // Objects as bits of the group's own numbering (bit i: members[i]).
+  struct Group {
+    std::vector<int> members;
+    std::vector<uint32_t> pow3;                                 // 3^i
+    std::vector<std::vector<GraspBlockers>> at_start, at_goal;  // per member: grasps where it starts / at its goal
+    std::vector<uint8_t> cost;                                  // per relaxed state (base-3 digits)
+    uint32_t state(const Arrangement& a, const Arrangement& start, const Arrangement& goal) const;
+    void masks(uint32_t s, uint32_t& at_start, uint32_t& at_goal) const;
+    // Fills cost; false when the deadline passed first.
+    bool solve(const Deadline& deadline);
+  };
   enum : uint32_t { kS = 0, kB = 1, kG = 2 };
   // One grasp of the list is clear of the objects at their starts and goals.
   static bool clear(const std::vector<GraspBlockers>& grasps, uint32_t at_start, uint32_t at_goal);
-  uint32_t state(const Arrangement& a) const;
-  void masks(uint32_t s, uint32_t& at_start, uint32_t& at_goal) const;
+  // Objects into groups of at most max_group_, by who blocks whom (deps[o]: the objects o's grasps
+  // depend on).
+  std::vector<std::vector<int>> partition(const std::vector<uint32_t>& deps);
 
-  int n_ = 0;
+  int max_group_;
+  bool available_ = false, exact_ = false;
   Arrangement start_, goal_;
-  std::vector<uint32_t> pow3_;
-  std::vector<std::vector<GraspBlockers>> at_start_, at_goal_;  // per object: grasps where it starts / at its goal
-  std::vector<uint8_t> cost_;                                   // per relaxed state (base-3 digits)
+  std::vector<Group> groups_;
 };
 
 }  // namespace shelf

@@ -177,7 +177,10 @@ PertsResult Perts::solve(const Arrangement& start, const Arrangement& goal, cons
   PertsResult res;
   reset();
   bound_.build(oracle_, start, goal, deadline);
-  if (bound_.available()) res.stats.relaxation_buffer_bound = res.stats.buffer_lower_bound = bound_.remaining(start);
+  if (bound_.available()) {
+    res.stats.relaxation_buffer_bound = res.stats.buffer_lower_bound = bound_.remaining(start);
+    res.stats.relaxation_bound_exact = bound_.exact() ? 1 : 0;
+  }
   const int root = tree_.addRoot(start, q_start, 0);
   const SolveResult r = local_.solve(tree_, root, goal, deadline);
   absorb(r, res);

@@ -12,6 +12,8 @@ struct PlanStatistics {
   int buffers_dropped = 0;           // buffer visits PERTS removed from the best plan it found
   int relaxation_buffer_bound = -1;  // BufferBound::remaining(start): the grasp relaxation's count,
                                      // a bound for any motion layer (-1: not computed)
+  int relaxation_bound_exact = -1;   // 1: that count is the relaxation's optimum; 0: a lower bound on it
+                                     // (a group of objects blocking one another was split); -1: not computed
   int buffer_lower_bound = -1;       // the relaxation's count, at least 1 when a complete monotone
                                      // search found no plan on the roadmap's paths: a bound for the
                                      // roadmap's moves only (the grasp model's thorough moves may beat it)
@@ -58,6 +60,7 @@ struct PlanStatistics {
     f("buffers", "buffers", s.buffers);
     f("buffers_dropped", "buffers_dropped", s.buffers_dropped);
     f("relaxation_buffer_bound", "relaxation_buffer_bound", s.relaxation_buffer_bound);
+    f("relaxation_bound_exact", "relaxation_bound_exact", s.relaxation_bound_exact);
     f("buffer_lower_bound", "buffer_lower_bound", s.buffer_lower_bound);
     f("first_plan_buffers", nullptr, s.first_plan_buffers);
     f("model_plan_buffers", nullptr, s.model_plan_buffers);
