@@ -18,7 +18,7 @@ namespace shelf::cli {
 namespace {
 
 const char* kUsage =
-    "rearrange bench --micro [--samples N] [--json]\n"
+    "rearrange bench --micro [--samples N] [--objects N] [--json]\n"
     "rearrange bench --experiment ablation|monotone|nonmonotone [--objects 6-12] [--instances N]\n"
     "                [--time-limit S] [--methods CIRS,DFSDP,mRS] [--jobs J] [--out DIR]\n"
     "                [--classify-time-limit S] [--max-seeds K] [--shard I/N] [--json]\n"
@@ -27,8 +27,8 @@ const char* kUsage =
     "                [--objects 6-12] [--methods CIRS] [--out DIR] [--json]\n"
     "  --micro: medians of labeled and non-labeled A* queries (and of the labeled search alone,\n"
     "  without the exact check of the path), one collision check, one IK solve and one\n"
-    "  pick-and-place on random queries in 12-object arrangements (A*: between pre-grasps clear\n"
-    "  of the objects).\n"
+    "  pick-and-place on random queries in arrangements of --objects objects (default: 12, or the\n"
+    "  scene's goal count when smaller; A*: between pre-grasps clear of the objects).\n"
     "  --experiment: the paper's protocol; writes DIR/results.csv, DIR/summary.md and PNG plots\n"
     "  (success and time per object count, with Debian's python3-matplotlib). Seeds 1..K (default\n"
     "  400) per object count are classified until N instances of the wanted kind are found.\n"
@@ -63,8 +63,11 @@ std::string plotScript() {
 
 // The --micro benchmarks, printed or as one JSON line.
 int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap, const std::string& cache_path) {
+  const int most = static_cast<int>(ctx.config.scene.goal_cells.size());
+  const int objects = args.integer("objects", std::min(12, most));
+  if (objects < 1 || objects > most) throw UsageError("--objects must lie in 1.." + std::to_string(most));
   const auto m = runMicroBenchmarks(ctx.config, ctx.robot, roadmap, cache_path, args.integer("samples", 200),
-                                    args.integer("seed", 1));
+                                    args.integer("seed", 1), objects);
   Json j;
   for (const auto& [k, v] : m) j.add(k, v);
   j.add("roadmap_nodes", roadmap.nodeCount()).add("roadmap_edges", roadmap.edgeCount());

@@ -180,7 +180,7 @@ std::map<std::string, double> medians(const MicroSamples& m, int samples) {
 
 std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::shared_ptr<const RobotModel> robot,
                                                  const LabeledRoadmap& roadmap, const std::string& cache_path,
-                                                 int samples, unsigned seed) {
+                                                 int samples, unsigned seed, int objects) {
   const Scene& scene = setup.scene;
   std::mt19937_64 rng(seed);
   CollisionWorld world(scene, robot, setup.ik);
@@ -194,7 +194,7 @@ std::map<std::string, double> runMicroBenchmarks(const Config& setup, std::share
   out.loads = timeCacheLoads(setup, *robot, cache_path);
   std::vector<JointVector> path;
   for (int i = 0; i < samples; ++i) {
-    const Instance inst = generateInstance(scene, std::min<int>(12, scene.goal_cells.size()), seed + i);
+    const Instance inst = generateInstance(scene, objects, seed + i);
     const Arrangement a = randomArrangement(inst, rng);
     // As a plan's queries see them: off-grid objects named, the rest by their cells.
     std::vector<Eigen::Vector2d> starts;
