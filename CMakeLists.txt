@@ -143,7 +143,7 @@ if(CATKIN_ENABLE_TESTING)
   # A new component's tests go in a file of their own and its name in these lists.
   set(UNIT_TESTS bad_input buffer_bound collision config experiment grasp_model_search grasps invalidity_detector
     monotone_solver motion_checker outcome perts plan_hooks planner playback roadmap robot sampling_planner scene
-    swept_cells time_parameterization validator)
+    scenes swept_cells time_parameterization validator)
   set(MESSAGE_TESTS editor instance_messages plan_messages scene_markers)
   # The fixtures the unit tests share: default scene and robot, the small roadmap, synthetic cases.
   add_library(unit_test_support STATIC EXCLUDE_FROM_ALL test/unit/test_support.cpp test/unit/small_roadmap.cpp

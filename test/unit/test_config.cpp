@@ -3,6 +3,7 @@
 // cached; and every settings struct's C++ defaults are the shipped file's values.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "shelf_rearrangement/roadmap/labeled_roadmap.h"
@@ -115,4 +116,38 @@ TEST(Config, SettingsDefaultsAreTheShippedValues) {
   const RobotSettings robot;
   EXPECT_TRUE(robot.urdf_path.empty() && robot.planning_joints.empty() && robot.home.empty() &&
               robot.max_joint_acceleration.empty());
+}
+
+// The 16-object scene extends the default one with more goals: everything else, and so the
+// roadmap it asks for and that roadmap's cache file, is the default's.
+TEST(Config, TheLargeGoalLayoutSharesTheDefaultRoadmap) {
+  const Config large = loadConfig(packageDirectory() + "/config/shelf_scene_16.yaml");
+  const Config& c = test::config();
+  ASSERT_GE(large.scene.goal_cells.size(), 16u);
+  for (std::size_t k = 0; k < c.scene.goal_cells.size(); ++k)
+    EXPECT_EQ(large.scene.goal_cells[k], c.scene.goal_cells[k]);
+  EXPECT_EQ(roadmapFingerprint(large.roadmapInputs(), *test::robot()),
+            roadmapFingerprint(c.roadmapInputs(), *test::robot()));
+  EXPECT_EQ(defaultCachePath(large.roadmapInputs(), *test::robot()),
+            defaultCachePath(c.roadmapInputs(), *test::robot()));
+}
+
+// A file that extends the shipped scene from another folder still finds the package's URDF (the
+// base names it relative to itself), while a path the file writes itself is taken from its own
+// folder; the keys of a mapping it does not set stay the base's.
+TEST(Config, AnExtendingFileTakesEachRelativePathFromTheFileThatWritesIt) {
+  namespace fs = std::filesystem;
+  const std::string shipped = defaultScenePath();
+  const std::string elsewhere =
+      test::writeTemp("extends_shipped.yaml", "extends: " + shipped + "\nplanner:\n  time_limit: 7\n");
+  const Config c = loadConfig(elsewhere);
+  EXPECT_EQ(c.planner.time_limit, 7.0);
+  EXPECT_EQ(c.planner.method, test::config().planner.method);
+  EXPECT_EQ(fs::canonical(c.robot.urdf_path), fs::canonical(test::config().robot.urdf_path));
+  const std::string own_urdf =
+      test::writeTemp("extends_own_urdf.yaml", "extends: " + shipped + "\nrobot:\n  urdf: robot_copy.urdf\n");
+  const Config d = loadConfig(own_urdf);
+  EXPECT_EQ(fs::path(d.robot.urdf_path), fs::path(test::tempPath("robot_copy.urdf")));
+  EXPECT_EQ(d.robot.base_link, test::config().robot.base_link);
+  EXPECT_EQ(d.robot.planning_joints, test::config().robot.planning_joints);
 }
