@@ -5,8 +5,8 @@ extends: shelf_scene.yaml
 goals:
   # Rows 0 and 3 are the paper's (columns 0, 4, ..., 20). Row 6, the deepest the grasps reach
   # (its corners, columns 0 and 20, have no grasp), takes four goals in the gaps between those
-  # columns, symmetric about the middle: each is reached straight from the front with row 0 or
-  # row 3 full (not both), so filling the shelf from the back needs no goal emptied.
+  # columns, symmetric about the middle: each is reached from the front with row 0 or row 3
+  # full (not both), so filling the shelf from the back needs no goal emptied.
   goal_cells:
     - [0, 0]
     - [0, 4]
