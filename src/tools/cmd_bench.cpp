@@ -62,10 +62,8 @@ std::string plotScript() {
 }
 
 // The --micro benchmarks, printed or as one JSON line.
-int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap, const std::string& cache_path) {
-  const int most = static_cast<int>(ctx.config.scene.goal_cells.size());
-  const int objects = args.integer("objects", std::min(12, most));
-  if (objects < 1 || objects > most) throw UsageError("--objects must lie in 1.." + std::to_string(most));
+int runMicro(const Args& args, const Context& ctx, const LabeledRoadmap& roadmap, const std::string& cache_path,
+             int objects) {
   const auto m = runMicroBenchmarks(ctx.config, ctx.robot, roadmap, cache_path, args.integer("samples", 200),
                                     args.integer("seed", 1), objects);
   Json j;
@@ -192,11 +190,16 @@ int run(int argc, char** argv) {
                   {"micro", "json"});
   if (args.flag("micro") == args.has("experiment")) throw UsageError("give exactly one of --micro and --experiment");
   const Context ctx = loadContext(args);
+  // Checked before the roadmap, which may take minutes to build.
+  const int most = static_cast<int>(ctx.config.scene.goal_cells.size());
+  const int micro_objects = args.flag("micro") ? args.integer("objects", std::min(12, most)) : 0;
+  if (args.flag("micro") && (micro_objects < 1 || micro_objects > most))
+    throw UsageError("--objects must lie in 1.." + std::to_string(most));
   RoadmapBuildInfo info;
   const std::string cache_path = args.text("cache", defaultCachePath(ctx.config.roadmapInputs(), *ctx.robot));
   const LabeledRoadmap roadmap =
       loadOrBuildRoadmap(ctx.config.roadmapInputs(), ctx.robot, cache_path, false, 0, Progress::stderrSink(), info);
-  if (args.flag("micro")) return runMicro(args, ctx, roadmap, cache_path);
+  if (args.flag("micro")) return runMicro(args, ctx, roadmap, cache_path, micro_objects);
   const ExperimentConfig cfg = experimentConfig(args, ctx.config);
   const bool soak = cfg.kind == ExperimentKind::Soak;
   const std::string out = args.text("out", std::string("bench_out/") + experimentName(cfg.kind));

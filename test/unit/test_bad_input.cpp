@@ -125,6 +125,9 @@ TEST(BadInput, ExtendedScenesNameTheFileOfTheKey) {
   expectInputError([&] { loadConfig(loop); }, {loop, "extends", "8 files deep"});
   const std::string device = test::writeTemp("extends_device.yaml", "extends: /dev/zero\n");
   expectInputError([&] { loadConfig(device); }, {"/dev/zero", "not a regular file"});
+  const std::string odd_key =
+      test::writeTemp("extends_odd_key.yaml", "extends: " + defaultScenePath() + "\nplanner:\n  [a, b]: 1\n");
+  expectInputError([&] { loadConfig(odd_key); }, {odd_key, "planner", "a key that is not a string"});
   const std::string list = test::writeTemp("extends_list.yaml", "extends: [a.yaml, b.yaml]\n");
   expectInputError([&] { loadConfig(list); }, {list, "extends", "expected a file name"});
 }

@@ -34,7 +34,8 @@ TEST(Scenes, SixteenObjectsAreDrawnAndBounded) {
   ASSERT_GE(s.goal_cells.size(), 16u);
   EXPECT_EQ(std::set<int>(s.goal_cells.begin(), s.goal_cells.end()).size(), s.goal_cells.size());
   // The default scene's small roadmap is this scene's too: the goals are not part of it.
-  ASSERT_EQ(sourceHash(c.roadmapInputs(), *test::robot()), sourceHash(test::smallConfig().roadmapInputs(), *test::robot()));
+  ASSERT_EQ(sourceHash(c.roadmapInputs(), *test::robot()),
+            sourceHash(test::smallConfig().roadmapInputs(), *test::robot()));
   const LabeledRoadmap& rm = test::smallRoadmap();
   for (int cell : s.goal_cells) EXPECT_FALSE(rm.cell_grasps[static_cast<std::size_t>(cell)].grasps.empty()) << cell;
   CollisionWorld world(s, test::robot(), c.ik);
@@ -63,10 +64,11 @@ TEST(Scenes, ASecondShelfFromItsSceneFileAlone) {
   const Scene& s = c.scene;
   EXPECT_EQ(s.grid.rows(), 8);
   EXPECT_EQ(s.grid.cols(), 13);
-  EXPECT_NE(sourceHash(c.roadmapInputs(), *test::robot()), sourceHash(test::smallConfig().roadmapInputs(), *test::robot()));
+  EXPECT_NE(sourceHash(c.roadmapInputs(), *test::robot()),
+            sourceHash(test::smallConfig().roadmapInputs(), *test::robot()));
   RoadmapBuildInfo info;
-  LabeledRoadmap rm = loadOrBuildRoadmap(c.roadmapInputs(), test::robot(), test::tempPath("narrow_shelf.bin"), false, 0,
-                                         {}, info);
+  LabeledRoadmap rm =
+      loadOrBuildRoadmap(c.roadmapInputs(), test::robot(), test::tempPath("narrow_shelf.bin"), false, 0, {}, info);
   ASSERT_EQ(rm.cell_grasps.size(), static_cast<std::size_t>(s.grid.size()));
   for (int cell : s.goal_cells) EXPECT_FALSE(rm.cell_grasps[static_cast<std::size_t>(cell)].grasps.empty()) << cell;
   RearrangementPlanner planner(c, test::robot(), std::move(rm));

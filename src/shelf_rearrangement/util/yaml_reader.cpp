@@ -26,6 +26,8 @@ bool under(const std::string& key, const std::string& prefix) {
 void overlay(YAML::Node base, const YAML::Node& over, const std::string& key, const std::string& over_file,
              std::map<std::string, std::string>& origins) {
   for (const auto& entry : over) {
+    // Keys are merged by name: one that is not a string has none.
+    if (!entry.first.IsScalar()) throw InputError(over_file, key, "a key that is not a string");
     const std::string name = entry.first.Scalar();
     const std::string path = joinKey(key, name);
     YAML::Node below = base[name];
@@ -65,8 +67,6 @@ YAML::Node YamlReader::loadExtended(const std::string& path, Origins& origins, i
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }
   if (!root.IsMap()) throw InputError(path, "", "expected a mapping at the top level");
-  for (const auto& entry : root)
-    if (!entry.first.IsScalar()) throw InputError(path, "", "a key that is not a string");
   const YAML::Node extends = root["extends"];
   if (!extends) return root;
   if (!extends.IsScalar() || extends.Scalar().empty()) throw InputError(path, "extends", "expected a file name");
