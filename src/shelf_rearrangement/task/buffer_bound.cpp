@@ -198,13 +198,12 @@ int BufferBound::remaining(const Arrangement& a) const {
 }
 
 uint32_t BufferBound::optimalBufferMoves(const Arrangement& a) const {
-  const int h = remaining(a);
-  if (h == 0 || h == kUnreachable) return 0;
   // The sum is optimal through o's buffer visit exactly when o's group's part is.
   uint32_t out = 0;
   for (const Group& g : groups_) {
     const uint32_t s = g.state(a, start_, goal_);
     const int hg = g.cost[s];
+    if (hg == kUnreachable) return 0;
     if (hg == 0) continue;
     uint32_t at_start = 0, at_goal = 0;
     g.masks(s, at_start, at_goal);
