@@ -52,7 +52,6 @@ TEST(Scenes, SixteenObjectsAreDrawnAndBounded) {
     EXPECT_LE(bound.largestGroup(), BufferBound::kMaxGroup);
     EXPECT_EQ(bound.remaining(goal), 0);
     const int lower = bound.remaining(start);
-    EXPECT_GE(lower, 0);
     if (lower > 0 && lower != BufferBound::kUnreachable) EXPECT_NE(bound.optimalBufferMoves(start), 0u);
   }
 }

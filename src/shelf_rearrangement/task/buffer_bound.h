@@ -32,7 +32,7 @@ namespace shelf {
 // part, its moves only less constrained), no longer the exact optimum (exact() false).
 class BufferBound {
  public:
-  static constexpr int kMaxGroup = 13;  // 3^13 states, 1.6 MB, about 0.3 s
+  static constexpr int kMaxGroup = 13;  // 3^13 states, 1.6 MB, 0.4 s with the grasps' blockers
   static constexpr int kUnreachable = 255;
 
   explicit BufferBound(int max_group = kMaxGroup) : max_group_(max_group) {}
