@@ -122,8 +122,8 @@ test-sanitize: deps workspace
 
 # ---- Fuzzing: a libFuzzer harness per file reader (test/fuzz/), built with clang, ASan and
 # UBSan in build_ws/fuzz/build. Each runs FUZZ_SECONDS from its seed corpus in
-# test/fuzz/corpus/<harness>/ (new inputs go to build_ws/fuzz/corpus/); a crash, leak, timeout
-# or huge allocation fails the run and its input stays in build_ws/fuzz/crashes/.
+# test/fuzz/corpus/<harness>/ (new inputs go to build_ws/fuzz/corpus/), JOBS harnesses at a time; a
+# crash, leak, timeout or huge allocation fails the run and its input stays in build_ws/fuzz/crashes/.
 FUZZ_SECONDS   ?= 60
 FUZZ_DIR       := $(WS)/fuzz
 FUZZ_HARNESSES := fuzz_instance fuzz_scene fuzz_solution fuzz_roadmap_cache
@@ -134,14 +134,18 @@ fuzz-build: deps
 	cmake --build $(FUZZ_DIR)/build -j$(JOBS)
 
 fuzz: fuzz-build
-	@mkdir -p $(FUZZ_DIR)/crashes; failed=0; \
+	@mkdir -p $(FUZZ_DIR)/crashes; running=0; \
 	for h in $(FUZZ_HARNESSES); do \
 	  mkdir -p $(FUZZ_DIR)/corpus/$$h; \
-	  $(FUZZ_DIR)/build/$$h $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(FUZZ_DIR)/crashes/$$h- \
-	    $(FUZZ_DIR)/corpus/$$h test/fuzz/corpus/$$h > $(FUZZ_DIR)/$$h.log 2>&1; rc=$$?; \
+	  ( $(FUZZ_DIR)/build/$$h $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=$(FUZZ_DIR)/crashes/$$h- \
+	      $(FUZZ_DIR)/corpus/$$h test/fuzz/corpus/$$h > $(FUZZ_DIR)/$$h.log 2>&1; echo $$? > $(FUZZ_DIR)/$$h.rc ) & \
+	  running=$$((running + 1)); if [ $$running -ge $(JOBS) ]; then wait -n; running=$$((running - 1)); fi; \
+	done; wait; failed=0; \
+	for h in $(FUZZ_HARNESSES); do \
+	  rc=$$(cat $(FUZZ_DIR)/$$h.rc); \
 	  execs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(FUZZ_DIR)/$$h.log | tail -1); \
 	  if [ $$rc = 0 ]; then echo "$$h: $${execs:-?} executions in $(FUZZ_SECONDS) s, no crash"; \
-	  else failed=1; echo "$$h: FAILED (exit $$rc), see $(FUZZ_DIR)/$$h.log"; grep -m3 -E "ERROR|SUMMARY|Test unit written" $(FUZZ_DIR)/$$h.log; fi; \
+	  else failed=1; echo "$$h: FAILED (exit $$rc), see $(FUZZ_DIR)/$$h.log"; grep -a -m3 -E "ERROR|SUMMARY|Test unit written|does not name" $(FUZZ_DIR)/$$h.log; fi; \
 	done; exit $$failed
 
 # ---- Style: .clang-format over every C++ file git tracks (Debian's clang-format 14).

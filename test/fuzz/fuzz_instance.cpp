@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     // What every planner does first with an accepted instance.
     occupiedCells(scene, inst, Arrangement::goal(inst));
   } catch (const InputError& e) {
-    fuzz::requireNamesFile(e, path);
+    fuzz::requireNamesFile(e, path, data, size);
   }
   return 0;
 }

@@ -9,7 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   try {
     loadConfig(path);
   } catch (const InputError& e) {
-    fuzz::requireNamesFile(e, path);
+    fuzz::requireNamesFile(e, path, data, size);
   }
   return 0;
 }

@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     for (const Motion& m : s.motions)
       if (m.start().size() != dof || m.end().size() != dof) std::abort();
   } catch (const InputError& e) {
-    fuzz::requireNamesFile(e, path);
+    fuzz::requireNamesFile(e, path, data, size);
   }
   return 0;
 }

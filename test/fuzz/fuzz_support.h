@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -25,9 +26,14 @@ inline std::string writeInput(const uint8_t* data, std::size_t size, const std::
   return path;
 }
 
-// Bad input must be refused with an InputError that names the file it came from.
-inline void requireNamesFile(const InputError& e, const std::string& path) {
-  if (e.file() == path && std::string(e.what()).rfind(path, 0) == 0) return;
+// Bad input must be refused with an InputError that names the file the bad key was written in:
+// the input itself, or an existing file it reaches through `extends` (whose own errors name it).
+inline void requireNamesFile(const InputError& e, const std::string& path, const uint8_t* data, std::size_t size) {
+  const bool names_its_file = std::string(e.what()).rfind(e.file(), 0) == 0;
+  const bool extends = std::string(reinterpret_cast<const char*>(data), size).find("extends") != std::string::npos;
+  std::error_code error;
+  const bool a_base = extends && std::filesystem::is_regular_file(e.file(), error);
+  if (names_its_file && (e.file() == path || a_base)) return;
   std::fprintf(stderr, "InputError does not name %s: %s\n", path.c_str(), e.what());
   std::abort();
 }

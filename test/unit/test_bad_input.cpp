@@ -114,17 +114,22 @@ TEST(BadInput, ExtendedScenesNameTheFileOfTheKey) {
   const std::string mistyped =
       test::writeTemp("derived_mistyped.yaml", "extends: base_typo.yaml\ngrid:\n  step: sixty\n");
   expectInputError([&] { loadConfig(mistyped); }, {mistyped, "grid.step", "sixty"});
+  // A value read well but out of range names the file that wrote it, not the one it was laid over.
+  const std::string negative =
+      test::writeTemp("derived_negative.yaml", "extends: " + defaultScenePath() + "\nplanner:\n  time_limit: -5\n");
+  expectInputError([&] { loadConfig(negative); }, {negative, "planner.time_limit", "positive"});
   const std::string derived = test::writeTemp("derived.yaml", "extends: base_typo.yaml\nplanner:\n  time_limit: 5\n");
   expectInputError([&] { loadConfig(derived); }, {base, "start_sampling.max_redraw: unknown key"});
   const std::string typo =
       test::writeTemp("derived_typo.yaml", "extends: " + defaultScenePath() + "\nplaner:\n  time_limit: 5\n");
   expectInputError([&] { loadConfig(typo); }, {typo, "planer: unknown key"});
   const std::string orphan = test::writeTemp("orphan.yaml", "extends: no_such_base.yaml\n");
-  expectInputError([&] { loadConfig(orphan); }, {test::tempPath("no_such_base.yaml"), "cannot open file"});
+  expectInputError([&] { loadConfig(orphan); },
+                   {orphan, "extends", test::tempPath("no_such_base.yaml"), "cannot open file"});
   const std::string loop = test::writeTemp("loop.yaml", "extends: loop.yaml\n");
   expectInputError([&] { loadConfig(loop); }, {loop, "extends", "8 files deep"});
   const std::string device = test::writeTemp("extends_device.yaml", "extends: /dev/zero\n");
-  expectInputError([&] { loadConfig(device); }, {"/dev/zero", "not a regular file"});
+  expectInputError([&] { loadConfig(device); }, {device, "extends", "/dev/zero", "not a regular file"});
   const std::string odd_key =
       test::writeTemp("extends_odd_key.yaml", "extends: " + defaultScenePath() + "\nplanner:\n  [a, b]: 1\n");
   expectInputError([&] { loadConfig(odd_key); }, {odd_key, "planner", "a key that is not a string"});

@@ -51,13 +51,18 @@ std::string originOf(const std::map<std::string, std::string>& origins, std::str
   }
 }
 
+// Why `path` cannot be read as a YAML file, or "" when it can. A device or a folder is no YAML
+// file (and /dev/zero would be read for ever).
+std::string unreadable(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return "cannot open file";
+  if (!std::filesystem::is_regular_file(path, error)) return "not a regular file";
+  return "";
+}
+
 }  // namespace
 
 YAML::Node YamlReader::loadExtended(const std::string& path, Origins& origins, int depth) {
-  // A device or a folder is no scene file (and /dev/zero would be read for ever).
-  std::error_code error;
-  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
-    throw InputError(path, "", "not a regular file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -73,6 +78,9 @@ YAML::Node YamlReader::loadExtended(const std::string& path, Origins& origins, i
   // Deeper than any sensible chain: a file that extends itself, directly or not.
   if (depth >= 8) throw InputError(path, "extends", "more than 8 files deep (a file that extends itself?)");
   const std::string base_path = resolveRelative(path, extends.Scalar());
+  // A base that cannot be read is the extending file's mistake: the error names that file.
+  if (const std::string why = unreadable(base_path); !why.empty())
+    throw InputError(path, "extends", base_path + ": " + why);
   YAML::Node base = loadExtended(base_path, origins, depth + 1);
   origins.emplace("", base_path);  // kept when the base extends a file in its turn
   root.remove("extends");
@@ -81,6 +89,7 @@ YAML::Node YamlReader::loadExtended(const std::string& path, Origins& origins, i
 }
 
 YamlReader YamlReader::parseFile(const std::string& path) {
+  if (const std::string why = unreadable(path); !why.empty()) throw InputError(path, "", why);
   auto origins = std::make_shared<Origins>();
   YAML::Node root = loadExtended(path, *origins, 0);
   return YamlReader(root, path, "", std::make_shared<KeysRead>(), std::move(origins));
@@ -95,7 +104,9 @@ YamlReader YamlReader::nested(YAML::Node node, const std::string& key) const {
 std::string YamlReader::keyOf(const std::string& name) const { return joinKey(key_, name); }
 
 void YamlReader::fail(const std::string& name, const std::string& what) const {
-  throw InputError(file_, name.empty() ? key_ : keyOf(name), what);
+  // A value checked after it was read may come from a file this one's mapping was laid over.
+  if (!name.empty()) throw InputError(fileOf(name), keyOf(name), what);
+  throw InputError(file_, key_, what);
 }
 
 void YamlReader::requirePositive(const std::string& name, double value) const {
