@@ -175,6 +175,23 @@ class Roadmap : public ::testing::Test {
 
   // The cache key of the small roadmap.
   static uint64_t smallSourceHash() { return sourceHash(test::smallConfig().roadmapInputs(), *test::robot()); }
+
+  // For the tests that build a roadmap while they run (a rebuild, a planner without a cache):
+  // two grasp yaws and 50 samples build in a few seconds (the small roadmap: about 30), and
+  // still plan a 4-object instance. Built once per process, with no cache file.
+  static const Config& tinyConfig() {
+    static const Config tiny = [] {
+      Config t = test::smallConfig();
+      t.grasp.approach_yaws = {0.0, 15 * kDegToRad};
+      t.roadmap.nodes = 50;
+      return t;
+    }();
+    return tiny;
+  }
+  static const LabeledRoadmap& tinyRoadmap() {
+    static const LabeledRoadmap tiny = buildRoadmap(tinyConfig().roadmapInputs(), test::robot(), 0, {});
+    return tiny;
+  }
   const Config& c = test::smallConfig();
   const Scene& s = c.scene;
   const LabeledRoadmap& rm = test::smallRoadmap();
@@ -595,11 +612,13 @@ TEST_F(Roadmap, TruncatedAlteredAndStaleCachesAreRejected) {
 }
 
 // loadOrBuildRoadmap rebuilds when the cache is damaged: the rebuilt roadmap is the same
-// (deterministic build) and the cache is rewritten good. One rebuild of the small roadmap.
+// (deterministic build) and the cache is rewritten good. One rebuild of the tiny roadmap.
 TEST_F(Roadmap, DamagedCacheIsRebuilt) {
-  const uint64_t hash = smallSourceHash();
+  const Config& tiny = tinyConfig();
+  const LabeledRoadmap& tiny_rm = tinyRoadmap();
+  const uint64_t hash = sourceHash(tiny.roadmapInputs(), *test::robot());
   const std::string path = test::tempPath("rebuild.bin");
-  saveRoadmap(rm, hash, path);
+  saveRoadmap(tiny_rm, hash, path);
   std::vector<char> bytes = readBytes(path);
   bytes[bytes.size() / 3] ^= 0x01;
   writeBytes(path, bytes);
@@ -607,14 +626,14 @@ TEST_F(Roadmap, DamagedCacheIsRebuilt) {
   RoadmapBuildInfo info;
   std::string log;
   const LabeledRoadmap again = loadOrBuildRoadmap(
-      c.roadmapInputs(), test::robot(), path, false, 0, [&](const std::string& m) { log += m; }, info);
+      tiny.roadmapInputs(), test::robot(), path, false, 0, [&](const std::string& m) { log += m; }, info);
   EXPECT_FALSE(info.loaded_from_cache);
   EXPECT_NE(info.cache_note.find("damaged"), std::string::npos) << info.cache_note;
   EXPECT_NE(log.find("warning"), std::string::npos);
-  expectSameRoadmap(rm, again);
+  expectSameRoadmap(tiny_rm, again);
 
   RoadmapBuildInfo info2;
-  loadOrBuildRoadmap(c.roadmapInputs(), test::robot(), path, false, 0, {}, info2);
+  loadOrBuildRoadmap(tiny.roadmapInputs(), test::robot(), path, false, 0, {}, info2);
   EXPECT_TRUE(info2.loaded_from_cache) << info2.cache_note;
 }
 
@@ -802,18 +821,21 @@ TEST_F(Roadmap, FailedCacheWriteLeavesTheOldCacheAndNoTemporaryFile) {
 
 // A cache folder that cannot be made (its parent is a regular file, which stops root as well):
 // the planner is built from the roadmap it built in memory, warns once that it is not cached,
-// and plans. One build of the small roadmap.
+// and plans. One build of the tiny roadmap.
 TEST_F(Roadmap, UnwritableCacheFolderStillPlans) {
+  const Config& tiny = tinyConfig();
+  const LabeledRoadmap& tiny_rm = tinyRoadmap();
+  const uint64_t hash = sourceHash(tiny.roadmapInputs(), *test::robot());
   const std::string file = test::writeTemp("not_a_folder", "a regular file\n");
   const std::string cache = file + "/roadmap.bin";
-  EXPECT_THROW(saveRoadmap(rm, smallSourceHash(), cache), std::exception);
-  EXPECT_THROW(saveRoadmap(rm, smallSourceHash(), "/proc/shelf_rearrangement/roadmap.bin"), std::exception);
+  EXPECT_THROW(saveRoadmap(tiny_rm, hash, cache), std::exception);
+  EXPECT_THROW(saveRoadmap(tiny_rm, hash, "/proc/shelf_rearrangement/roadmap.bin"), std::exception);
 
   std::string log;
   RearrangementPlanner planner(
-      c, test::robot(), [&](const std::string& m) { log += m; }, cache);
+      tiny, test::robot(), [&](const std::string& m) { log += m; }, cache);
   EXPECT_FALSE(planner.roadmapInfo().loaded_from_cache);
-  expectSameRoadmap(rm, planner.roadmap());
+  expectSameRoadmap(tiny_rm, planner.roadmap());
   std::size_t warnings = 0;
   for (std::size_t at = log.find("not cached"); at != std::string::npos; at = log.find("not cached", at + 1))
     ++warnings;
