@@ -132,6 +132,7 @@ planner:
   perts_max_perturbations: 0  # successful PERTS perturbations allowed; 0: no cap, the time limit ends the search
   perts_improve_effort: 3  # after the first plan, search on for fewer buffers, planning up to 3x the moves it took
   perts_model_move_budget: 3000  # not monotone: first plan the grasp model's candidates, up to this many moves (0: off)
+  perts_prove_checks: 0  # plan above the relaxation's bound: up to this many grasp-model checks (about 0.1 us each) to prove it optimal (0: off)
   seed: 1
 
 validator:

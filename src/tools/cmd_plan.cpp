@@ -26,7 +26,9 @@ void printSummary(const PlanResult& r, const Instance& inst) {
   const PlanStatistics& s = r.stats;
   std::cout << "  actions " << s.actions << ", buffers " << s.buffers;
   if (s.buffers_dropped > 0) std::cout << " (" << s.buffers_dropped << " fewer than in the first plan found)";
-  if (s.relaxation_buffer_bound >= 0) std::cout << " (at least " << s.relaxation_buffer_bound << " needed)";
+  if (s.proven_buffer_bound >= 0)
+    std::cout << " (at least " << s.proven_buffer_bound << " needed"
+              << (s.buffers <= s.proven_buffer_bound ? ": optimal)" : ")");
   std::cout << ", planning " << s.planning_seconds << " s, execution " << s.execution_seconds << " s, motion queries "
             << s.motion.motion_queries << " (" << static_cast<double>(s.motion.motion_queries) / s.actions
             << " per action)\n  order:";

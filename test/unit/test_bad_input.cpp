@@ -80,6 +80,12 @@ TEST(BadInput, NegativeModelBudget) {
   expectInputError([&] { loadConfig(p); }, {p, "planner.perts_model_move_budget", "0 or positive"});
 }
 
+TEST(BadInput, NegativeProofBudget) {
+  const std::string p =
+      test::sceneVariant("negative_proof.yaml", "  perts_prove_checks: 0", "  perts_prove_checks: -5");
+  expectInputError([&] { loadConfig(p); }, {p, "planner.perts_prove_checks", "0 (no proof) or positive"});
+}
+
 TEST(BadInput, NegativeSamplingBudget) {
   const std::string p =
       test::sceneVariant("negative_sampling.yaml", "  sampling_samples: 20000", "  sampling_samples: -5");

@@ -108,6 +108,7 @@ TEST(Config, SettingsDefaultsAreTheShippedValues) {
   EXPECT_EQ(c.planner.perts_max_perturbations, planner.perts_max_perturbations);
   EXPECT_EQ(c.planner.perts_improve_effort, planner.perts_improve_effort);
   EXPECT_EQ(c.planner.perts_model_move_budget, planner.perts_model_move_budget);
+  EXPECT_EQ(c.planner.perts_prove_checks, planner.perts_prove_checks);
 
   const ValidatorSettings validator;
   EXPECT_EQ(c.validator.step, validator.step);
@@ -130,6 +131,18 @@ TEST(Config, TheLargeGoalLayoutSharesTheDefaultRoadmap) {
             roadmapFingerprint(c.roadmapInputs(), *test::robot()));
   EXPECT_EQ(defaultCachePath(large.roadmapInputs(), *test::robot()),
             defaultCachePath(c.roadmapInputs(), *test::robot()));
+}
+
+// The proof's scene is the default with the proof on: the same roadmap, the same plans.
+TEST(Config, TheProofSceneIsTheDefaultWithTheProofOn) {
+  const Config prove = loadConfig(packageDirectory() + "/config/prove_optimal.yaml");
+  const Config& c = test::config();
+  EXPECT_EQ(c.planner.perts_prove_checks, 0);
+  EXPECT_GT(prove.planner.perts_prove_checks, 0);
+  EXPECT_EQ(prove.scene.goal_cells, c.scene.goal_cells);
+  EXPECT_EQ(prove.planner.perts_model_move_budget, c.planner.perts_model_move_budget);
+  EXPECT_EQ(roadmapFingerprint(prove.roadmapInputs(), *test::robot()),
+            roadmapFingerprint(c.roadmapInputs(), *test::robot()));
 }
 
 // A file that extends the shipped scene from another folder still finds the package's URDF (the

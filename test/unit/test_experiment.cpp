@@ -126,6 +126,21 @@ TEST(Experiment, NonMonotoneSummaryCountsPlansWithoutBuffersBeyondTheRoadmap) {
   EXPECT_TRUE(contains(md, "found no plan; averaged): PERTS(CIRS) 2 of 2 (1.00);"));
 }
 
+// Per object count, a solved plan counts as proven optimal where its buffers reach the proven
+// bound; a run without the bound, or not solved, is left out.
+TEST(Experiment, NonMonotoneSummaryCountsPlansProvenOptimalPerObjectCount) {
+  ExperimentConfig config = configOf(kNonMonotone, {8, 9});
+  std::vector<RunRecord> runs{run(kNonMonotone, 8, 1, "PERTS(CIRS)", true, true, 2.0, 1, 0, 1),
+                              run(kNonMonotone, 8, 2, "PERTS(CIRS)", true, true, 2.0, 2, 0, 1),
+                              run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 2, 0, 1),
+                              run(kNonMonotone, 9, 2, "PERTS(CIRS)", true, true, 2.0, 2, 0, 1),
+                              run(kNonMonotone, 9, 3, "PERTS(CIRS)", true, false, 360.0, 0, 0, 1)};
+  const int proven[] = {1, 2, 2, -1, 1};
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].stats.proven_buffer_bound = proven[i];
+  const std::string md = summaryMarkdown(runs, config);
+  EXPECT_TRUE(contains(md, "with fewer buffers exists), per object count: PERTS(CIRS) 8: 2 of 2, 9: 1 of 1;")) << md;
+}
+
 TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {
   ExperimentConfig config = configOf(kNonMonotone, {9});
   const std::vector<RunRecord> runs{run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 1, 0, 1),
@@ -149,10 +164,9 @@ TEST(Experiment, CsvHasOneRowPerRunUnderItsHeader) {
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,max_held_tilt_deg,"
             "min_held_clearance_mm,actions,buffers,buffers_dropped,"
-            "relaxation_buffer_bound,relaxation_bound_exact,buffer_lower_bound,model_buffer_bound,motion_queries,moves_"
-            "tried,sampling_queries,"
-            "sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,3.5,8.25,10,1,2,1,-1,1,1,0,0,0,0");
+            "relaxation_buffer_bound,relaxation_bound_exact,buffer_lower_bound,model_buffer_bound,proven_buffer_bound,"
+            "proof_seconds,motion_queries,moves_tried,sampling_queries,sampling_solved");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,2.5,61.25,3.5,8.25,10,1,2,1,-1,1,1,-1,0,0,0,0,0");
   std::remove(path.c_str());
 }
 

@@ -36,6 +36,8 @@ PlanResult distinctFigures() {
   s.model_plan_buffers = 4;
   s.model_conflicts = 6;
   s.model_buffer_bound = 7;
+  s.proven_buffer_bound = 8;
+  s.proof_seconds = 0.625;
   s.moves_tried = 81;
   s.pruned_moves = 82;
   s.planning_seconds = 1.5;
@@ -99,6 +101,8 @@ TEST(Outcome, JsonLineHasItsKeysInOrder) {
                                           "model_plan_buffers",
                                           "model_conflicts",
                                           "model_buffer_bound",
+                                          "proven_buffer_bound",
+                                          "proof_seconds",
                                           "motion_queries",
                                           "motion_queries_per_action",
                                           "collision_checks",
@@ -137,6 +141,8 @@ TEST(Outcome, JsonLineKeysShowTheirOwnFigures) {
                                                     {"model_plan_buffers", "4"},
                                                     {"model_conflicts", "6"},
                                                     {"model_buffer_bound", "7"},
+                                                    {"proven_buffer_bound", "8"},
+                                                    {"proof_seconds", "0.625"},
                                                     {"motion_queries", "44"},
                                                     {"motion_queries_per_action", "4"},
                                                     {"collision_checks", "83"},
@@ -167,11 +173,9 @@ TEST(Outcome, CsvHeaderAndRowComeFromTheSameFigures) {
   EXPECT_EQ(header,
             "experiment,objects,seed,method,labeled,solved,validated,seconds,execution_seconds,max_held_tilt_deg,"
             "min_held_clearance_mm,actions,buffers,buffers_dropped,relaxation_buffer_bound,relaxation_bound_exact,"
-            "buffer_lower_bound,model_"
-            "buffer_bound,motion_queries,moves_tried,"
-            "sampling_queries,"
-            "sampling_solved");
-  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,2.5,7.75,11,2,3,0,-1,1,7,44,81,84,85");
+            "buffer_lower_bound,model_buffer_bound,proven_buffer_bound,proof_seconds,motion_queries,moves_tried,"
+            "sampling_queries,sampling_solved");
+  EXPECT_EQ(row, "nonmonotone,9,4,PERTS(CIRS),1,1,1,1.5,60.25,2.5,7.75,11,2,3,0,-1,1,7,8,0.625,44,81,84,85");
   std::remove(path.c_str());
 }
 

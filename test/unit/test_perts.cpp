@@ -419,5 +419,54 @@ TEST(Perts, TheGraspModelAsksForThePlanWithoutBuffers) {
   EXPECT_TRUE(mb.replaysClean(r.solution));
 }
 
+// With the synthetic oracle the grasps are the whole truth, so the grasp model's fewest buffers
+// are the optimum of PERTS's moves. The proof after the plan reaches it: never above the plan's
+// buffers, above the relaxation's bound on some instances, and off (perts_prove_checks 0) it is
+// the relaxation's bound.
+TEST(Perts, ProvesThePlanOptimalUpToTheGraspModelsOptimum) {
+  Scene scene = test::syntheticScene();
+  int raised = 0, optimal = 0;
+  const int tried = forModelCases(scene, 20, [&](unsigned seed, ModelCase& mc, GraspModelSearch& model) {
+    std::vector<GraspModelSearch::Action> plan;
+    int optimum = std::max(0, mc.bound.remaining(mc.start));
+    if (fewestBuffers(model, mc.inst.size(), optimum, plan) != GraspModelSearch::Outcome::Found || optimum == 0)
+      return false;
+    PlannerSettings opt = firstPlanSettings();
+    opt.perts_prove_checks = 10000000;
+    CirsSolver cirs(mc.oracle);
+    const PertsResult r = Perts(scene, mc.inst, mc.oracle, cirs, opt, seed)
+                              .solve(mc.start, mc.goal, mc.oracle.home(), Deadline::in(10.0));
+    EXPECT_TRUE(r.solved()) << "seed " << seed;
+    if (!r.solved()) return false;
+    EXPECT_EQ(r.stats.proven_buffer_bound, std::min(optimum, r.stats.buffers)) << "seed " << seed;
+    EXPECT_GE(r.stats.proven_buffer_bound, r.stats.relaxation_buffer_bound) << "seed " << seed;
+    raised += r.stats.proven_buffer_bound > r.stats.relaxation_buffer_bound;
+    optimal += r.stats.proven_buffer_bound == r.stats.buffers;
+    opt.perts_prove_checks = 0;
+    CirsSolver again(mc.oracle);
+    const PertsResult off = Perts(scene, mc.inst, mc.oracle, again, opt, seed)
+                                .solve(mc.start, mc.goal, mc.oracle.home(), Deadline::in(10.0));
+    EXPECT_EQ(off.stats.proven_buffer_bound, std::max(0, off.stats.relaxation_buffer_bound)) << "seed " << seed;
+    return true;
+  });
+  std::printf("[ synthetic ] proof raised the relaxation's bound on %d of %d instances, %d plans proven optimal\n",
+              raised, tried, optimal);
+  EXPECT_GE(tried, 15);
+  EXPECT_GT(raised, 0);
+  EXPECT_GT(optimal, 0);
+}
+
+// A blockage no grasp shows stays out of the proof: the model has a plan without buffers, so the
+// plan's one buffer is not proven needed.
+TEST(Perts, AProofNeverClaimsWhatTheGraspsDoNotShow) {
+  MutualBlockage mb(/*thorough_clears=*/false);
+  PlannerSettings opt = firstPlanSettings();
+  opt.perts_prove_checks = 1000000;
+  const PertsResult r = mb.solve(opt);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.stats.buffers, 1);
+  EXPECT_EQ(r.stats.proven_buffer_bound, 0);
+}
+
 }  // namespace
 }  // namespace shelf

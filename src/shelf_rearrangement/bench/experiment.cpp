@@ -393,6 +393,27 @@ void writeBufferFreeBeyondRoadmap(std::ostream& md, const SummaryInput& in) {
   }
 }
 
+// Per method and object count, the solved runs whose plan has no more buffers than the proven
+// bound (proven_buffer_bound): no plan of PERTS's moves has fewer, so these plans are optimal.
+void writeProvenOptimal(std::ostream& md, const SummaryInput& in) {
+  md << "\nSolved runs proven optimal (no plan of PERTS's moves with fewer buffers exists), per object count:";
+  for (const auto& m : in.methods) {
+    md << ' ' << m;
+    const char* separator = "";
+    for (int n : in.config.objects) {
+      int proven = 0, solved = 0;
+      for (const RunRecord* r : in.runs(n, m, true))
+        if (r->solved() && r->stats.proven_buffer_bound >= 0) {
+          ++solved;
+          proven += r->stats.buffers <= r->stats.proven_buffer_bound;
+        }
+      if (solved) md << separator << ' ' << n << ": " << proven << " of " << solved;
+      if (solved) separator = ",";
+    }
+    md << ';';
+  }
+}
+
 void writeBufferFigures(std::ostream& md, const SummaryInput& in) {
   writeMeansOverSolved(md, in, "Mean buffers over all solved runs", &PlanStatistics::buffers);
   writeMeansOverSolved(md, in, "Mean buffer visits removed from PERTS's first plan (solved runs)",
@@ -413,6 +434,7 @@ void writeBufferFigures(std::ostream& md, const SummaryInput& in) {
       "with fewer, the moves the motion layer failed left out; averaged)",
       [](const PlanStatistics& s) { return std::max(s.relaxation_buffer_bound, s.model_buffer_bound); }, true);
   writeBufferFreeBeyondRoadmap(md, in);
+  writeProvenOptimal(md, in);
   md << "\n";
 }
 

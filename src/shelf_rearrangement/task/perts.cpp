@@ -1,6 +1,7 @@
 #include "shelf_rearrangement/task/perts.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -293,6 +294,24 @@ void Perts::finish(const Arrangement& start, const Arrangement& goal, const Join
   for (int k = 0; k < start.count; ++k)
     if (start.where[k] != goal.where[k]) ++to_move;
   res.stats.buffers = static_cast<int>(res.solution.motions.size()) - to_move;
+  if (!bound_.available()) return;
+  const auto proof_start = std::chrono::steady_clock::now();
+  res.stats.proven_buffer_bound = provenBufferBound(start, goal, res.stats.buffers, deadline);
+  res.stats.proof_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - proof_start).count();
+}
+
+int Perts::provenBufferBound(const Arrangement& start, const Arrangement& goal, int buffers, const Deadline& deadline) {
+  int proven = std::max(0, bound_.remaining(start));
+  if (proven >= buffers || settings_.perts_prove_checks <= 0) return proven;
+  GraspModelSearch model(scene_, instance_, oracle_, start, goal, bound_);
+  std::vector<Action> plan;
+  long checks_left = settings_.perts_prove_checks;
+  while (proven < buffers && checks_left > 0 &&
+         model.find(proven, checks_left, deadline, plan) == GraspModelSearch::Outcome::NoPlan) {
+    checks_left -= model.checksMade();
+    ++proven;
+  }
+  return proven;
 }
 
 bool Perts::replan(const std::vector<Action>& actions, Solution& s, const Arrangement& start,

@@ -74,6 +74,15 @@ class Perts {
   // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
   // planned (all counted in stats.moves_tried), or at the deadline. Fills the grasp
   // model's figures of stats.
+  // The fewest buffers a plan of PERTS's moves can have, as far as proven: the relaxation's
+  // count (bound_), raised by one for each count from there on with which a search of the grasp
+  // model, no move learnt to fail, finds no plan; at most `buffers` (the plan's: then it is
+  // optimal). The model's move tests are the first ManipulationPlanner::move makes and its
+  // buffers are every cell no goal takes, so each plan of PERTS's moves is a plan of the model:
+  // none there, none at all. Stops at a count the model has a plan with or its check budget
+  // (settings perts_prove_checks) runs out at.
+  int provenBufferBound(const Arrangement& start, const Arrangement& goal, int buffers, const Deadline& deadline);
+
   bool planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start, int min_buffers,
                      long max_moves, const Deadline& deadline, Solution& plan, PlanStatistics& stats);
 

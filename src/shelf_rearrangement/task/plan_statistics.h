@@ -22,6 +22,10 @@ struct PlanStatistics {
   long model_conflicts = 0;          // failed moves the grasp model learnt from
   int model_buffer_bound = -1;       // the grasp model had no plan with fewer buffers, the moves learnt
                                      // to fail left out (-1: not searched)
+  int proven_buffer_bound = -1;      // no plan of PERTS's moves with fewer buffers exists: the relaxation's
+                                     // count, raised by the grasp model's proof (Perts::provenBufferBound;
+                                     // -1: not computed). Equal to `buffers`, the plan is optimal.
+  double proof_seconds = 0.0;        // spent raising proven_buffer_bound beyond the relaxation's count
   long moves_tried = 0;              // every move planned: local solvers, perturbations, grasp model, dropBuffers
   long pruned_moves = 0;             // moves CIRS skipped by its invalidity constraints
   double planning_seconds = 0.0;     // from the request to the smoothed plan, validation excluded
@@ -66,6 +70,8 @@ struct PlanStatistics {
     f("model_plan_buffers", nullptr, s.model_plan_buffers);
     f("model_conflicts", nullptr, s.model_conflicts);
     f("model_buffer_bound", "model_buffer_bound", s.model_buffer_bound);
+    f("proven_buffer_bound", "proven_buffer_bound", s.proven_buffer_bound);
+    f("proof_seconds", "proof_seconds", s.proof_seconds);
     f("motion_queries", "motion_queries", s.motion.motion_queries);
     f("motion_queries_per_action", nullptr, s.motionQueriesPerAction());
     f("collision_checks", nullptr, s.motion.collision_checks);

@@ -16,6 +16,8 @@ PlannerSettings readPlannerSettings(const YamlReader& root) {
   if (!(s.perts_improve_effort >= 0.0)) p.fail("perts_improve_effort", "must be 0 or positive");
   s.perts_model_move_budget = p.integer("perts_model_move_budget");
   if (s.perts_model_move_budget < 0) p.fail("perts_model_move_budget", "must be 0 or positive");
+  s.perts_prove_checks = p.integer("perts_prove_checks");
+  if (s.perts_prove_checks < 0) p.fail("perts_prove_checks", "must be 0 (no proof) or positive");
   s.seed = static_cast<unsigned>(p.integer("seed"));
   return s;
 }

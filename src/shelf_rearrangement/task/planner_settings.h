@@ -6,7 +6,8 @@ namespace shelf {
 class YamlReader;
 
 // The rearrangement planner (section planner:): the local solver, the defaults of a plan request
-// and PERTS (task/perts.h). The last three are not in the config file.
+// and PERTS (task/perts.h). perts_attempts_per_node, perts_level_decay and perts_drop_buffers are
+// not in the config file.
 struct PlannerSettings {
   std::string method = "CIRS";  // monotone solver: CIRS, DFSDP or mRS
   double time_limit = 180.0;    // s, a request's default
@@ -32,6 +33,10 @@ struct PlannerSettings {
   double perts_level_decay = 0.25;
   // Then the buffer visits the best plan can do without are dropped (see Perts::dropBuffers).
   bool perts_drop_buffers = true;
+  // When the plan has more buffers than the relaxation's bound, a search of the grasp model for
+  // a plan with fewer may raise the bound up to the plan's count, proving it optimal (see
+  // Perts::provenBufferBound), with at most this many checks (0: not searched).
+  long perts_prove_checks = 0;
 };
 
 // Throws InputError naming the file and key.

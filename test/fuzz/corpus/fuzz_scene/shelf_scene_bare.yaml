@@ -84,6 +84,7 @@ planner:
   perts_max_perturbations: 0
   perts_improve_effort: 3
   perts_model_move_budget: 3000
+  perts_prove_checks: 0
   seed: 1
 validator:
   step_deg: 0.5
