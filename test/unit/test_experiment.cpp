@@ -135,10 +135,12 @@ TEST(Experiment, NonMonotoneSummaryCountsPlansProvenOptimalPerObjectCount) {
                               run(kNonMonotone, 9, 1, "PERTS(CIRS)", true, true, 2.0, 2, 0, 1),
                               run(kNonMonotone, 9, 2, "PERTS(CIRS)", true, true, 2.0, 2, 0, 1),
                               run(kNonMonotone, 9, 3, "PERTS(CIRS)", true, false, 360.0, 0, 0, 1)};
-  const int proven[] = {1, 2, 2, -1, 1};
+  const int proven[] = {1, 2, 1, -1, 1};
   for (std::size_t i = 0; i < runs.size(); ++i) runs[i].stats.proven_buffer_bound = proven[i];
+  runs[2].stats.buffer_lower_bound = 2;  // the roadmap's bound proves what the grasps do not
   const std::string md = summaryMarkdown(runs, config);
-  EXPECT_TRUE(contains(md, "with fewer buffers exists), per object count: PERTS(CIRS) 8: 2 of 2, 9: 1 of 1;")) << md;
+  EXPECT_TRUE(contains(md, "with fewer buffers exists), per object count: PERTS(CIRS) 8: 2 of 2, 9: 0 of 1;")) << md;
+  EXPECT_TRUE(contains(md, "where larger), per object count: PERTS(CIRS) 8: 2 of 2, 9: 1 of 1;")) << md;
 }
 
 TEST(Experiment, NonMonotoneBuffersWithoutABoundOnEveryRunShowNoBound) {

@@ -394,24 +394,33 @@ void writeBufferFreeBeyondRoadmap(std::ostream& md, const SummaryInput& in) {
 }
 
 // Per method and object count, the solved runs whose plan has no more buffers than the proven
-// bound (proven_buffer_bound): no plan of PERTS's moves has fewer, so these plans are optimal.
+// bound (proven_buffer_bound): no plan of PERTS's moves has fewer, so these plans are optimal;
+// then those at or below the larger of it and the roadmap's bound (optimal on the roadmap's paths).
 void writeProvenOptimal(std::ostream& md, const SummaryInput& in) {
-  md << "\nSolved runs proven optimal (no plan of PERTS's moves with fewer buffers exists), per object count:";
-  for (const auto& m : in.methods) {
-    md << ' ' << m;
-    const char* separator = "";
-    for (int n : in.config.objects) {
-      int proven = 0, solved = 0;
-      for (const RunRecord* r : in.runs(n, m, true))
-        if (r->solved() && r->stats.proven_buffer_bound >= 0) {
-          ++solved;
-          proven += r->stats.buffers <= r->stats.proven_buffer_bound;
-        }
-      if (solved) md << separator << ' ' << n << ": " << proven << " of " << solved;
-      if (solved) separator = ",";
+  const auto line = [&](const char* title, int (*bound_of)(const PlanStatistics&)) {
+    md << title;
+    for (const auto& m : in.methods) {
+      md << ' ' << m;
+      const char* separator = "";
+      for (int n : in.config.objects) {
+        int proven = 0, solved = 0;
+        for (const RunRecord* r : in.runs(n, m, true))
+          if (r->solved() && r->stats.proven_buffer_bound >= 0) {
+            ++solved;
+            proven += r->stats.buffers <= bound_of(r->stats);
+          }
+        if (solved) md << separator << ' ' << n << ": " << proven << " of " << solved;
+        if (solved) separator = ",";
+      }
+      md << ';';
     }
-    md << ';';
-  }
+  };
+  line("\nSolved runs proven optimal (no plan of PERTS's moves with fewer buffers exists), per object count:",
+       [](const PlanStatistics& s) { return s.proven_buffer_bound; });
+  line(
+      "\nSolved runs proven optimal on the roadmap's paths (the proven bound, or the roadmap's where larger), per "
+      "object count:",
+      [](const PlanStatistics& s) { return std::max(s.proven_buffer_bound, s.buffer_lower_bound); });
 }
 
 void writeBufferFigures(std::ostream& md, const SummaryInput& in) {
