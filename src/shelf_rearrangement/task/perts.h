@@ -67,13 +67,6 @@ class Perts {
   int dropBuffers(Solution& s, const Arrangement& start, const Arrangement& goal, const JointVector& q_start,
                   const Deadline& deadline, long& moves_tried);
 
-  // A plan with as few buffer visits as the grasp model allows: GraspModelSearch proposes a plan
-  // with min_buffers visits (or fewer) and its moves are planned, thoroughly (MoveOracle::
-  // setThorough: a learnt failure costs every later candidate); a move that fails is learnt by the model,
-  // which proposes again; when it has none left with that many, one more visit is allowed. Ends
-  // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
-  // planned (all counted in stats.moves_tried), or at the deadline. Fills the grasp
-  // model's figures of stats.
   // The fewest buffers a plan of PERTS's moves can have, as far as proven: the relaxation's
   // count (bound_), raised by one for each count from there on with which a search of the grasp
   // model, no move learnt to fail, finds no plan; at most `buffers` (the plan's: then it is
@@ -83,6 +76,13 @@ class Perts {
   // (settings perts_prove_checks) runs out at.
   int provenBufferBound(const Arrangement& start, const Arrangement& goal, int buffers, const Deadline& deadline);
 
+  // A plan with as few buffer visits as the grasp model allows: GraspModelSearch proposes a plan
+  // with min_buffers visits (or fewer) and its moves are planned, thoroughly (MoveOracle::
+  // setThorough: a learnt failure costs every later candidate); a move that fails is learnt by the model,
+  // which proposes again; when it has none left with that many, one more visit is allowed. Ends
+  // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
+  // planned (all counted in stats.moves_tried), or at the deadline. Fills the grasp
+  // model's figures of stats.
   bool planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start, int min_buffers,
                      long max_moves, const Deadline& deadline, Solution& plan, PlanStatistics& stats);
 
