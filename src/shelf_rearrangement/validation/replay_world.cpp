@@ -91,6 +91,14 @@ ReplayWorld::ReplayWorld(const Scene& scene, const GraspSettings& grasp, std::sh
     const int a = robot_->linkIndex(p.first), b = robot_->linkIndex(p.second);
     if (a >= 0 && b >= 0) link_pairs_[a][b] = link_pairs_[b][a] = 0;
   }
+  // Each entry's partners, listed once: a state's check visits these alone, not every entry.
+  const int n = static_cast<int>(entries_.size());
+  partner_first_.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j)
+      if (pairable(i, j)) partners_.push_back(j);
+    partner_first_[static_cast<std::size_t>(i) + 1] = static_cast<int>(partners_.size());
+  }
 }
 
 ReplayWorld::~ReplayWorld() = default;
@@ -121,14 +129,17 @@ std::string ReplayWorld::collision(const JointVector& q) {
   }
   for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
     const Entry& e = entries_[i];
-    if (!e.active || (e.kind != Kind::Link && e.kind != Kind::Held)) continue;
+    if (!e.active) continue;
     // The decision on every checked pair whose bounding boxes overlap: shapes whose boxes are
     // apart are apart. Bullet's contactTest is not asked: it misses shallow penetrations (seen:
     // 0.67 mm of a box into a cylinder) and its margin-free GJK flips the sign of tiny
     // separations (boxes 0.07 mm apart reported 0.07 mm deep).
-    for (int j = 0; j < static_cast<int>(entries_.size()); ++j) {
-      if (!checked(i, j)) continue;
+    for (int p = partner_first_[static_cast<std::size_t>(i)]; p < partner_first_[static_cast<std::size_t>(i) + 1];
+         ++p) {
+      const int j = partners_[static_cast<std::size_t>(p)];
       const Entry& f = entries_[j];
+      // Absent objects, and the support under the held object while it stands there.
+      if (!f.active || (e.kind == Kind::Held && f.support && held_on_support_)) continue;
       if (!TestAabbAgainstAabb2(e.aabb_min, e.aabb_max, f.aabb_min, f.aabb_max)) continue;
       double depth = 0.0;
       if (decide(e, f, depth))
@@ -191,19 +202,17 @@ ReplayWorld::Verdict ReplayWorld::penetration(const Entry& a, const Entry& b, do
   return verdict;
 }
 
-bool ReplayWorld::checked(int self, int other) const {
-  if (other < 0 || other >= static_cast<int>(entries_.size()) || other == self) return false;
+bool ReplayWorld::pairable(int self, int other) const {
+  if (other == self) return false;
   const Entry& a = entries_[self];
   const Entry& b = entries_[other];
-  if (!b.active) return false;
   if (a.kind == Kind::Link) {
     if (b.kind == Kind::Static || b.kind == Kind::Object) return true;
     if (b.kind == Kind::Link) return other > self && link_pairs_[a.link][b.link];
     return false;  // the held object is checked from its own side
   }
   if (a.kind == Kind::Held) {
-    if (b.kind == Kind::Static) return !(b.support && held_on_support_);
-    if (b.kind == Kind::Object) return true;
+    if (b.kind == Kind::Static || b.kind == Kind::Object) return true;
     if (b.kind == Kind::Link) return !robot_->links()[b.link].rigid_with_tool;
   }
   return false;

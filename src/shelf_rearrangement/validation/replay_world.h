@@ -73,8 +73,9 @@ class ReplayWorld {
   // written to depth) or GJK finds them overlapping and EPA fails (Inside, depth kept).
   Verdict penetration(const Entry& a, const Entry& b, double& depth) const;
   // Which pairs are checked, asked from the side of a moving query entry (a link or the held
-  // object); each link pair once.
-  bool checked(int self, int other) const;
+  // object); each link pair once. An absent object, and the support under the held object while
+  // it stands there (setHeldOnSupport), are skipped as each state is checked.
+  bool pairable(int self, int other) const;
 
   Entry& add(Kind kind, std::unique_ptr<btConvexShape> shape, const std::string& name);
   // Sets e's pose, and its bounding box there.
@@ -89,6 +90,9 @@ class ReplayWorld {
   int held_entry_ = -1;
   bool held_on_support_ = false;
   std::vector<std::vector<char>> link_pairs_;
+  // The entries each entry is checked against (pairable): partners_[partner_first_[i] ..
+  // partner_first_[i + 1]).
+  std::vector<int> partner_first_, partners_;
   std::vector<Eigen::Isometry3d> poses_;
 };
 
