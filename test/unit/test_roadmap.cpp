@@ -25,6 +25,7 @@
 #include "shelf_rearrangement/scene/arrangement.h"
 #include "shelf_rearrangement/task/planning.h"
 #include "shelf_rearrangement/util/interpolation.h"
+#include "shelf_rearrangement/util/units.h"
 #include "small_roadmap.h"
 #include "test_support.h"
 

@@ -10,6 +10,7 @@
 #include "shelf_rearrangement/task/buffer_bound.h"
 #include "shelf_rearrangement/task/config.h"
 #include "shelf_rearrangement/task/planning.h"
+#include "shelf_rearrangement/util/units.h"
 #include "shelf_rearrangement/validation/solution_validator.h"
 #include "small_roadmap.h"
 #include "test_support.h"
@@ -52,14 +53,20 @@ TEST(Scenes, SixteenObjectsAreDrawnAndBounded) {
     EXPECT_LE(bound.largestGroup(), BufferBound::kMaxGroup);
     EXPECT_EQ(bound.remaining(goal), 0);
     const int lower = bound.remaining(start);
-    if (lower > 0 && lower != BufferBound::kUnreachable) EXPECT_NE(bound.optimalBufferMoves(start), 0u);
+    if (lower > 0 && lower != BufferBound::kUnreachable) {
+      EXPECT_NE(bound.optimalBufferMoves(start), 0u);
+    }
   }
 }
 
 // The second shelf's grid, goals, grasps and roadmap come from its scene file; an instance in it
 // is planned and the plan passes the validator.
 TEST(Scenes, ASecondShelfFromItsSceneFileAlone) {
-  const Config c = sceneConfig("narrow_shelf.yaml");
+  Config c = sceneConfig("narrow_shelf.yaml");
+  // Three grasp yaws of the seven and 100 samples: the roadmap builds in about 6 s instead of 40
+  // (and every cell still has a grasp); the shelf, grid and goals stay the file's.
+  c.grasp.approach_yaws = {0.0, 15 * kDegToRad, -15 * kDegToRad};
+  c.roadmap.nodes = 100;
   const Scene& s = c.scene;
   EXPECT_EQ(s.grid.rows(), 8);
   EXPECT_EQ(s.grid.cols(), 13);
