@@ -409,8 +409,9 @@ void writeProvenOptimal(std::ostream& md, const SummaryInput& in) {
             ++solved;
             proven += r->stats.buffers <= bound_of(r->stats);
           }
-        if (solved) md << separator << ' ' << n << ": " << proven << " of " << solved;
-        if (solved) separator = ",";
+        if (!solved) continue;
+        md << separator << ' ' << n << ": " << proven << " of " << solved;
+        separator = ",";
       }
       md << ';';
     }
