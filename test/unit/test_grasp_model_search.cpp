@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
+#include <deque>
+#include <map>
 #include <vector>
 
 #include "shelf_rearrangement/task/grasp_model_search.h"
@@ -74,6 +77,91 @@ TEST(GraspModelSearch, ExactOnSyntheticInstancesAndNeverBeatenByPerts) {
       "fewer than PERTS on %d\n",
       tried, model_total, perts_total, bound_total, fewer);
   EXPECT_GE(tried, 15);
+}
+
+// The fewest buffer visits of PERTS's moves in the oracle's ground truth, by a 0-1 breadth-first
+// search over every arrangement that costs at most `most` (-1: more than that).
+int trueFewestBuffers(SyntheticOracle& oracle, const Scene& scene, const Arrangement& start, const Arrangement& goal,
+                      int most) {
+  CellMask goals;
+  for (int k = 0; k < goal.count; ++k) goals.set(static_cast<std::size_t>(goal.where[k]));
+  std::map<std::array<int16_t, kMaxObjects>, int> cost{{start.where, 0}};
+  std::deque<std::pair<Arrangement, int>> open{{start, 0}};
+  while (!open.empty()) {
+    const auto [a, c] = open.front();
+    open.pop_front();
+    if (cost[a.where] < c) continue;
+    if (a == goal) return c;
+    for (int k = 0; k < a.count; ++k) {
+      if (a.where[k] == goal.where[k]) continue;
+      for (int16_t to = 0; to < scene.grid.size(); ++to) {
+        const bool to_goal = to == goal.where[k];
+        if ((!to_goal && goals.test(static_cast<std::size_t>(to))) || to == a.where[k]) continue;
+        const int next_cost = c + (to_goal ? 0 : 1);
+        if (next_cost > most || !oracle.feasible(a, k, to)) continue;
+        Arrangement next = a;
+        next.where[k] = to;
+        const auto it = cost.find(next.where);
+        if (it != cost.end() && it->second <= next_cost) continue;
+        cost[next.where] = next_cost;
+        if (to_goal)
+          open.push_front({next, next_cost});
+        else
+          open.push_back({next, next_cost});
+      }
+    }
+  }
+  return -1;
+}
+
+// The search prunes with the bound, with objects at their goals in the way of all grasps of
+// another, and never parks an object twice in a row: none of it loses a plan. On instances of up
+// to six objects, its fewest buffers are those of a search through every arrangement.
+TEST(GraspModelSearch, FewestBuffersAreThoseOfASearchThroughEveryArrangement) {
+  Scene scene = test::syntheticScene();
+  int with_buffers = 0;
+  const int compared = forModelCases(scene, 40, [&](unsigned seed, ModelCase& mc, GraspModelSearch& model) {
+    if (mc.inst.size() > 6) return false;
+    std::vector<GraspModelSearch::Action> plan;
+    int buffers = 0;
+    const GraspModelSearch::Outcome outcome = fewestBuffers(model, 2, buffers, plan);
+    EXPECT_NE(outcome, GraspModelSearch::Outcome::OutOfBudget) << "seed " << seed;
+    const int truth = trueFewestBuffers(mc.oracle, scene, mc.start, mc.goal, 2);
+    EXPECT_EQ(outcome == GraspModelSearch::Outcome::Found ? buffers : -1, truth) << "seed " << seed;
+    with_buffers += truth > 0;
+    return true;
+  });
+  EXPECT_GE(compared, 20);
+  EXPECT_GE(with_buffers, 5);
+}
+
+// A narrow search tries a few buffer moves at each arrangement: what it finds is a plan, within
+// the buffers asked for, and its search through fewer moves proves no plan absent.
+TEST(GraspModelSearch, ANarrowSearchFindsPlansAndProvesNoneAbsent) {
+  Scene scene = test::syntheticScene();
+  int found = 0, not_found = 0;
+  const int compared = forModelCases(scene, 20, [&](unsigned seed, ModelCase& mc, GraspModelSearch& model) {
+    int fewest = std::max(0, mc.bound.remaining(mc.start));
+    std::vector<GraspModelSearch::Action> plan;
+    if (fewestBuffers(model, mc.inst.size(), fewest, plan) != GraspModelSearch::Outcome::Found) return false;
+    for (const GraspModelSearch::Breadth breadth : {GraspModelSearch::Breadth{1, 1}, GraspModelSearch::Breadth{2, 2}})
+      for (int buffers = std::max(0, fewest - 1); buffers <= fewest + 1; ++buffers) {
+        const GraspModelSearch::Outcome outcome = model.find(buffers, 100000000, Deadline::never(), plan, breadth);
+        EXPECT_NE(outcome, GraspModelSearch::Outcome::NoPlan) << "seed " << seed;
+        if (outcome != GraspModelSearch::Outcome::Found) {
+          ++not_found;
+          continue;
+        }
+        ++found;
+        EXPECT_TRUE(feasiblePlan(mc.oracle, mc.start, mc.goal, plan)) << "seed " << seed;
+        EXPECT_LE(bufferVisits(plan, mc.goal), buffers) << "seed " << seed;
+        EXPECT_GE(bufferVisits(plan, mc.goal), fewest) << "seed " << seed;
+      }
+    return true;
+  });
+  EXPECT_EQ(compared, 20);
+  EXPECT_GT(found, 0);
+  EXPECT_GT(not_found, 0);  // below the fewest, at least
 }
 
 // The memo a search keeps for the next with as many buffers: the arrangements off the plan it

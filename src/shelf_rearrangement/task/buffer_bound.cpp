@@ -10,6 +10,23 @@ bool BufferBound::clear(const std::vector<GraspBlockers>& grasps, uint32_t at_st
   return false;
 }
 
+std::vector<BufferBound::GraspBlockers> BufferBound::withoutDominated(std::vector<GraspBlockers> grasps) {
+  // A grasp blocked by a superset of another's blockers is clear only when that one is too.
+  // Fewest blockers first, so that a kept grasp is never dominated by a later one.
+  std::sort(grasps.begin(), grasps.end(), [](const GraspBlockers& a, const GraspBlockers& b) {
+    return __builtin_popcount(a.at_goal) + __builtin_popcount(a.at_start) <
+           __builtin_popcount(b.at_goal) + __builtin_popcount(b.at_start);
+  });
+  std::vector<GraspBlockers> kept;
+  for (const GraspBlockers& g : grasps) {
+    bool dominated = false;
+    for (const GraspBlockers& k : kept)
+      dominated = dominated || ((k.at_goal & ~g.at_goal) == 0 && (k.at_start & ~g.at_start) == 0);
+    if (!dominated) kept.push_back(g);
+  }
+  return kept;
+}
+
 uint32_t BufferBound::Group::state(const Arrangement& a, const Arrangement& start, const Arrangement& goal) const {
   uint32_t s = 0;
   for (std::size_t i = 0; i < members.size(); ++i) {
@@ -169,7 +186,7 @@ void BufferBound::build(MoveOracle& oracle, const Arrangement& start, const Arra
         std::vector<GraspBlockers> grasps;
         for (const GraspBlockers& g : (*from)[static_cast<std::size_t>(k)])
           grasps.push_back({local(g.at_goal), local(g.at_start)});
-        to->push_back(std::move(grasps));
+        to->push_back(withoutDominated(std::move(grasps)));
       }
     if (!group.solve(deadline)) {
       groups_.clear();

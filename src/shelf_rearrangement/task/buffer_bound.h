@@ -69,6 +69,8 @@ class BufferBound {
     bool solve(const Deadline& deadline);
   };
   enum : uint32_t { kS = 0, kB = 1, kG = 2 };
+  // The grasps of a list that no other grasp of it is clear whenever they are.
+  static std::vector<GraspBlockers> withoutDominated(std::vector<GraspBlockers> grasps);
   // One grasp of the list is clear of the objects at their starts and goals.
   static bool clear(const std::vector<GraspBlockers>& grasps, uint32_t at_start, uint32_t at_goal);
   // Objects into groups of at most max_group_, by who blocks whom (deps[o]: the objects o's grasps

@@ -17,6 +17,8 @@ GraspModelSearch::GraspModelSearch(const Scene& scene, const Instance& instance,
       if (start.where[k] == Arrangement::kAtStart &&
           (instance.objects[k].start - scene.grid.center(c)).norm() < min_dist)
         start_overlap_[static_cast<std::size_t>(c)] |= 1u << k;
+  for (int k = 0; k < n_; ++k)
+    start_cells_.push_back(scene.grid.overlapping(instance.objects[k].start, scene.object_radius));
   CellMask goals;
   for (int k = 0; k < n_; ++k)
     if (goal.where[k] >= 0) goals.set(static_cast<std::size_t>(goal.where[k]));
@@ -40,7 +42,10 @@ const GraspModelSearch::Place& GraspModelSearch::placeOf(int object, int16_t whe
   const std::vector<uint32_t> blockers = oracle_.graspStartBlockers(object, where);
   p.first = static_cast<int>(grasps_.size());
   p.count = static_cast<int>(cells.size());
-  for (std::size_t g = 0; g < cells.size(); ++g) grasps_.push_back({cells[g], g < blockers.size() ? blockers[g] : 0u});
+  for (std::size_t g = 0; g < cells.size(); ++g) {
+    grasps_.push_back({cells[g], g < blockers.size() ? blockers[g] : 0u});
+    p.reach |= cells[g];
+  }
   p.loaded = true;
   return p;
 }
@@ -150,12 +155,77 @@ bool GraspModelSearch::visit(int g) {
   return true;
 }
 
-bool GraspModelSearch::search(int g) {
+void GraspModelSearch::reaches(Reaches& out) {
+  for (int k = 0; k < n_; ++k)
+    out[static_cast<std::size_t>(k)] = cur_.where[k] == goal_.where[k]
+                                           ? CellMask()
+                                           : placeOf(k, cur_.where[k]).reach | placeOf(k, goal_.where[k]).reach;
+}
+
+int GraspModelSearch::orderedBufferCells(int object, const Reaches& reach, std::array<int16_t, kMaxCells>& out) const {
+  // A buffer on cells no other object's grasps need is never in the way; the search, which
+  // stops at its first plan, finds plans sooner (and ones the motion layer carries out more
+  // often) trying those first. A counting sort: the counts are at most the object count.
+  std::array<uint8_t, kMaxCells> in_way{};
+  for (int j = 0; j < n_; ++j) {
+    if (j == object) continue;
+    for (int16_t c : buffer_cells_)
+      in_way[static_cast<std::size_t>(c)] += reach[static_cast<std::size_t>(j)].test(static_cast<std::size_t>(c));
+  }
+  std::array<int, kMaxObjects + 2> first{};
+  for (int16_t c : buffer_cells_)
+    if (c != cur_.where[object]) ++first[in_way[static_cast<std::size_t>(c)] + 1u];
+  for (std::size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
+  for (int16_t c : buffer_cells_)
+    if (c != cur_.where[object]) out[static_cast<std::size_t>(first[in_way[static_cast<std::size_t>(c)]]++)] = c;
+  return first[kMaxObjects];
+}
+
+int GraspModelSearch::orderedMovers(uint32_t pickable, const Reaches& reach,
+                                    std::array<int8_t, kMaxObjects>& out) const {
+  // An object in nobody's way is seldom worth a buffer; the relaxation's choice, when it has
+  // one, has the best chance of ending in its count.
+  const uint32_t optimal = bound_.optimalBufferMoves(cur_);
+  std::array<int, kMaxObjects> key{};
+  int count = 0;
+  for (uint32_t bits = pickable; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(bits);
+    const CellMask here = cur_.where[k] >= 0 ? CellMask().set(static_cast<std::size_t>(cur_.where[k]))
+                                             : start_cells_[static_cast<std::size_t>(k)];
+    int in_reach = 0;
+    for (int j = 0; j < n_; ++j) in_reach += j != k && intersects(reach[static_cast<std::size_t>(j)], here);
+    key[static_cast<std::size_t>(k)] = (optimal >> k & 1u ? 0 : kMaxObjects) - in_reach;
+    int i = count++;  // insertion sort: stable, a handful of objects
+    for (; i > 0 &&
+           key[static_cast<std::size_t>(out[static_cast<std::size_t>(i - 1)])] > key[static_cast<std::size_t>(k)];
+         --i)
+      out[static_cast<std::size_t>(i)] = out[static_cast<std::size_t>(i - 1)];
+    out[static_cast<std::size_t>(i)] = static_cast<int8_t>(k);
+  }
+  return count;
+}
+
+bool GraspModelSearch::settledInTheWay() {
+  CellMask settled;
+  for (int k = 0; k < n_; ++k)
+    if (cur_.where[k] == goal_.where[k]) settled.set(static_cast<std::size_t>(goal_.where[k]));
+  auto blocked = [&](const Place& p) {
+    for (int g = p.first; g < p.first + p.count; ++g)
+      if (!intersects(grasps_[static_cast<std::size_t>(g)].cells, settled)) return false;
+    return true;
+  };
+  for (int k = 0; k < n_; ++k)
+    if (cur_.where[k] != goal_.where[k] && (blocked(placeOf(k, cur_.where[k])) || blocked(placeOf(k, goal_.where[k]))))
+      return true;
+  return false;
+}
+
+bool GraspModelSearch::search(int g, int parked) {
   if (cur_ == goal_) return true;
   if (out_of_budget_) return false;
   const int h = bound_.remaining(cur_);
   if (h == BufferBound::kUnreachable || g + h > max_buffers_) return false;
-  if (!visit(g)) return false;
+  if (!visit(g) || settledInTheWay()) return false;
   if (++checks_ > max_checks_ || ((++expanded_ & 255) == 0 && deadline_->expired())) {
     out_of_budget_ = true;
     return false;
@@ -169,7 +239,7 @@ bool GraspModelSearch::search(int g) {
     at_start_ &= ~bit;
     cur_.where[object] = to;
     stack_.push_back({object, to});
-    if (search(g + cost)) return true;
+    if (search(g + cost, cost ? object : -1)) return true;
     stack_.pop_back();
     cur_.where[object] = from;
     at_start_ = saved_at_start;
@@ -187,19 +257,33 @@ bool GraspModelSearch::search(int g) {
     if (canPlace(k, goal_.where[k], othersCells(k)) && apply(k, goal_.where[k], 0)) return true;
   }
   if (g + 1 > max_buffers_) return false;
-  for (uint32_t bits = pickable; bits; bits &= bits - 1) {
-    const int k = __builtin_ctz(bits);
+  if (parked >= 0) pickable &= ~(1u << parked);
+  Reaches reach;
+  reaches(reach);
+  std::array<int8_t, kMaxObjects> movers;
+  std::array<int16_t, kMaxCells> cells;
+  const int mover_count = orderedMovers(pickable, reach, movers);
+  const int movers_tried = breadth_.movers > 0 ? std::min(breadth_.movers, mover_count) : mover_count;
+  for (int m = 0; m < movers_tried; ++m) {
+    const int k = movers[static_cast<std::size_t>(m)];
     const CellMask others = othersCells(k);
-    for (int16_t c : buffer_cells_)
-      if (c != cur_.where[k] && canPlace(k, c, others) && apply(k, c, 1)) return true;
+    const int count = orderedBufferCells(k, reach, cells);
+    int placeable = 0;
+    for (int i = 0; i < count && (breadth_.cells <= 0 || placeable < breadth_.cells); ++i) {
+      const int16_t c = cells[static_cast<std::size_t>(i)];
+      if (!canPlace(k, c, others)) continue;
+      ++placeable;
+      if (apply(k, c, 1)) return true;
+    }
   }
   return false;
 }
 
 GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_checks, const Deadline& deadline,
-                                                 std::vector<Action>& plan) {
+                                                 std::vector<Action>& plan, Breadth breadth) {
   const Arrangement start = cur_;
   max_buffers_ = max_buffers;
+  breadth_ = breadth;
   max_checks_ = max_checks;
   deadline_ = &deadline;
   expanded_ = 0;
@@ -215,15 +299,20 @@ GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_check
   }
   // Moves learnt to fail only take moves away, so an arrangement that led to no plan with these
   // buffers still leads to none: the memo is kept from the last search with as many buffers,
-  // unless that one ran out of budget.
-  if (max_buffers != memo_buffers_ || !memo_complete_) {
+  // unless that one ran out of budget. Not so in a narrow search, whose cells are the first
+  // that pass the tests: a move learnt to fail lets another cell in.
+  const bool narrow = breadth.movers > 0 || breadth.cells > 0;
+  if (max_buffers != memo_buffers_ || !memo_complete_ || breadth.movers != memo_breadth_.movers ||
+      breadth.cells != memo_breadth_.cells || (narrow && conflicts() != memo_conflicts_)) {
     memo_keys_.assign(1024, 0);
     memo_cost_.assign(1024, kUnexplored);
     memo_filled_ = 0;
     memo_buffers_ = max_buffers;
+    memo_breadth_ = breadth;
   }
+  memo_conflicts_ = conflicts();
   stack_.clear();
-  const bool found = search(0);
+  const bool found = search(0, -1);
   plan = stack_;
   cur_ = start;
   memo_complete_ = !out_of_budget_;
@@ -237,7 +326,7 @@ GraspModelSearch::Outcome GraspModelSearch::find(int max_buffers, long max_check
     }
     return Outcome::Found;
   }
-  return out_of_budget_ ? Outcome::OutOfBudget : Outcome::NoPlan;
+  return out_of_budget_ ? Outcome::OutOfBudget : narrow ? Outcome::NotFound : Outcome::NoPlan;
 }
 
 }  // namespace shelf

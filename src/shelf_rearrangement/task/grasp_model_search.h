@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -21,8 +22,11 @@ namespace shelf {
 //
 // The search is a depth-first search for a plan with at most a given number of buffer visits,
 // pruned with BufferBound (a lower bound for the model too: the model's moves are a subset of
-// the relaxation's), each arrangement explored once per cost. Its moves are PERTS's: an object
-// goes to its goal, or to a buffer from its start or another buffer, and never leaves its goal.
+// the relaxation's) and where an object at its goal is in the way of every grasp of one still to
+// move, each arrangement explored once per cost. Its moves are PERTS's: an object goes to its
+// goal, or to a buffer from its start or another buffer, and never leaves its goal. Moves to
+// goals come first, then buffer moves: of the objects in the way of the most grasps, to the
+// cells in the way of the fewest.
 class GraspModelSearch {
  public:
   struct Action {
@@ -32,7 +36,17 @@ class GraspModelSearch {
   enum class Outcome {
     Found,       // a plan within the buffers asked for
     NoPlan,      // none exists in the model (with the moves learnt to fail left out)
+    NotFound,    // none among the moves a narrow search tries (see Breadth)
     OutOfBudget  // the node budget or the deadline ran out first
+  };
+  // The choices a search tries at each arrangement (0: all of them, a complete search). The
+  // first plan of a complete search can take longer than any budget in a model of many objects:
+  // its depth-first order spends the buffers early and then searches all through what is left.
+  // A narrow search tries only the most promising buffer moves, and so finds plans there soon,
+  // but proves none absent.
+  struct Breadth {
+    int movers = 0;  // objects tried for buffer moves, in the order of orderedMovers
+    int cells = 0;   // cells each is tried at: the first of orderedBufferCells it can be placed on
   };
 
   // For the problem start -> goal; the grasps are read from the oracle as the search needs them.
@@ -43,9 +57,12 @@ class GraspModelSearch {
   // A plan from the start with at most max_buffers buffer visits (the first one found), in
   // `plan`. At most max_checks checks are made: one per arrangement expanded, one per object
   // tested for a pick and one per target tested for a place, so the budget follows the time. A
-  // search with the max_buffers of the last one skips the arrangements that one showed to lead
-  // to no plan.
-  Outcome find(int max_buffers, long max_checks, const Deadline& deadline, std::vector<Action>& plan);
+  // search with the max_buffers and breadth of the last one skips the arrangements that one
+  // showed to lead to no plan.
+  Outcome find(int max_buffers, long max_checks, const Deadline& deadline, std::vector<Action>& plan, Breadth breadth);
+  Outcome find(int max_buffers, long max_checks, const Deadline& deadline, std::vector<Action>& plan) {
+    return find(max_buffers, max_checks, deadline, plan, Breadth());
+  }
   long checksMade() const { return checks_; }
 
   // The motion layer failed to move `object` from `before` to `to` (not for lack of time). The
@@ -73,6 +90,7 @@ class GraspModelSearch {
   };
   struct Place {  // the grasps of one position: [first, first + count) of grasps_
     int first = 0, count = 0;
+    CellMask reach;  // the cells any of them touches
     bool loaded = false;
   };
 
@@ -84,7 +102,22 @@ class GraspModelSearch {
   // Whether `object` can be picked where it stands in cur_, and placed at `to`.
   bool canPick(int object);
   bool canPlace(int object, int16_t to, const CellMask& others_cells);
-  bool search(int g);
+  // Per object still to move, the cells its grasps touch where it stands and at its goal (none
+  // for an object at its goal): what a buffer or an object standing there would be in the way of.
+  using Reaches = std::array<CellMask, kMaxObjects>;
+  void reaches(Reaches& out);
+  // The buffer cells other than `object`'s own, fewest in the way first: counted over the
+  // reaches of the other objects.
+  int orderedBufferCells(int object, const Reaches& reach, std::array<int16_t, kMaxCells>& out) const;
+  // The objects of `pickable` to try buffer moves of, in order: those whose visit begins a plan of
+  // the relaxation with its fewest buffers first, then those in the reach of the most others.
+  int orderedMovers(uint32_t pickable, const Reaches& reach, std::array<int8_t, kMaxObjects>& out) const;
+  // Objects at their goals never leave them: true when an object still to move has every grasp
+  // where it stands, or every grasp at its goal, touching the cell of one of them.
+  bool settledInTheWay();
+  // From cur_, at cost g; `parked` is the object the last move took to a buffer (-1: none), which
+  // is not moved on to another buffer at once (the move straight there is cheaper).
+  bool search(int g, int parked);
   // Records the cost at which arrangement cur_ is explored; false when it was explored at that
   // cost or lower already.
   bool visit(int g);
@@ -110,6 +143,7 @@ class GraspModelSearch {
   std::vector<ModelGrasp> grasps_;
   std::vector<Place> places_;            // per object: per cell, then its start
   std::vector<uint32_t> start_overlap_;  // per cell: objects whose start stands on it
+  std::vector<CellMask> start_cells_;    // per object: the cells its start overlaps
   std::vector<int16_t> buffer_cells_;    // cells that are no object's goal
   // Search state: the current arrangement, its objects on cells and at their starts.
   Arrangement cur_;
@@ -120,7 +154,10 @@ class GraspModelSearch {
   std::vector<uint64_t> memo_keys_;  // open addressing; 0 = empty
   std::vector<uint8_t> memo_cost_;   // the lowest cost explored at (kUnexplored: none)
   std::size_t memo_filled_ = 0;
-  int memo_buffers_ = -1;       // the max_buffers the memo was made for
+  Breadth breadth_;
+  int memo_buffers_ = -1;  // the max_buffers, breadth and conflicts the memo was made for
+  Breadth memo_breadth_;
+  long memo_conflicts_ = 0;
   bool memo_complete_ = false;  // the last search ended within its budget
 };
 

@@ -376,8 +376,8 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   GraspModelSearch model(scene_, instance_, oracle_, start, goal, bound_);
   const long end = stats.moves_tried + max_moves;
   const int to_move = start.count - __builtin_popcount(atGoalMask(start, goal));
-  // Checks the model may make per candidate, and in all (about 0.1 us a check: two seconds and
-  // twenty): a model too large to search through hands over to the perturbations soon.
+  // Checks the model may make per complete search, and in all (about 0.1 us a check: two seconds
+  // and twenty): a model too large to search through hands over to the perturbations soon.
   constexpr long kCandidateChecks = 20000000;
   long checks_left = 10 * kCandidateChecks;
   std::vector<Action> actions;
@@ -387,16 +387,30 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   // the roadmap's moves, not for the model's thorough ones). The model raises it by one for each
   // count it searched through without a plan.
   stats.model_buffer_bound = std::max(0, min_buffers);
+  // Once a complete search has run out of budget, each count is searched narrowly, in these
+  // breadths one after the other, each with a budget of its own: which one finds a plan the
+  // motion layer carries out soonest differs from instance to instance.
+  constexpr GraspModelSearch::Breadth kNarrow[] = {{2, 2}, {3, 2}, {1, 2}};
+  constexpr int kNarrowCount = static_cast<int>(sizeof(kNarrow) / sizeof(kNarrow[0]));
+  constexpr long kNarrowChecks = 4000000;
+  int narrow = -1;  // the breadth in kNarrow searched with (-1: complete searches)
   for (int buffers = min_buffers;
        !found && buffers <= to_move && checks_left > 0 && stats.moves_tried < end && !deadline.expired();) {
     const GraspModelSearch::Outcome outcome =
-        model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions);
+        narrow < 0 ? model.find(buffers, std::min(kCandidateChecks, checks_left), deadline, actions)
+                   : model.find(buffers, std::min(kNarrowChecks, checks_left), deadline, actions,
+                                kNarrow[static_cast<std::size_t>(narrow)]);
     checks_left -= model.checksMade();
     if (outcome != GraspModelSearch::Outcome::Found) {
       // None with this many buffers: a bound as long as no search before ran out of budget.
       if (outcome == GraspModelSearch::Outcome::NoPlan && stats.model_buffer_bound == buffers)
         ++stats.model_buffer_bound;
-      ++buffers;  // none left with this many (or too many to look through): one more
+      if (outcome != GraspModelSearch::Outcome::NoPlan && narrow + 1 < kNarrowCount) {
+        ++narrow;  // the next breadth, at the same count
+        continue;
+      }
+      ++buffers;  // none left with this many: one more
+      if (narrow >= 0) narrow = 0;
       continue;
     }
     // The moves the last candidate shares with this one are planned already.

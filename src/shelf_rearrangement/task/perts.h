@@ -78,11 +78,12 @@ class Perts {
 
   // A plan with as few buffer visits as the grasp model allows: GraspModelSearch proposes a plan
   // with min_buffers visits (or fewer) and its moves are planned, thoroughly (MoveOracle::
-  // setThorough: a learnt failure costs every later candidate); a move that fails is learnt by the model,
-  // which proposes again; when it has none left with that many, one more visit is allowed. Ends
-  // at the first candidate whose moves all succeed (true, in `plan`), or after max_moves moves
-  // planned (all counted in stats.moves_tried), or at the deadline. Fills the grasp
-  // model's figures of stats.
+  // setThorough: a learnt failure costs every later candidate); a move that fails is learnt by
+  // the model, which proposes again; when it has none left with that many, one more visit is
+  // allowed. Once a complete search runs out of budget, the counts are searched narrowly
+  // (GraspModelSearch::Breadth), in a few breadths each. Ends at the first candidate whose moves
+  // all succeed (true, in `plan`), or after max_moves moves planned (all counted in
+  // stats.moves_tried), or at the deadline. Fills the grasp model's figures of stats.
   bool planWithModel(const Arrangement& start, const Arrangement& goal, const JointVector& q_start, int min_buffers,
                      long max_moves, const Deadline& deadline, Solution& plan, PlanStatistics& stats);
 
