@@ -19,6 +19,8 @@ using namespace shelf;
 
 namespace {
 
+constexpr unsigned kSixteenObjectSeed = 5;
+
 Config sceneConfig(const std::string& file) {
   Config c = loadConfig(packageDirectory() + "/config/" + file);
   c.roadmap.nodes = test::kSmallRoadmapNodes;
@@ -57,6 +59,28 @@ TEST(Scenes, SixteenObjectsAreDrawnAndBounded) {
       EXPECT_NE(bound.optimalBufferMoves(start), 0u);
     }
   }
+}
+
+// Sixteen objects end to end: an instance drawn in the large goal layout, planned by PERTS (no
+// order of sixteen moves solves it: it needs buffers) and passed by the validator. On the
+// default roadmap, the one `rearrange roadmap` caches (built here if the cache is missing, about
+// five minutes on two cores): sixteen objects leave the small roadmap's few paths no way through.
+TEST(Scenes, SixteenObjectsArePlannedAndValidated) {
+  const Config c = loadConfig(packageDirectory() + "/config/shelf_scene_16.yaml");
+  RoadmapBuildInfo info;
+  LabeledRoadmap rm = loadOrBuildRoadmap(c.roadmapInputs(), test::robot(),
+                                         defaultCachePath(c.roadmapInputs(), *test::robot()), false, 0, {}, info);
+  RearrangementPlanner planner(c, test::robot(), std::move(rm));
+  const Instance inst = generateInstance(c.scene, 16, kSixteenObjectSeed);
+  validateInstance(inst, c.scene);
+  PlanRequest r;
+  r.time_limit = 300;  // a bound for slow builds: a Release build plans it in seconds
+  const PlanResult res = planner.plan(inst, r);
+  ASSERT_TRUE(res.solved()) << res.message;
+  EXPECT_GT(res.stats.buffers, 0);
+  EXPECT_EQ(res.stats.actions, 16 + res.stats.buffers);
+  const ValidationReport v = validateSolution(c.scene, c.grasp, c.validator, test::robot(), inst, res.solution);
+  EXPECT_TRUE(v.valid) << v.message;
 }
 
 // The second shelf's grid, goals, grasps and roadmap come from its scene file; an instance in it
