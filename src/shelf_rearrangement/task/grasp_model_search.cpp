@@ -162,22 +162,28 @@ void GraspModelSearch::reaches(Reaches& out) {
                                            : placeOf(k, cur_.where[k]).reach | placeOf(k, goal_.where[k]).reach;
 }
 
-int GraspModelSearch::orderedBufferCells(int object, const Reaches& reach, std::array<int16_t, kMaxCells>& out) const {
+void GraspModelSearch::countInTheWay(const Reaches& reach, InTheWay& out) const {
+  out.fill(0);
+  for (int j = 0; j < n_; ++j)
+    for (int16_t c : buffer_cells_)
+      out[static_cast<std::size_t>(c)] += reach[static_cast<std::size_t>(j)].test(static_cast<std::size_t>(c));
+}
+
+int GraspModelSearch::orderedBufferCells(int object, const Reaches& reach, const InTheWay& in_way,
+                                         std::array<int16_t, kMaxCells>& out) const {
   // A buffer on cells no other object's grasps need is never in the way; the search, which
   // stops at its first plan, finds plans sooner (and ones the motion layer carries out more
   // often) trying those first. A counting sort: the counts are at most the object count.
-  std::array<uint8_t, kMaxCells> in_way{};
-  for (int j = 0; j < n_; ++j) {
-    if (j == object) continue;
-    for (int16_t c : buffer_cells_)
-      in_way[static_cast<std::size_t>(c)] += reach[static_cast<std::size_t>(j)].test(static_cast<std::size_t>(c));
-  }
+  const CellMask& own = reach[static_cast<std::size_t>(object)];
+  auto others = [&](int16_t c) {
+    return in_way[static_cast<std::size_t>(c)] - static_cast<int>(own.test(static_cast<std::size_t>(c)));
+  };
   std::array<int, kMaxObjects + 2> first{};
   for (int16_t c : buffer_cells_)
-    if (c != cur_.where[object]) ++first[in_way[static_cast<std::size_t>(c)] + 1u];
+    if (c != cur_.where[object]) ++first[static_cast<std::size_t>(others(c)) + 1u];
   for (std::size_t i = 1; i < first.size(); ++i) first[i] += first[i - 1];
   for (int16_t c : buffer_cells_)
-    if (c != cur_.where[object]) out[static_cast<std::size_t>(first[in_way[static_cast<std::size_t>(c)]]++)] = c;
+    if (c != cur_.where[object]) out[static_cast<std::size_t>(first[static_cast<std::size_t>(others(c))]++)] = c;
   return first[kMaxObjects];
 }
 
@@ -260,6 +266,8 @@ bool GraspModelSearch::search(int g, int parked) {
   if (parked >= 0) pickable &= ~(1u << parked);
   Reaches reach;
   reaches(reach);
+  InTheWay in_way;
+  countInTheWay(reach, in_way);
   std::array<int8_t, kMaxObjects> movers;
   std::array<int16_t, kMaxCells> cells;
   const int mover_count = orderedMovers(pickable, reach, movers);
@@ -267,7 +275,7 @@ bool GraspModelSearch::search(int g, int parked) {
   for (int m = 0; m < movers_tried; ++m) {
     const int k = movers[static_cast<std::size_t>(m)];
     const CellMask others = othersCells(k);
-    const int count = orderedBufferCells(k, reach, cells);
+    const int count = orderedBufferCells(k, reach, in_way, cells);
     int placeable = 0;
     for (int i = 0; i < count && (breadth_.cells <= 0 || placeable < breadth_.cells); ++i) {
       const int16_t c = cells[static_cast<std::size_t>(i)];

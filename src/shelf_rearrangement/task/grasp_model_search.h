@@ -106,9 +106,13 @@ class GraspModelSearch {
   // for an object at its goal): what a buffer or an object standing there would be in the way of.
   using Reaches = std::array<CellMask, kMaxObjects>;
   void reaches(Reaches& out);
-  // The buffer cells other than `object`'s own, fewest in the way first: counted over the
-  // reaches of the other objects.
-  int orderedBufferCells(int object, const Reaches& reach, std::array<int16_t, kMaxCells>& out) const;
+  // Per buffer cell, the objects whose reach holds it.
+  using InTheWay = std::array<uint8_t, kMaxCells>;
+  void countInTheWay(const Reaches& reach, InTheWay& out) const;
+  // The buffer cells other than `object`'s own, fewest in the way first: in the reaches of the
+  // other objects.
+  int orderedBufferCells(int object, const Reaches& reach, const InTheWay& in_way,
+                         std::array<int16_t, kMaxCells>& out) const;
   // The objects of `pickable` to try buffer moves of, in order: those whose visit begins a plan of
   // the relaxation with its fewest buffers first, then those in the reach of the most others.
   int orderedMovers(uint32_t pickable, const Reaches& reach, std::array<int8_t, kMaxObjects>& out) const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <utility>
 
@@ -391,7 +392,6 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
   // breadths one after the other, each with a budget of its own: which one finds a plan the
   // motion layer carries out soonest differs from instance to instance.
   constexpr GraspModelSearch::Breadth kNarrow[] = {{2, 2}, {3, 2}, {1, 2}};
-  constexpr int kNarrowCount = static_cast<int>(sizeof(kNarrow) / sizeof(kNarrow[0]));
   constexpr long kNarrowChecks = 4000000;
   int narrow = -1;  // the breadth in kNarrow searched with (-1: complete searches)
   for (int buffers = min_buffers;
@@ -405,7 +405,7 @@ bool Perts::planWithModel(const Arrangement& start, const Arrangement& goal, con
       // None with this many buffers: a bound as long as no search before ran out of budget.
       if (outcome == GraspModelSearch::Outcome::NoPlan && stats.model_buffer_bound == buffers)
         ++stats.model_buffer_bound;
-      if (outcome != GraspModelSearch::Outcome::NoPlan && narrow + 1 < kNarrowCount) {
+      if (outcome != GraspModelSearch::Outcome::NoPlan && narrow + 1 < static_cast<int>(std::size(kNarrow))) {
         ++narrow;  // the next breadth, at the same count
         continue;
       }
